@@ -1,0 +1,45 @@
+# Two entry points (see README): `make demo` and `make test`.
+# Both set everything up from a fresh Debian machine: system packages, a virtual
+# environment in .venv, and htask installed in it (editable).
+
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+# Debian packages: WordNet 3.0 (database + sense index) for the semantic memory,
+# venv support for the interpreter.
+APT_PACKAGES := python3-venv python3-dev wordnet-base wordnet-sense-index
+
+.PHONY: demo test setup system-deps golden bench clean
+
+demo: setup
+	$(BIN)/htask say "I am hungry"
+
+test: setup
+	$(BIN)/python -m pytest -q
+
+setup: system-deps $(VENV)/.installed
+
+system-deps: $(VENV)/.system-deps
+
+$(VENV)/.system-deps:
+	@if [ ! -f /usr/share/wordnet/data.noun ] || [ ! -f /usr/share/wordnet/index.sense ] || ! $(PYTHON) -c 'import venv, ensurepip' 2>/dev/null; then \
+		$(SUDO) apt-get update -qq && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $(APT_PACKAGES); \
+	fi
+	@mkdir -p $(VENV) && touch $@
+
+$(VENV)/.installed: pyproject.toml $(VENV)/.system-deps
+	@[ -x $(BIN)/python ] || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q -e '.[test]'
+	@touch $@
+
+# Regenerate every golden output (tests/golden/); review the diff before committing.
+golden: setup
+	HTASK_REGENERATE_GOLDEN=1 $(BIN)/python -m pytest -q -m "not bench" tests
+
+bench: setup
+	$(BIN)/python -m bench
+
+clean:
+	rm -rf $(VENV) build dist *.egg-info .pytest_cache

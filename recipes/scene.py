@@ -1,0 +1,272 @@
+"""Scene files: the objects on the table, their tags, poses, shapes and masses.
+
+A scene is what the world builder spawns and what the scorer reads item
+categories from.  Like recipes, a scene file is validated completely before it
+is used; every problem is one ``path:line:col: error: message`` line.
+
+Frame: Baxter's base frame projected onto the floor (x forward, y left), in
+metres; the robot's base stands at ``BASE_HEIGHT_M`` above the floor.  Objects
+stand on the table top, so a pose gives x, y and a yaw.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from htask.core.errors import InvalidInput
+from htask.core.sourcefile import Diagnostic, SourceDocument, SourceError, did_you_mean, read_yaml
+
+SCENE_FORMAT = 1
+BASE_HEIGHT_M = 0.93  # Baxter's base frame above the floor on its standard pedestal (fact sheet section 1)
+
+SHAPES = {"box": 3, "cylinder": 2, "sphere": 1}
+"""Shape name -> number of size values: box (x, y, z), cylinder (radius, height), sphere (radius)."""
+
+COLOURS: dict[str, tuple[float, float, float, float]] = {
+    "white": (0.95, 0.95, 0.95, 1.0),
+    "red": (0.80, 0.15, 0.15, 1.0),
+    "green": (0.20, 0.70, 0.25, 1.0),
+    "blue": (0.20, 0.35, 0.85, 1.0),
+    "yellow": (0.95, 0.85, 0.25, 1.0),
+    "brown": (0.55, 0.30, 0.15, 1.0),
+    "wheat": (0.90, 0.78, 0.55, 1.0),
+    "grey": (0.55, 0.55, 0.58, 1.0),
+    "black": (0.10, 0.10, 0.10, 1.0),
+    "orange": (0.95, 0.55, 0.15, 1.0),
+}
+
+TOP_KEYS = {"htask_scene", "name", "description", "table", "places", "objects"}
+TABLE_KEYS = {"top_height_m", "center", "size"}
+OBJECT_KEYS = {"instance", "category", "tag", "pose", "shape", "size", "mass_kg", "colour"}
+POSE_KEYS = {"position", "yaw_deg"}
+
+
+@dataclass(frozen=True)
+class Table:
+    top_height_m: float
+    center: tuple[float, float]
+    size: tuple[float, float]
+
+    def contains(self, x: float, y: float) -> bool:
+        return abs(x - self.center[0]) <= self.size[0] / 2 and abs(y - self.center[1]) <= self.size[1] / 2
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    instance: str
+    category: str
+    tag: int
+    position: tuple[float, float]
+    yaw_deg: float
+    shape: str
+    size: tuple[float, ...]
+    mass_kg: float
+    colour: tuple[float, float, float, float]
+
+    @property
+    def height_m(self) -> float:
+        """Height of the object standing upright."""
+        if self.shape == "box":
+            return self.size[2]
+        if self.shape == "cylinder":
+            return self.size[1]
+        return 2 * self.size[0]
+
+
+@dataclass(frozen=True)
+class Scene:
+    name: str
+    description: str
+    table: Table
+    places: dict[str, tuple[float, float]]
+    objects: tuple[SceneObject, ...]
+    source: str = "<memory>"
+
+    @property
+    def categories(self) -> list[str]:
+        """Distinct item categories, sorted (the columns of the score table)."""
+        return sorted({o.category for o in self.objects})
+
+    def instances_of(self, category: str) -> list[SceneObject]:
+        return [o for o in self.objects if o.category == category]
+
+
+def builtin_scene_path(name: str) -> Path:
+    """Path of a scene shipped with htask, e.g. ``table-1``."""
+    return Path(str(resources.files("htask.recipes").joinpath("scenes", f"{name}.yaml")))
+
+
+def builtin_scene_names() -> list[str]:
+    folder = resources.files("htask.recipes").joinpath("scenes")
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+DEFAULT_SCENE = "table-1"
+
+
+class _SceneChecker:
+    def __init__(self, doc: SourceDocument) -> None:
+        self.doc = doc
+        self.problems: list[Diagnostic] = []
+
+    def err(self, pointer: tuple, message: str, *, key: bool = False) -> None:
+        self.problems.append(self.doc.error(pointer, message, key=key))
+
+    def keys(self, value: dict, allowed: set[str], pointer: tuple, required: set[str]) -> None:
+        for k in value:
+            if k not in allowed:
+                self.err(pointer + (k,), f"unknown key '{k}'{did_you_mean(k, allowed)}", key=True)
+        for k in sorted(required - set(value)):
+            self.err(pointer, f"missing key '{k}'")
+
+    def number(self, value: Any, pointer: tuple, *, positive: bool = False) -> float | None:
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            self.err(pointer, f"expected a number, got {type(value).__name__} {value!r}")
+            return None
+        if positive and value <= 0:
+            self.err(pointer, f"must be positive, got {value}")
+            return None
+        return float(value)
+
+    def vector(self, value: Any, length: int, pointer: tuple, *, positive: bool = False) -> tuple[float, ...] | None:
+        if not isinstance(value, list) or len(value) != length:
+            self.err(pointer, f"expected a list of {length} numbers")
+            return None
+        numbers = [self.number(v, pointer + (i,), positive=positive) for i, v in enumerate(value)]
+        return None if any(n is None for n in numbers) else tuple(n for n in numbers if n is not None)
+
+    def string(self, value: Any, pointer: tuple) -> str | None:
+        if not isinstance(value, str) or not value.strip():
+            self.err(pointer, f"expected a non-empty string, got {value!r}")
+            return None
+        return value
+
+    def check(self) -> Scene | None:
+        data = self.doc.data
+        if not isinstance(data, dict):
+            self.err((), "a scene file must be a mapping with 'htask_scene', 'table' and 'objects'")
+            return None
+        self.keys(data, TOP_KEYS, (), {"htask_scene", "name", "table", "objects"})
+        if "htask_scene" in data and data["htask_scene"] != SCENE_FORMAT:
+            self.err(("htask_scene",), f"unsupported scene format {data['htask_scene']!r}; this htask reads {SCENE_FORMAT}")
+        name = self.string(data.get("name", "?"), ("name",)) if "name" in data else None
+        table = self.table(data.get("table"))
+        places: dict[str, tuple[float, float]] = {}
+        raw_places = data.get("places", {})
+        if not isinstance(raw_places, dict):
+            self.err(("places",), "expected a mapping of place name to [x, y]")
+        else:
+            for place, xy in raw_places.items():
+                vec = self.vector(xy, 2, ("places", place))
+                if vec is not None:
+                    places[str(place)] = (vec[0], vec[1])
+                    if table and not table.contains(*vec):
+                        self.err(("places", place), f"place '{place}' is not on the table")
+        objects = self.objects(data.get("objects"), table, places)
+        if self.problems or name is None or table is None or objects is None:
+            return None
+        return Scene(name, str(data.get("description", "")), table, places, tuple(objects), self.doc.path)
+
+    def table(self, value: Any) -> Table | None:
+        if not isinstance(value, dict):
+            if value is not None:
+                self.err(("table",), "expected a mapping with top_height_m, center and size")
+            return None
+        self.keys(value, TABLE_KEYS, ("table",), TABLE_KEYS)
+        height = self.number(value.get("top_height_m", 0.0), ("table", "top_height_m"), positive=True)
+        center = self.vector(value.get("center"), 2, ("table", "center")) if "center" in value else None
+        size = self.vector(value.get("size"), 2, ("table", "size"), positive=True) if "size" in value else None
+        if height is None or center is None or size is None:
+            return None
+        return Table(height, (center[0], center[1]), (size[0], size[1]))
+
+    def objects(self, value: Any, table: Table | None, places: dict) -> list[SceneObject] | None:
+        if not isinstance(value, list) or not value:
+            if value is not None:
+                self.err(("objects",), "expected a non-empty list of objects")
+            return None
+        result: list[SceneObject] = []
+        seen_names: dict[str, int] = {}
+        seen_tags: dict[int, int] = {}
+        for index, raw in enumerate(value):
+            ptr = ("objects", index)
+            if not isinstance(raw, dict):
+                self.err(ptr, "each object must be a mapping")
+                continue
+            self.keys(raw, OBJECT_KEYS, ptr, OBJECT_KEYS - {"colour"})
+            instance = self.string(raw.get("instance"), ptr + ("instance",)) if "instance" in raw else None
+            category = self.string(raw.get("category"), ptr + ("category",)) if "category" in raw else None
+            if instance is not None:
+                if instance in seen_names:
+                    self.err(ptr + ("instance",), f"duplicate instance '{instance}' (also object {seen_names[instance] + 1})")
+                elif instance in places:
+                    self.err(ptr + ("instance",), f"instance '{instance}' has the same name as a place")
+                seen_names.setdefault(instance, index)
+            tag = raw.get("tag")
+            if "tag" in raw:
+                if isinstance(tag, bool) or not isinstance(tag, int) or tag < 0:
+                    self.err(ptr + ("tag",), f"tag must be a non-negative integer, got {tag!r}")
+                    tag = None
+                elif tag in seen_tags:
+                    self.err(ptr + ("tag",), f"duplicate tag {tag} (also object {seen_tags[tag] + 1})")
+                else:
+                    seen_tags[tag] = index
+            pose = raw.get("pose")
+            position, yaw = None, 0.0
+            if isinstance(pose, dict):
+                self.keys(pose, POSE_KEYS, ptr + ("pose",), {"position"})
+                position = self.vector(pose.get("position"), 2, ptr + ("pose", "position")) if "position" in pose else None
+                yaw = self.number(pose.get("yaw_deg", 0.0), ptr + ("pose", "yaw_deg")) or 0.0
+                if position is not None and table is not None and not table.contains(*position):
+                    self.err(ptr + ("pose", "position"), f"object '{instance}' at {list(position)} is not on the table")
+            elif "pose" in raw:
+                self.err(ptr + ("pose",), "expected {position: [x, y], yaw_deg: angle}")
+            shape = raw.get("shape")
+            size = None
+            if "shape" in raw:
+                if shape not in SHAPES:
+                    self.err(ptr + ("shape",), f"unknown shape {shape!r}{did_you_mean(str(shape), SHAPES)}")
+                    shape = None
+                elif "size" in raw:
+                    size = self.vector(raw.get("size"), SHAPES[shape], ptr + ("size",), positive=True)
+            mass = self.number(raw.get("mass_kg"), ptr + ("mass_kg",), positive=True) if "mass_kg" in raw else None
+            colour_name = raw.get("colour", "grey")
+            if colour_name not in COLOURS:
+                self.err(ptr + ("colour",), f"unknown colour {colour_name!r}{did_you_mean(str(colour_name), COLOURS)}")
+                colour_name = "grey"
+            if None in (instance, category, tag, position, shape, size, mass):
+                continue
+            result.append(SceneObject(instance, category, int(tag), (position[0], position[1]), float(yaw),
+                                      shape, tuple(size), float(mass), COLOURS[colour_name]))
+        return result
+
+
+def load_scene(path: Path | str) -> Scene:
+    """Read and validate a scene file; raise :class:`InvalidInput` listing every problem."""
+    try:
+        doc = read_yaml(path)
+    except SourceError as exc:
+        raise InvalidInput(f"{path}: not a valid scene", [str(exc.diagnostic)]) from None
+    checker = _SceneChecker(doc)
+    scene = checker.check()
+    if scene is None:
+        lines = [str(d) for d in checker.problems] or [str(doc.error((), "not a valid scene"))]
+        raise InvalidInput(f"{path}: {len(lines)} problem(s) in scene", lines)
+    return scene
+
+
+def resolve_scene(name_or_path: str | None) -> Scene:
+    """Load a scene given as a file path or as the name of a built-in scene (default ``table-1``)."""
+    if name_or_path is None:
+        return load_scene(builtin_scene_path(DEFAULT_SCENE))
+    candidate = Path(name_or_path)
+    if candidate.exists() or candidate.suffix in (".yaml", ".yml") or "/" in name_or_path:
+        return load_scene(candidate)
+    if name_or_path in builtin_scene_names():
+        return load_scene(builtin_scene_path(name_or_path))
+    raise InvalidInput(f"no scene file or built-in scene named '{name_or_path}'"
+                       f"{did_you_mean(name_or_path, builtin_scene_names())}")

@@ -1,0 +1,66 @@
+"""Shared test fixtures: running the CLI in-process, golden files, ../shared data."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+from htask.cli.main import run as run_cli
+
+REPO = Path(__file__).resolve().parents[1]
+GOLDEN_DIR = Path(__file__).resolve().parent / "golden"
+SHARED = REPO.parent / "shared"
+REGENERATE = os.environ.get("HTASK_REGENERATE_GOLDEN") == "1"
+
+
+@dataclass
+class CliResult:
+    code: int
+    stdout: str
+    stderr: str
+
+
+@pytest.fixture
+def cli(capsys: pytest.CaptureFixture[str]):
+    """Run ``htask ARGS...`` in this process; returns exit code, stdout and stderr."""
+
+    def invoke(*args: str) -> CliResult:
+        capsys.readouterr()
+        code = run_cli([str(a) for a in args])
+        out = capsys.readouterr()
+        return CliResult(code, out.out, out.err)
+
+    return invoke
+
+
+@pytest.fixture
+def golden():
+    """Compare text with ``tests/golden/NAME``.
+
+    ``make golden`` (HTASK_REGENERATE_GOLDEN=1) rewrites the files instead; the
+    diff is then reviewed like code, never accepted blindly.
+    """
+
+    def check(name: str, actual: str) -> None:
+        path = GOLDEN_DIR / name
+        if REGENERATE:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(actual, encoding="utf-8")
+            return
+        if not path.exists():
+            pytest.fail(f"golden file {path.relative_to(REPO)} is missing; run `make golden` and review it")
+        expected = path.read_text(encoding="utf-8")
+        assert actual == expected, f"output differs from {path.relative_to(REPO)} (run `make golden` to review)"
+
+    return check
+
+
+def shared_path(*parts: str) -> Path:
+    """A file under ../shared, or skip the test when it is absent."""
+    path = SHARED.joinpath(*parts)
+    if not path.exists():
+        pytest.skip(f"../shared/{'/'.join(parts)} is not available")
+    return path
