@@ -1,0 +1,91 @@
+"""The compiled form of a recipe: an immutable tree of THEN / AND / OR over actions.
+
+This is the data the whole system shares: the recipe compiler produces it, the
+renderers display it, the activation-spreading executor runs it.  It holds no
+execution state; per-robot state lives in the executor (one copy per robot).
+
+Node ids are the path of child indexes from the root, ``"0"`` for the root,
+``"0.1"`` for its second child, ``"0.1.0"`` for that node's first child.  They
+are stable for a given recipe file, so traces and golden outputs can name nodes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Iterator
+
+from htask.robot.interface import PickAndPlace
+
+
+class NodeKind(str, Enum):
+    THEN = "then"  # children strictly in order
+    AND = "and"  # all children, any order, concurrently when robots are free
+    OR = "or"  # exactly one child: the one with the highest potential; fall back on failure
+    ACTION = "pick_and_place"  # a leaf
+
+
+@dataclass(frozen=True)
+class TaskNode:
+    node_id: str
+    kind: NodeKind
+    children: tuple["TaskNode", ...] = ()
+    action: PickAndPlace | None = None
+
+    @property
+    def is_leaf(self) -> bool:
+        return self.kind is NodeKind.ACTION
+
+    @property
+    def label(self) -> str:
+        """The paper's name for the node: ``PicknPlace Cup``, ``THEN``, ``AND``, ``OR``."""
+        if self.action is not None:
+            return f"PicknPlace {self.action.obj}"
+        return self.kind.name
+
+    def walk(self) -> Iterator["TaskNode"]:
+        """This node and every descendant, depth first, parents before children."""
+        yield self
+        for child in self.children:
+            yield from child.walk()
+
+    def leaves(self) -> list["TaskNode"]:
+        return [n for n in self.walk() if n.is_leaf]
+
+
+@dataclass(frozen=True)
+class ObjectUse:
+    """A category of object a skill uses, and the instance names the recipe gives it."""
+
+    category: str
+    instances: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class SkillTree:
+    """A compiled recipe: what the skill is, which objects it uses, and its task tree."""
+
+    skill: str
+    name: str
+    description: str
+    objects: tuple[ObjectUse, ...]
+    replies: dict[str, str]
+    root: TaskNode
+    source: str = "<memory>"
+    extra: dict[str, object] = field(default_factory=dict)
+
+    @property
+    def categories(self) -> list[str]:
+        return [o.category for o in self.objects]
+
+    def category_of(self, instance: str) -> str | None:
+        for use in self.objects:
+            if instance in use.instances:
+                return use.category
+        return None
+
+    def node(self, node_id: str) -> TaskNode:
+        for n in self.root.walk():
+            if n.node_id == node_id:
+                return n
+        raise KeyError(node_id)
