@@ -1,0 +1,181 @@
+"""The one registry of what a recipe file may contain.
+
+Every rule about the *shape* of a recipe lives here as data: the top-level keys,
+the reply templates and their placeholders, the node kinds (``then``, ``and``,
+``or``) and the action kinds (``pick_and_place``) with their fields and
+variants.  The validator (:mod:`htask.recipes.validate`), the compiler
+(:mod:`htask.recipes.compiler`) and the JSON Schema generator
+(:mod:`htask.recipes.schema_gen`, behind ``htask schema``) all read these
+tables, so adding a node kind or a variant is one edit here and the three stay
+in agreement.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from enum import Enum
+
+from htask.recipes.tree import NodeKind
+
+FORMAT_VERSION = 1
+MAX_DEPTH = 24
+"""Deepest task tree accepted (the root is depth 1).
+
+Chosen below what :mod:`htask.core.sourcefile` can represent (64 nested YAML
+levels, two per tree level), so a too-deep tree gets this validator's message
+instead of a generic nesting error.  No real skill comes close.
+"""
+
+
+class ValueType(str, Enum):
+    """The kinds of scalar and compound values a recipe field can hold."""
+
+    FORMAT = "format"  # the integer FORMAT_VERSION
+    SKILL_ID = "skill_id"  # lowercase identifier: tea, sandwich
+    TEXT = "text"  # a non-empty string
+    CATEGORY = "category"  # lowercase identifier: bread, cup
+    INSTANCE = "instance"  # a declared instance name: Cup, Bread1
+    INSTANCE_LIST = "instance_list"  # list of instance names (may be empty)
+    DESTINATION = "destination"  # a place name (serving_area) or a declared instance
+    VARIANT = "variant"  # one of an action's variants
+    OBJECTS = "objects"  # the list of object uses
+    REPLIES = "replies"  # mapping of reply template name to text
+    NODE = "node"  # a task-tree node
+
+
+PATTERNS: dict[ValueType, str] = {
+    ValueType.SKILL_ID: "[a-z][a-z0-9_]*",
+    ValueType.CATEGORY: "[a-z][a-z0-9_]*",
+    ValueType.INSTANCE: "[A-Z][A-Za-z0-9_]*",
+}
+"""Spelling rules (unanchored; the schema anchors them).  Instances start with a
+capital, places and categories do not, so ``to: Cupp`` is caught as an
+undeclared instance rather than silently read as a place."""
+
+PLACE_PATTERN = "[a-z][a-z0-9_]*"
+
+SPELLING_HINTS: dict[ValueType, str] = {
+    ValueType.SKILL_ID: "a lowercase identifier such as 'tea' or 'make_toast'",
+    ValueType.CATEGORY: "a lowercase identifier such as 'bread' or 'ice_cream'",
+    ValueType.INSTANCE: "an identifier starting with a capital letter, such as 'Cup' or 'Bread1'",
+}
+
+
+def matches(pattern: str, value: str) -> bool:
+    """Whether ``value`` is spelt as ``pattern`` demands (whole string)."""
+    return re.fullmatch(pattern, value) is not None
+
+
+@dataclass(frozen=True)
+class FieldSpec:
+    """One key of a mapping: its value type, whether it must be there, what it means."""
+
+    name: str
+    type: ValueType
+    required: bool
+    description: str
+    default: object = None
+
+
+@dataclass(frozen=True)
+class Variant:
+    """A way of doing an action; ``instance_destination`` means ``to`` must be an object."""
+
+    name: str
+    description: str
+    instance_destination: bool = False
+
+
+@dataclass(frozen=True)
+class CompositeType:
+    """A node whose value is a list of child nodes."""
+
+    kind: NodeKind
+    min_children: int
+    description: str
+
+
+@dataclass(frozen=True)
+class ActionType:
+    """A leaf node whose value is a mapping of fields."""
+
+    kind: NodeKind
+    description: str
+    fields: tuple[FieldSpec, ...]
+    variants: tuple[Variant, ...]
+    default_variant: str
+
+    def field(self, name: str) -> FieldSpec:
+        return next(f for f in self.fields if f.name == name)
+
+    def variant(self, name: str) -> Variant | None:
+        return next((v for v in self.variants if v.name == name), None)
+
+
+@dataclass(frozen=True)
+class ReplyTemplate:
+    name: str
+    required: bool
+    description: str
+
+
+DOCUMENT_FIELDS: tuple[FieldSpec, ...] = (
+    FieldSpec("htask_format", ValueType.FORMAT, True, f"Version of the recipe format; always {FORMAT_VERSION}."),
+    FieldSpec("skill", ValueType.SKILL_ID, True, "The skill's id, unique among all recipes (e.g. 'tea')."),
+    FieldSpec("name", ValueType.TEXT, True, "A human name for the skill (e.g. 'Make tea')."),
+    FieldSpec("description", ValueType.TEXT, False, "What the skill does, in a sentence.", ""),
+    FieldSpec("objects", ValueType.OBJECTS, True, "The object categories the skill uses and their instance names."),
+    FieldSpec("replies", ValueType.REPLIES, True, "What the robot says when it takes on, finishes or fails the skill."),
+    FieldSpec("task", ValueType.NODE, True, "The task tree: one node."),
+)
+
+OBJECT_FIELDS: tuple[FieldSpec, ...] = (
+    FieldSpec("category", ValueType.CATEGORY, True, "The kind of item, as the semantic memory names it (e.g. 'bread')."),
+    FieldSpec("instances", ValueType.INSTANCE_LIST, False,
+              "Names of the concrete items the tree moves (e.g. [Bread1, Bread2]); may be empty.", ()),
+)
+
+REPLY_TEMPLATES: tuple[ReplyTemplate, ...] = (
+    ReplyTemplate("accept", True, "Said when the robot takes the skill on."),
+    ReplyTemplate("accept_feeling", False, "Said instead of 'accept' when the utterance named a feeling."),
+    ReplyTemplate("done", False, "Said when the skill completed."),
+    ReplyTemplate("failed", False, "Said when the skill could not be completed."),
+    ReplyTemplate("ask", False, "Asked when the robot is unsure this skill is wanted."),
+)
+
+PLACEHOLDERS: dict[str, str] = {
+    "feeling": "the feeling word the person used (e.g. 'thirsty')",
+    "skill": "the skill id",
+    "name": "the skill's human name",
+    "object": "the object that decided the skill",
+}
+
+COMPOSITES: tuple[CompositeType, ...] = (
+    CompositeType(NodeKind.THEN, 1, "Run the children strictly in order."),
+    CompositeType(NodeKind.AND, 1, "Run all children, in any order, several at once when robots are free."),
+    CompositeType(NodeKind.OR, 2, "Complete exactly one child: the most promising, falling back on failure."),
+)
+
+ACTIONS: tuple[ActionType, ...] = (
+    ActionType(
+        NodeKind.ACTION,
+        "Pick an object up and put it somewhere.",
+        fields=(
+            FieldSpec("object", ValueType.INSTANCE, True, "The instance to move; declared under 'objects'."),
+            FieldSpec("to", ValueType.DESTINATION, True,
+                      "A place in the scene (lowercase, e.g. 'serving_area') or a declared instance to put it on or pour into."),
+            FieldSpec("variant", ValueType.VARIANT, False, "How to move it.", "place"),
+        ),
+        variants=(
+            Variant("place", "Set the object down at the destination."),
+            Variant("pour", "Tip the object's contents into the destination instance.", instance_destination=True),
+        ),
+        default_variant="place",
+    ),
+)
+
+COMPOSITE_BY_KIND: dict[str, CompositeType] = {c.kind.value: c for c in COMPOSITES}
+ACTION_BY_KIND: dict[str, ActionType] = {a.kind.value: a for a in ACTIONS}
+NODE_KINDS: tuple[str, ...] = tuple(COMPOSITE_BY_KIND) + tuple(ACTION_BY_KIND)
+REPLY_BY_NAME: dict[str, ReplyTemplate] = {r.name: r for r in REPLY_TEMPLATES}
