@@ -19,7 +19,8 @@ from htask.recipes.tree import SkillTree
 from htask.recipes.validate import check_document
 
 
-def _read(path: Path | str) -> tuple[SkillTree | None, list[Diagnostic]]:
+def read_recipe(path: Path | str) -> tuple[SkillTree | None, list[Diagnostic]]:
+    """The compiled tree, or None and every problem; never raises for bad input."""
     try:
         doc = read_yaml(path)
     except SourceError as exc:
@@ -32,12 +33,12 @@ def _read(path: Path | str) -> tuple[SkillTree | None, list[Diagnostic]]:
 
 def validate_recipe_file(path: Path | str) -> list[Diagnostic]:
     """Every problem in the recipe file at ``path`` (empty when it is valid); never raises for bad input."""
-    return _read(path)[1]
+    return read_recipe(path)[1]
 
 
 def load_recipe(path: Path | str) -> SkillTree:
     """Validate and compile one recipe file; raise :class:`InvalidInput` listing every problem."""
-    tree, problems = _read(path)
+    tree, problems = read_recipe(path)
     if tree is None:
         raise InvalidInput(f"{path}: {len(problems)} problem(s) in recipe", [str(p) for p in problems])
     return tree
@@ -49,17 +50,21 @@ def builtin_recipe_paths() -> list[Path]:
     return sorted(Path(str(p)) for p in folder.iterdir() if p.name.endswith(".yaml"))
 
 
-def check_unique_skills(trees: list[SkillTree]) -> list[str]:
-    """One diagnostic line for each recipe whose skill id an earlier recipe already uses."""
-    first: dict[str, str] = {}
-    problems = []
+def duplicate_skills(trees: list[SkillTree]) -> list[tuple[SkillTree, Diagnostic]]:
+    """Each recipe whose skill id an earlier one already uses, with the problem to report.
+
+    The same file given twice is one recipe, not a duplicate.
+    """
+    first: dict[str, Path] = {}
+    found = []
     for tree in trees:
-        if tree.skill in first:
-            doc = read_yaml(tree.source)
-            problems.append(str(doc.error(("skill",), f"duplicate skill id '{tree.skill}' (also in {first[tree.skill]})")))
-        else:
-            first[tree.skill] = tree.source
-    return problems
+        where = Path(tree.source).resolve()
+        if tree.skill not in first:
+            first[tree.skill] = where
+        elif first[tree.skill] != where:
+            problem = read_yaml(tree.source).error(("skill",), f"duplicate skill id '{tree.skill}' (also in {first[tree.skill]})")
+            found.append((tree, problem))
+    return found
 
 
 def load_recipes(paths: list[Path]) -> dict[str, SkillTree]:
@@ -67,11 +72,11 @@ def load_recipes(paths: list[Path]) -> dict[str, SkillTree]:
     trees: list[SkillTree] = []
     lines: list[str] = []
     for path in paths:
-        tree, problems = _read(path)
+        tree, problems = read_recipe(path)
         lines.extend(str(p) for p in problems)
         if tree is not None:
             trees.append(tree)
-    lines.extend(check_unique_skills(trees))
+    lines.extend(str(problem) for _, problem in duplicate_skills(trees))
     if lines:
         raise InvalidInput(f"{len(lines)} problem(s) in recipes", lines)
     return {tree.skill: tree for tree in trees}

@@ -169,12 +169,14 @@ class RecipeChecker:
 
     def placeholders(self, text: str, pointer: Pointer) -> None:
         try:
-            fields = [f for _, f, _, _ in string.Formatter().parse(text) if f is not None]
+            fields = [(f, spec, conv) for _, f, spec, conv in string.Formatter().parse(text) if f is not None]
         except ValueError as exc:
             self.err(pointer, f"malformed reply template: {exc} (write '{{{{' and '}}}}' for literal braces)")
             return
-        for name in fields:
-            if name not in reg.PLACEHOLDERS:
+        for name, spec, conversion in fields:
+            if name in reg.PLACEHOLDERS and (spec or conversion):
+                self.err(pointer, f"placeholder '{{{name}}}' takes no format spec or conversion")
+            elif name not in reg.PLACEHOLDERS:
                 self.err(pointer, f"unknown placeholder '{{{name}}}'{did_you_mean(name, reg.PLACEHOLDERS)}"
                                   f"; known: {', '.join('{' + p + '}' for p in reg.PLACEHOLDERS)}")
 
