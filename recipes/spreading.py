@@ -1,0 +1,616 @@
+"""Activation spreading over THEN / AND / OR task trees, one state copy per robot.
+
+This is the hierarchical task architecture the paper builds on (Nicolescu and
+Feil-Seifer's distributed THEN/AND/OR networks), with the paper's SkillNode on
+top.  Every node keeps, for every robot, four values:
+
+* **activation level** - top-down: how strongly the parent wants this node run;
+* **activation potential** - bottom-up: how well this robot could do it now
+  (for a leaf ``1 / (1 + estimated cost)``, zero when infeasible);
+* **active** - the level is above :data:`ACTIVATION_THRESHOLD`;
+* **done** - the node has completed (and **failed**, so fallback is visible).
+
+Robots share a few team-wide facts, the peer messages of the distributed
+architecture: which robot claimed a leaf (a claimed leaf is never run by another
+robot), each leaf's run status, and which alternative an OR committed to.
+
+One spreading *cycle* for one robot is: potentials and status up (leaves first),
+levels down (root first), then every node's ``active`` flag.  Doing the upward
+pass first means an OR chooses with this cycle's potentials instead of last
+cycle's; the result is what a synchronous message round would converge to.
+
+The :class:`Executor` is a sealed tick loop (in the style of py_trees): each
+tick applies the actions that ended, spreads, and lets free robots claim the
+active leaf with the highest potential.  It reports only :class:`Event` objects;
+it never prints.  The number of ticks is bounded, so a run always ends.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Iterator, Sequence
+
+from htask.core.errors import UsageError
+from htask.recipes.events import (
+    ACTIVE,
+    CLAIMED,
+    COMMITTED,
+    DONE,
+    FAILED,
+    FAILED_STATUS,
+    LEVEL,
+    PENDING,
+    POTENTIAL,
+    RUN,
+    RUNNING,
+    SKILL_NODE,
+    STATUS,
+    SUCCEEDED,
+    Event,
+    EventConsumer,
+)
+from htask.recipes.tree import NodeKind, SkillTree, TaskNode
+from htask.robot.interface import INFEASIBLE, Finished, PickAndPlace, RobotTeam
+
+ROOT_LEVEL = 1.0
+"""Activation level the SkillNode gives the chosen skill (Algorithm 2)."""
+
+ACTIVATION_THRESHOLD = 0.5
+"""A node is active when its level is above this."""
+
+SKILL = "skill"
+"""Kind name of the SkillNode in :class:`FlatTree` (tree nodes use NodeKind values)."""
+
+
+def leaf_potential(cost_s: float) -> float:
+    """Lower cost means higher potential; an infeasible action has none."""
+    if cost_s == INFEASIBLE or cost_s != cost_s or cost_s < 0:
+        return 0.0
+    return 1.0 / (1.0 + cost_s)
+
+
+# --------------------------------------------------------------------------- structure
+
+
+@dataclass(frozen=True)
+class FlatTree:
+    """The SkillNode and the chosen skill's tree, as index arrays (preorder).
+
+    Index 0 is the SkillNode; index 1 the chosen skill's root.  The other skills
+    hang under the SkillNode too, but Algorithm 2 gives them no level and
+    Algorithm 3 reads no potential from them, so they stay dormant and are not
+    laid out here: a cycle costs the chosen tree only.
+    """
+
+    skill: str
+    skills: tuple[str, ...]
+    keys: tuple[str, ...]
+    kinds: tuple[str, ...]
+    parents: tuple[int, ...]
+    children: tuple[tuple[int, ...], ...]
+    actions: tuple[PickAndPlace | None, ...]
+    labels: tuple[str, ...]
+    depths: tuple[int, ...]
+    index: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def size(self) -> int:
+        return len(self.keys)
+
+    @property
+    def leaves(self) -> tuple[int, ...]:
+        return tuple(i for i, a in enumerate(self.actions) if a is not None)
+
+    @classmethod
+    def build(cls, tree: SkillTree, skills: Sequence[str] | None = None) -> "FlatTree":
+        keys: list[str] = [SKILL_NODE]
+        kinds: list[str] = [SKILL]
+        parents: list[int] = [-1]
+        children: list[list[int]] = [[]]
+        actions: list[PickAndPlace | None] = [None]
+        labels: list[str] = ["SkillNode"]
+        depths: list[int] = [0]
+
+        # Iterative preorder, so 10,000-node trees never meet the recursion limit.
+        stack: list[tuple[TaskNode, int, int]] = [(tree.root, 0, 1)]
+        while stack:
+            node, parent, depth = stack.pop()
+            i = len(keys)
+            keys.append(node.node_id)
+            kinds.append(node.kind.value)
+            parents.append(parent)
+            children.append([])
+            children[parent].append(i)
+            actions.append(node.action if node.is_leaf else None)
+            labels.append(node.label)
+            depths.append(depth)
+            for child in reversed(node.children):
+                stack.append((child, i, depth + 1))
+        index = {k: i for i, k in enumerate(keys)}
+        if len(index) != len(keys):
+            raise UsageError(f"skill {tree.skill!r} has duplicate node ids")
+        return cls(
+            skill=tree.skill,
+            skills=tuple(skills) if skills else (tree.skill,),
+            keys=tuple(keys),
+            kinds=tuple(kinds),
+            parents=tuple(parents),
+            children=tuple(tuple(c) for c in children),
+            actions=tuple(actions),
+            labels=tuple(labels),
+            depths=tuple(depths),
+            index=index,
+        )
+
+
+@dataclass
+class RobotCopy:
+    """One robot's copy of every node's state (lists indexed like :class:`FlatTree`)."""
+
+    robot: str
+    level: list[float]
+    potential: list[float]
+    active: list[bool]
+    done: list[bool]
+    failed: list[bool]
+
+    @classmethod
+    def fresh(cls, robot: str, size: int) -> "RobotCopy":
+        return cls(robot, [0.0] * size, [0.0] * size, [False] * size, [False] * size, [False] * size)
+
+
+@dataclass
+class TeamState:
+    """Facts every robot's copy shares: claims, leaf run status, OR commitments."""
+
+    claimed: list[str | None]
+    status: list[str]
+    committed: list[int | None]
+
+    @classmethod
+    def fresh(cls, size: int) -> "TeamState":
+        return cls([None] * size, [PENDING] * size, [None] * size)
+
+
+CostFn = Callable[[str, PickAndPlace], float]
+
+
+# --------------------------------------------------------------------------- behaviours
+
+
+class Spreader:
+    """Per-node behaviours and one spreading cycle over every robot's copy.
+
+    Kept apart from the tick loop so that a cycle can be measured on its own
+    (``python -m bench.spreading``) and reasoned about without a robot.
+    """
+
+    def __init__(
+        self,
+        flat: FlatTree,
+        robots: Sequence[str],
+        cost: CostFn,
+        *,
+        threshold: float = ACTIVATION_THRESHOLD,
+        root_level: float = ROOT_LEVEL,
+    ) -> None:
+        self.flat = flat
+        self.robots = tuple(robots)
+        self.cost = cost
+        self.threshold = threshold
+        self.root_level = root_level
+        self.copies = {r: RobotCopy.fresh(r, flat.size) for r in self.robots}
+        self.team = TeamState.fresh(flat.size)
+        self._order = tuple(range(flat.size))
+        self._reverse = tuple(reversed(self._order))
+        kinds = flat.kinds
+        self._gather = tuple(_GATHER[k] for k in kinds)
+        self._spread = tuple(_SPREAD[k] for k in kinds)
+
+    # One cycle ---------------------------------------------------------------
+
+    def cycle(self, time: float, cycle: int) -> list[Event]:
+        """Spread once for every robot; returns the changes as events."""
+        out: list[Event] = []
+        for robot in self.robots:
+            self._cycle_one(self.copies[robot], time, cycle, out)
+        return out
+
+    def _cycle_one(self, copy: RobotCopy, time: float, cycle: int, out: list[Event]) -> None:
+        keys = self.flat.keys
+        robot = copy.robot
+        # Potentials and status up: children before parents (reverse preorder).
+        for i in self._reverse:
+            done, failed, pot = self._gather[i](self, copy, i, time, cycle, out)
+            if done != copy.done[i]:
+                out.append(Event(keys[i], robot, DONE, copy.done[i], done, time, cycle))
+                copy.done[i] = done
+            if failed != copy.failed[i]:
+                out.append(Event(keys[i], robot, FAILED, copy.failed[i], failed, time, cycle))
+                copy.failed[i] = failed
+            if pot != copy.potential[i]:
+                out.append(Event(keys[i], robot, POTENTIAL, copy.potential[i], pot, time, cycle))
+                copy.potential[i] = pot
+        # Levels down: the SkillNode's level comes from the skill choice (Algorithm 1).
+        new_level = [0.0] * self.flat.size
+        new_level[0] = self.root_level
+        for i in self._order:
+            if new_level[i] > 0.0 and not (copy.done[i] or copy.failed[i]):
+                self._spread[i](self, copy, i, new_level)
+        # Update every node.
+        level, active, threshold = copy.level, copy.active, self.threshold
+        for i in self._order:
+            lv = new_level[i]
+            if lv != level[i]:
+                out.append(Event(keys[i], robot, LEVEL, level[i], lv, time, cycle))
+                level[i] = lv
+            act = lv > threshold
+            if act != active[i]:
+                out.append(Event(keys[i], robot, ACTIVE, active[i], act, time, cycle))
+                active[i] = act
+
+    # Helpers the behaviours share -------------------------------------------
+
+    def inhibited(self, copy: RobotCopy, i: int) -> bool:
+        """A leaf another robot claimed gets no level in this robot's copy."""
+        owner = self.team.claimed[i]
+        return owner is not None and owner != copy.robot
+
+
+# Each gather returns (done, failed, potential) for node i in one robot's copy;
+# each spread hands node i's level to the children it chooses.
+
+
+def _gather_leaf(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
+    status = sp.team.status[i]
+    if status == SUCCEEDED:
+        return True, False, 0.0
+    if status == FAILED_STATUS:
+        return False, True, 0.0
+    if sp.inhibited(copy, i):
+        return False, False, 0.0
+    action = sp.flat.actions[i]
+    assert action is not None
+    return False, False, leaf_potential(sp.cost(copy.robot, action))
+
+
+def _gather_then(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
+    done_l, failed_l = copy.done, copy.failed
+    for c in sp.flat.children[i]:
+        if failed_l[c]:
+            return False, True, 0.0
+        if not done_l[c]:
+            return False, False, copy.potential[c]  # the current step decides
+    return True, False, 0.0
+
+
+def _gather_and(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
+    done_l, failed_l, pot_l = copy.done, copy.failed, copy.potential
+    best = 0.0
+    all_done = True
+    for c in sp.flat.children[i]:
+        if failed_l[c]:
+            return False, True, 0.0
+        if not done_l[c]:
+            all_done = False
+            if pot_l[c] > best:
+                best = pot_l[c]  # what this robot could contribute next
+    if all_done:
+        return True, False, 0.0
+    return False, False, best
+
+
+def _gather_or(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
+    done_l, failed_l, pot_l = copy.done, copy.failed, copy.potential
+    team = sp.team
+    kids = sp.flat.children[i]
+    chosen = team.committed[i]
+    if chosen is not None and failed_l[chosen]:
+        # The chosen alternative failed and cannot recover: fall back.
+        out.append(Event(sp.flat.keys[i], None, COMMITTED, sp.flat.keys[chosen], None, time, cycle, "fallback"))
+        team.committed[i] = chosen = None
+    for c in kids:
+        if done_l[c]:
+            return True, False, 0.0
+    if all(failed_l[c] for c in kids):
+        return False, True, 0.0
+    if chosen is not None:
+        return False, False, pot_l[chosen]
+    return False, False, max(pot_l[c] for c in kids if not failed_l[c])
+
+
+def _gather_skill(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
+    """Algorithm 3: the SkillNode takes its potential (and status) from the chosen skill only."""
+    chosen = sp.flat.children[i][0]
+    return copy.done[chosen], copy.failed[chosen], copy.potential[chosen]
+
+
+def _spread_leaf(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
+    return None
+
+
+def _spread_then(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
+    for c in sp.flat.children[i]:
+        if not copy.done[c]:
+            if not copy.failed[c] and not sp.inhibited(copy, c):
+                level[c] = level[i]
+            return  # strictly in order: only the first unfinished step
+
+
+def _spread_and(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
+    lv = level[i]
+    done_l, failed_l = copy.done, copy.failed
+    for c in sp.flat.children[i]:
+        if not done_l[c] and not failed_l[c] and not sp.inhibited(copy, c):
+            level[c] = lv
+
+
+def _spread_or(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
+    chosen = sp.team.committed[i]
+    if chosen is None:
+        best = -1.0
+        for c in sp.flat.children[i]:
+            if not copy.failed[c] and copy.potential[c] > best:
+                best, chosen = copy.potential[c], c
+    if chosen is not None and not sp.inhibited(copy, chosen):
+        level[chosen] = level[i]
+
+
+def _spread_skill(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
+    """Algorithm 2: the level goes only to the chosen skill's child."""
+    level[sp.flat.children[i][0]] = level[i]
+
+
+_GATHER = {
+    SKILL: _gather_skill,
+    NodeKind.THEN.value: _gather_then,
+    NodeKind.AND.value: _gather_and,
+    NodeKind.OR.value: _gather_or,
+    NodeKind.ACTION.value: _gather_leaf,
+}
+_SPREAD = {
+    SKILL: _spread_skill,
+    NodeKind.THEN.value: _spread_then,
+    NodeKind.AND.value: _spread_and,
+    NodeKind.OR.value: _spread_or,
+    NodeKind.ACTION.value: _spread_leaf,
+}
+
+
+# --------------------------------------------------------------------------- tick loop
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """How a run ended.  ``finished`` lists every action that ended, in order."""
+
+    skill: str
+    success: bool
+    reason: str | None
+    cycles: int
+    time_s: float
+    robots: tuple[str, ...]
+    finished: tuple[Finished, ...]
+
+
+def _pick_skill(skills: SkillTree | Sequence[SkillTree], skill: str | None) -> tuple[SkillTree, tuple[str, ...]]:
+    forest = [skills] if isinstance(skills, SkillTree) else list(skills)
+    if not forest:
+        raise UsageError("no skills to run")
+    names = tuple(t.skill for t in forest)
+    if skill is None:
+        if len(forest) != 1:
+            raise UsageError("several skills given; say which one to run")
+        return forest[0], names
+    for tree in forest:
+        if tree.skill == skill:
+            return tree, names
+    raise UsageError(f"unknown skill {skill!r} (known: {', '.join(sorted(names))})")
+
+
+class Executor:
+    """Runs one skill of a skill forest on a :class:`RobotTeam` by activation spreading.
+
+    ``Executor(tree_or_forest, team, skill="tea").run()`` runs to the end;
+    ``.events()`` yields every :class:`Event` as it happens; ``.tick()`` runs one
+    tick.  Each tick: apply the actions that ended, spread (every robot's copy),
+    fail active leaves no robot can do, and let free robots claim the active
+    leaf with the highest potential, re-spreading after each claim so that the
+    other copies see it at once.  Ticks are capped by ``max_cycles``.
+    """
+
+    def __init__(
+        self,
+        skills: SkillTree | Sequence[SkillTree],
+        team: RobotTeam,
+        *,
+        skill: str | None = None,
+        max_cycles: int | None = None,
+        threshold: float = ACTIVATION_THRESHOLD,
+        root_level: float = ROOT_LEVEL,
+    ) -> None:
+        tree, names = _pick_skill(skills, skill)
+        self.tree = tree
+        self.team = team
+        self.flat = FlatTree.build(tree, names)
+        self.robots = tuple(team.robots)
+        if not self.robots:
+            raise UsageError("the robot team has no robots")
+        self._costs: dict[tuple[str, str], float] = {}
+        self.spreader = Spreader(self.flat, self.robots, self._cost, threshold=threshold, root_level=root_level)
+        leaves = len(self.flat.leaves)
+        # Every tick but the first and last ends at least one action, and a leaf runs once.
+        self.max_cycles = max_cycles if max_cycles is not None else 2 * leaves + 4
+        self._cycle = 0
+        self._finished: list[Finished] = []
+        self._result: RunResult | None = None
+
+    # Costs are asked once per robot, leaf and tick: the world may change between ticks.
+    def _cost(self, robot: str, action: PickAndPlace) -> float:
+        key = (robot, action.node_id)
+        cost = self._costs.get(key)
+        if cost is None:
+            cost = self._costs[key] = float(self.team.estimate_cost(robot, action))
+        return cost
+
+    @property
+    def result(self) -> RunResult | None:
+        return self._result
+
+    @property
+    def over(self) -> bool:
+        return self._result is not None
+
+    def _root_state(self) -> tuple[bool, bool]:
+        copy = self.spreader.copies[self.robots[0]]
+        return copy.done[0], copy.failed[0]
+
+    def _any_busy(self) -> bool:
+        return any(self.team.busy(r) for r in self.robots)
+
+    def tick(self) -> list[Event]:
+        """Run one tick; returns its events (none once the run is over)."""
+        if self._result is not None:
+            return []
+        self._cycle += 1
+        cycle = self._cycle
+        self._costs.clear()
+        out: list[Event] = []
+        if cycle == 1:
+            out.append(Event(SKILL_NODE, None, RUN, None, RUNNING, self.team.now_s, cycle))
+        elif cycle > self.max_cycles:
+            self._end(False, f"cycle limit {self.max_cycles} reached", cycle - 1, out)
+            return out
+        elif self._any_busy():
+            self._apply(self.team.advance(), cycle, out)
+        self._propagate(cycle, out)
+        done, failed = self._root_state()
+        if not self._any_busy():
+            if done:
+                self._end(True, None, cycle, out)
+            elif failed:
+                self._end(False, self._failure_reason(), cycle, out)
+            else:
+                self._end(False, "no robot can continue", cycle, out)
+        return out
+
+    def events(self) -> Iterator[Event]:
+        while self._result is None:
+            yield from self.tick()
+
+    def run(self, *consumers: EventConsumer) -> RunResult:
+        for event in self.events():
+            for consume in consumers:
+                consume(event)
+        assert self._result is not None
+        return self._result
+
+    # Tick parts ---------------------------------------------------------------
+
+    def _apply(self, finished: list[Finished], cycle: int, out: list[Event]) -> None:
+        team = self.spreader.team
+        for f in finished:
+            i = self.flat.index.get(f.action.node_id)
+            if i is None or team.status[i] != RUNNING or team.claimed[i] != f.robot:
+                raise UsageError(f"robot {f.robot} reported an action the executor did not start: {f.action.node_id}")
+            new = SUCCEEDED if f.outcome.success else FAILED_STATUS
+            reason = None if f.outcome.success else (f.outcome.failure or "failed")
+            out.append(Event(self.flat.keys[i], f.robot, STATUS, RUNNING, new, f.end_s, cycle, reason))
+            team.status[i] = new
+            self._finished.append(f)
+
+    def _propagate(self, cycle: int, out: list[Event]) -> None:
+        sp, flat, team = self.spreader, self.flat, self.spreader.team
+        now = self.team.now_s
+        out.extend(sp.cycle(now, cycle))
+        # Each pass either fails a leaf or claims one, so this loop is bounded by the leaves.
+        while True:
+            if self._fail_infeasible(cycle, now, out):
+                out.extend(sp.cycle(now, cycle))
+                continue
+            claim = self._best_claim()
+            if claim is None:
+                return
+            robot, i = claim
+            team.claimed[i] = robot
+            team.status[i] = RUNNING
+            out.append(Event(flat.keys[i], robot, CLAIMED, None, robot, now, cycle))
+            out.append(Event(flat.keys[i], robot, STATUS, PENDING, RUNNING, now, cycle))
+            self._commit_path(i, robot, now, cycle, out)
+            action = flat.actions[i]
+            assert action is not None
+            self.team.begin(robot, action)
+            out.extend(sp.cycle(now, cycle))
+
+    def _fail_infeasible(self, cycle: int, now: float, out: list[Event]) -> bool:
+        """An active leaf that every robot finds infeasible fails (so an OR can fall back)."""
+        sp, team = self.spreader, self.spreader.team
+        changed = False
+        for i in self.flat.leaves:
+            if team.status[i] != PENDING or team.claimed[i] is not None:
+                continue
+            if not any(sp.copies[r].active[i] for r in self.robots):
+                continue
+            action = self.flat.actions[i]
+            assert action is not None
+            if all(self._cost(r, action) == INFEASIBLE for r in self.robots):
+                team.status[i] = FAILED_STATUS
+                out.append(Event(self.flat.keys[i], None, STATUS, PENDING, FAILED_STATUS, now, cycle, "infeasible"))
+                changed = True
+        return changed
+
+    def _best_claim(self) -> tuple[str, int] | None:
+        """The free robot and active leaf with the highest potential (ties: robot order, tree order)."""
+        sp, team = self.spreader, self.spreader.team
+        best: tuple[float, str, int] | None = None
+        for robot in self.robots:
+            if self.team.busy(robot):
+                continue
+            copy = sp.copies[robot]
+            for i in self.flat.leaves:
+                if not copy.active[i] or team.status[i] != PENDING or team.claimed[i] is not None:
+                    continue
+                pot = copy.potential[i]
+                if pot > 0.0 and (best is None or pot > best[0]):
+                    best = (pot, robot, i)
+        return None if best is None else (best[1], best[2])
+
+    def _commit_path(self, leaf: int, robot: str, now: float, cycle: int, out: list[Event]) -> None:
+        """Every OR above a claimed leaf commits to the alternative holding it."""
+        flat, team = self.flat, self.spreader.team
+        child, parent = leaf, flat.parents[leaf]
+        while parent >= 0:
+            if flat.kinds[parent] == NodeKind.OR.value:
+                current = team.committed[parent]
+                if current is None:
+                    team.committed[parent] = child
+                    out.append(Event(flat.keys[parent], robot, COMMITTED, None, flat.keys[child], now, cycle))
+                elif current != child:  # pragma: no cover - spreading only activates the committed path
+                    raise AssertionError(f"OR {flat.keys[parent]} committed elsewhere")
+            child, parent = parent, flat.parents[parent]
+
+    def _failure_reason(self) -> str:
+        failures = [f for f in self._finished if not f.outcome.success]
+        team = self.spreader.team
+        infeasible = [self.flat.keys[i] for i in self.flat.leaves if team.status[i] == FAILED_STATUS and team.claimed[i] is None]
+        if failures:
+            last = failures[-1]
+            return f"{last.action.node_id} (PicknPlace {last.action.obj}) failed: {last.outcome.failure or 'failed'}"
+        if infeasible:
+            return f"no robot can do {infeasible[-1]} ({self.flat.labels[self.flat.index[infeasible[-1]]]})"
+        return "failed"
+
+    def _end(self, success: bool, reason: str | None, cycles: int, out: list[Event]) -> None:
+        now = self.team.now_s
+        out.append(
+            Event(SKILL_NODE, None, RUN, RUNNING, SUCCEEDED if success else FAILED_STATUS, now, max(cycles, 1), reason)
+        )
+        self._result = RunResult(
+            skill=self.tree.skill,
+            success=success,
+            reason=reason,
+            cycles=cycles,
+            time_s=now,
+            robots=self.robots,
+            finished=tuple(self._finished),
+        )
