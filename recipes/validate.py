@@ -38,6 +38,17 @@ def describe(value: Any) -> str:
     return type(value).__name__
 
 
+def shown(value: Any) -> str:
+    """A scalar as written ('pur', 2, true); compound values as :func:`describe` says them."""
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, (int, float)):
+        return str(value)
+    if isinstance(value, str):
+        return f"'{value}'"
+    return describe(value)
+
+
 def _choices(names: Any) -> str:
     return ", ".join(f"'{n}'" for n in names)
 
@@ -51,6 +62,7 @@ class RecipeChecker:
         self.instances: dict[str, str] = {}  # instance -> category
         self.categories: dict[str, list[str]] = {}  # category -> instances
         self._too_deep = False
+        self._objects_readable = True  # False: references cannot be checked, so are not
 
     def err(self, pointer: Pointer, message: str, *, key: bool = False) -> None:
         self.problems.append(self.doc.error(pointer, message, key=key))
@@ -100,6 +112,8 @@ class RecipeChecker:
                 self.text(data[key], (key,), key)
         if "objects" in data:
             self.objects(data["objects"])
+        else:
+            self._objects_readable = False
         if "replies" in data:
             self.replies(data["replies"])
         if "task" in data:
@@ -109,12 +123,13 @@ class RecipeChecker:
 
     def format(self, value: Any) -> None:
         if isinstance(value, bool) or value != reg.FORMAT_VERSION:
-            self.err(("htask_format",), f"unsupported htask_format {describe(value)}; this htask reads {reg.FORMAT_VERSION}")
+            self.err(("htask_format",), f"unsupported htask_format {shown(value)}; this htask reads {reg.FORMAT_VERSION}")
 
     def objects(self, value: Any) -> None:
         pointer: Pointer = ("objects",)
         if not isinstance(value, list) or not value:
             self.err(pointer, f"'objects' must be a non-empty list of {{category, instances}}, got {describe(value)}")
+            self._objects_readable = False
             return
         seen_instances: dict[str, Pointer] = {}
         seen_categories: dict[str, Pointer] = {}
@@ -247,7 +262,7 @@ class RecipeChecker:
             variant = spec.variant(name) if isinstance(name, str) else None
             if variant is None:
                 names = [v.name for v in spec.variants]
-                self.err(pointer + ("variant",), f"unknown variant {describe(name)} of '{kind}'"
+                self.err(pointer + ("variant",), f"unknown variant {shown(name)} of '{kind}'"
                                                  f"{did_you_mean(str(name), names)}; known: {_choices(names)}")
         if obj is not None and destination == obj:
             self.err(pointer + ("to",), f"'{obj}' cannot be moved onto itself")
@@ -262,6 +277,8 @@ class RecipeChecker:
             return None
         if value in self.instances:
             return value
+        if not self._objects_readable:
+            return None
         if value in self.categories:
             names = self.categories[value]
             hint = f"name one of its instances: {_choices(names)}" if names else "it declares no instances"

@@ -1,0 +1,1 @@
+# expect: 1:1: error: a recipe must be a mapping with keys 'htask_format', 'skill', 'name', 'objects', 'replies', 'task', got nothing
