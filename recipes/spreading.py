@@ -532,11 +532,11 @@ class Executor:
             if claim is None:
                 return
             robot, i = claim
+            self._commit_path(i, robot, now, cycle, out)
             team.claimed[i] = robot
             team.status[i] = RUNNING
             out.append(Event(flat.keys[i], robot, CLAIMED, None, robot, now, cycle))
             out.append(Event(flat.keys[i], robot, STATUS, PENDING, RUNNING, now, cycle))
-            self._commit_path(i, robot, now, cycle, out)
             action = flat.actions[i]
             assert action is not None
             self.team.begin(robot, action)
