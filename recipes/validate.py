@@ -10,6 +10,7 @@ per run, pour targets, depth.
 
 from __future__ import annotations
 
+import difflib
 import string
 from typing import Any
 
@@ -221,10 +222,26 @@ class RecipeChecker:
             else:
                 self.err(ptr, f"unknown node kind '{key}'{did_you_mean(str(key), reg.NODE_KINDS)}; known: {kinds}",
                          key=True)
-                continue
+                found = self.unknown_body(str(key), value[key], ptr, depth)
             for name, where in found.items():
                 moves.setdefault(name, where)
         return moves
+
+    def unknown_body(self, key: str, value: Any, pointer: Pointer, depth: int) -> Moves:
+        """Keep checking below a misspelt kind, so one typo does not hide the problems under it.
+
+        The body is read as the kind the key most resembles; with no resemblance, a
+        list is still read as a list of nodes.  Only the kind's own problems are
+        reported for such a body, never a second complaint about the typo.
+        """
+        guess = difflib.get_close_matches(key, reg.NODE_KINDS, n=1, cutoff=0.6)
+        if guess and guess[0] in reg.ACTION_BY_KIND and isinstance(value, dict):
+            return self.action(reg.ACTION_BY_KIND[guess[0]], value, pointer)
+        if isinstance(value, list):
+            kind = guess[0] if guess and guess[0] in reg.COMPOSITE_BY_KIND else "and"
+            spec = reg.CompositeType(reg.COMPOSITE_BY_KIND[kind].kind, 0, "")  # size was not the mistake
+            return self.composite(spec, value, pointer, depth)
+        return {}
 
     def composite(self, spec: reg.CompositeType, value: Any, pointer: Pointer, depth: int) -> Moves:
         kind = spec.kind.value
