@@ -21,7 +21,7 @@ of :meth:`World.step` calls, never wall time.
 
 API summary
 -----------
-``World(scene, gui=False, arm_pose="untuck", seed=0)``
+``World(scene, gui=False, arm_pose="untuck", seed=0, gravity_compensation=True)``
 ``world.client``, ``world.robot`` (body id), ``world.table``, ``world.ground``,
 ``world.time_step``, ``world.sim_time_s``, ``world.scene``.
 ``world.arm(side)`` -> :class:`ArmHandle` with ``joint_indices``, ``joint_names``,
@@ -142,7 +142,8 @@ class Oracle:
 class World:
     """Floor, table, Baxter and the objects of one scene in a private PyBullet client."""
 
-    def __init__(self, scene: Scene, *, gui: bool = False, arm_pose: str = "untuck", seed: int = 0) -> None:
+    def __init__(self, scene: Scene, *, gui: bool = False, arm_pose: str = "untuck", seed: int = 0,
+                 gravity_compensation: bool = True) -> None:
         import pybullet
         from pybullet_utils.bullet_client import BulletClient
 
@@ -172,6 +173,15 @@ class World:
             self._joint_index[info[1].decode()] = i
             self._link_index[info[12].decode()] = i
         self._arms = {side: self._arm_handle(side) for side in kin.SIDES}
+        # Gravity compensation, as Baxter's own controller does: an upward force m*g at the centre of mass
+        # of every link that moves, applied before each step.  Without it the URDF efforts (50 N*m at s1)
+        # cannot hold an outstretched arm.  A held object is not compensated: its weight loads the motors.
+        self.gravity_compensation = gravity_compensation
+        moving = [i for side in kin.SIDES for i in self._arms[side].link_indices] + [self._link_index["head"],
+                                                                                     self._link_index["screen"],
+                                                                                     self._link_index["head_camera"]]
+        self._comp_links = sorted(moving)
+        self._comp_weights = [[0.0, 0.0, -GRAVITY * c.getDynamicsInfo(self.robot, i)[0]] for i in self._comp_links]
         self.head_pan_joint = self._joint_index["head_pan"]
         self.head_camera_link = self._link_index["head_camera"]
         for side in kin.SIDES:
@@ -295,9 +305,14 @@ class World:
 
     # ----------------------------------------------------------------- stepping
     def step(self, n: int = 1) -> None:
-        """Advance ``n`` physics steps of 1/240 s."""
+        """Advance ``n`` physics steps of 1/240 s (with gravity compensation of the robot's moving links)."""
+        c = self.client
         for _ in range(int(n)):
-            self.client.stepSimulation()
+            if self.gravity_compensation:
+                states = c.getLinkStates(self.robot, self._comp_links)
+                for link, weight, state in zip(self._comp_links, self._comp_weights, states):
+                    c.applyExternalForce(self.robot, link, weight, state[0], self.p.WORLD_FRAME)
+            c.stepSimulation()
         self.steps += int(n)
 
     def settle(self, steps: int = 240) -> None:
