@@ -123,7 +123,7 @@ class RecipeChecker:
         return self.problems
 
     def format(self, value: Any) -> None:
-        if isinstance(value, bool) or value != reg.FORMAT_VERSION:
+        if type(value) is not int or value != reg.FORMAT_VERSION:
             self.err(("htask_format",), f"unsupported htask_format {shown(value)}; this htask reads {reg.FORMAT_VERSION}")
 
     def objects(self, value: Any) -> None:
