@@ -17,7 +17,12 @@ Frames: world x, y equal Baxter's base x, y (the scene frame); Baxter's
 :mod:`htask.robot.kinematics` or :mod:`htask.robot.ik`.
 
 Physics: 240 Hz, ``URDF_USE_INERTIA_FROM_FILE``; every loop is a bounded number
-of :meth:`World.step` calls, never wall time.
+of :meth:`World.step` calls, never wall time.  Objects at rest may fall asleep
+(``allow_sleep``, Bullet deactivation): nine resting objects otherwise cost
+more per step than the whole robot.  A contact wakes them; a constraint or an
+external force does not, so call :meth:`World.wake` before attaching one.
+The robot's moving links are gravity-compensated (an upward m*g at each link's
+centre of mass before every step), as Baxter's own controller does.
 
 API summary
 -----------
@@ -32,7 +37,7 @@ API summary
 (position control), ``arm_joint_states(side)`` -> (q, qd).
 ``set_gripper(side, opening, teleport=False)`` (0 closed .. 1 open; both fingers together),
 ``gripper_opening(side)``.
-``set_head_pan(angle, teleport=False)``.
+``set_head_pan(angle, teleport=False)``, ``wake(body)``.
 ``link_pose(link)`` (world pose of a robot link, e.g. endpoint), ``endpoint_pose(side)``.
 ``arm_collisions(side, margin, q=None, ignore=())`` -> list of :class:`Proximity` (arm links vs
 objects, table, floor, robot body, other arm); ``in_collision(side, q, margin)``.
@@ -143,7 +148,7 @@ class World:
     """Floor, table, Baxter and the objects of one scene in a private PyBullet client."""
 
     def __init__(self, scene: Scene, *, gui: bool = False, arm_pose: str = "untuck", seed: int = 0,
-                 gravity_compensation: bool = True) -> None:
+                 gravity_compensation: bool = True, allow_sleep: bool = True) -> None:
         import pybullet
         from pybullet_utils.bullet_client import BulletClient
 
@@ -155,6 +160,7 @@ class World:
         self.time_step = TIME_STEP
         self.steps = 0
         self.arm_pose = arm_pose
+        self.allow_sleep = allow_sleep
         c = self.client
         c.setTimeStep(TIME_STEP)
         c.setGravity(0.0, 0.0, GRAVITY)
@@ -180,8 +186,9 @@ class World:
         moving = [i for side in kin.SIDES for i in self._arms[side].link_indices] + [self._link_index["head"],
                                                                                      self._link_index["screen"],
                                                                                      self._link_index["head_camera"]]
-        self._comp_links = sorted(moving)
-        self._comp_weights = [[0.0, 0.0, -GRAVITY * c.getDynamicsInfo(self.robot, i)[0]] for i in self._comp_links]
+        masses = {i: c.getDynamicsInfo(self.robot, i)[0] for i in moving}
+        self._comp_links = sorted(i for i in moving if masses[i] > 1e-3)  # dummy frames weigh 1e-4 kg
+        self._comp_weights = [[0.0, 0.0, -GRAVITY * masses[i]] for i in self._comp_links]
         self.head_pan_joint = self._joint_index["head_pan"]
         self.head_camera_link = self._link_index["head_camera"]
         for side in kin.SIDES:
@@ -264,6 +271,8 @@ class World:
                                  linkInertialFramePositions=[[0, 0, 0]], linkInertialFrameOrientations=[[0, 0, 0, 1]],
                                  linkParentIndices=[0], linkJointTypes=[p.JOINT_FIXED], linkJointAxis=[[0, 0, 1]])
         c.changeDynamics(body, -1, lateralFriction=OBJECT_FRICTION, spinningFriction=0.001, rollingFriction=0.0001)
+        if self.allow_sleep:
+            c.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING)
         self._tag_of_body[body] = obj.tag
         self._body_of_instance[obj.instance] = body
         self._spec_of_body[body] = obj
@@ -325,6 +334,7 @@ class World:
             position, quat = self.object_spawn_pose(obj)
             c.resetBasePositionAndOrientation(body, position, quat)
             c.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0])
+            self.wake(body)
         pose = arm_pose or self.arm_pose
         for side in kin.SIDES:
             self.set_arm_joints(side, kin.NAMED_POSES[pose][side])
@@ -491,6 +501,12 @@ class World:
         quat = self.client.getQuaternionFromEuler([0.0, 0.0, yaw])
         self.client.resetBasePositionAndOrientation(body, list(position), quat)
         self.client.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0])
+        self.wake(body)
+
+    def wake(self, body: int) -> None:
+        """Wake a resting object.  Contacts wake objects by themselves; constraints and external
+        forces do not, so grasp code that attaches a constraint calls this first."""
+        self.client.changeDynamics(body, -1, activationState=self.p.ACTIVATION_STATE_WAKE_UP)
 
     def close(self) -> None:
         try:
