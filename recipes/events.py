@@ -9,6 +9,7 @@ so adding a view never means touching the spreading code.
 from __future__ import annotations
 
 import json
+import logging
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Callable, Iterable
@@ -104,3 +105,20 @@ def write_trace(events: Iterable[Event], path: Path) -> int:
             trace(event)
             count += 1
     return count
+
+
+class LogEvents:
+    """Consumer sending team-wide events (claims, starts, ends, OR choices) to ``logging``.
+
+    Per-robot state changes go at DEBUG, so ordinary logs show what the robots did.
+    """
+
+    def __init__(self, logger: logging.Logger | None = None) -> None:
+        self._log = logger or logging.getLogger("htask.executor")
+
+    def __call__(self, event: Event) -> None:
+        level = logging.DEBUG if event.field in STATE_FIELDS else logging.INFO
+        self._log.log(
+            level, "t=%.3f tick %d %s %s %s: %r -> %r%s", event.time, event.cycle, event.node,
+            event.robot or "-", event.field, event.old, event.new, f" ({event.reason})" if event.reason else "",
+        )

@@ -190,3 +190,15 @@ def test_flat_tree_is_preorder_with_the_skill_node_first():
     flat = FlatTree.build(find_recipe("tea"))
     assert flat.keys == (SKILL_NODE, "0", "0.0", "0.1", "0.1.0", "0.1.1")
     assert all(flat.parents[i] < i for i in range(1, flat.size))
+
+
+def test_log_consumer_reports_what_the_robots_did(caplog):
+    import logging
+
+    from htask.recipes.events import LogEvents
+
+    with caplog.at_level(logging.INFO, logger="htask.executor"):
+        Executor(find_recipe("tea"), FakeTeam(2)).run(LogEvents())
+    messages = [r.getMessage() for r in caplog.records]
+    assert any("0.1.1 right status: 'pending' -> 'running'" in m for m in messages)
+    assert not any(" level:" in m for m in messages)  # per-robot state stays at DEBUG
