@@ -42,6 +42,10 @@ import numpy as np
 from htask.core.errors import ObjectNotFound
 
 
+MAX_RAY_HITS = 8
+"""Hits read per occlusion ray (mount, target and a few occluders)."""
+
+
 @dataclass(frozen=True)
 class CameraSpec:
     """Where a camera is and what it can see."""
@@ -133,16 +137,32 @@ class TagDetector:
             if self.in_view(position, cam_pos, cam_rot):
                 candidates.append((body, tag, position, yaw))
         if self.spec.occlusion and candidates:
-            ends = [(c[2] + [0.0, 0.0, 0.003]).tolist() for c in candidates]
-            hits = world.client.rayTestBatch([cam_pos.tolist()] * len(ends), ends)
-            kept = []
-            for cand, hit in zip(candidates, hits):
-                body_hit, link_hit = hit[0], hit[1]
-                if body_hit in (-1, cand[0]) or (body_hit == world.robot and link_hit in self._own_links):
-                    kept.append(cand)
-            candidates = kept
+            candidates = self._unoccluded(cam_pos, candidates)
         return {tag: (position, yaw, float(np.linalg.norm(position - cam_pos)))
                 for _, tag, position, yaw in candidates}
+
+    def _unoccluded(self, cam_pos: np.ndarray, candidates: list) -> list:
+        """Keep candidates whose lens-to-tag ray meets nothing but the tagged object and the camera's mount.
+
+        The head camera sits inside the head's collision spheres, so the first
+        hit of every ray is the head itself; Bullet's all-hits mode
+        (``reportHitNumber``, hits in no particular order) is read until it
+        runs out, and any other body on the way occludes.
+        """
+        world = self.world
+        ends = [(c[2] + [0.0, 0.0, 0.003]).tolist() for c in candidates]  # just above the tag plate
+        starts = [cam_pos.tolist()] * len(ends)
+        blocked = [False] * len(candidates)
+        for k in range(MAX_RAY_HITS):
+            hits = world.client.rayTestBatch(starts, ends, reportHitNumber=k)
+            if all(hit[0] == -1 for hit in hits):
+                break
+            for i, (cand, hit) in enumerate(zip(candidates, hits)):
+                body_hit, link_hit = hit[0], hit[1]
+                if body_hit in (-1, cand[0]) or (body_hit == world.robot and link_hit in self._own_links):
+                    continue
+                blocked[i] = True
+        return [cand for cand, b in zip(candidates, blocked) if not b]
 
     def detect(self, table: dict[int, tuple[str, str]]) -> list[Detection]:
         """Noisy detections, in tag order (so the random stream does not depend on dict order)."""
