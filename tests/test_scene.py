@@ -1,0 +1,119 @@
+"""Scene files: broken scenes give path:line:col errors; random scenes are valid and reproducible."""
+
+from __future__ import annotations
+
+import itertools
+import math
+from pathlib import Path
+
+import pytest
+
+from htask.core.errors import InvalidInput
+from htask.recipes.scene import builtin_scene_names, load_scene, resolve_scene
+from htask.robot.scene_random import X_RANGE, Y_MAX, footprint_radius, random_scene
+
+GOOD_HEAD = """htask_scene: 1
+name: broken
+table:
+  top_height_m: 0.775
+  center: [0.80, 0.0]
+  size: [0.70, 1.20]
+places:
+  serving_area: [0.62, 0.10]
+objects:
+"""
+CUP = """  - instance: Cup
+    category: cup
+    tag: 1
+    pose: {position: [0.56, 0.30], yaw_deg: 0}
+    shape: cylinder
+    size: [0.022, 0.080]
+    mass_kg: 0.12
+    colour: white
+"""
+
+
+def _problems(tmp_path: Path, text: str) -> list[str]:
+    path = tmp_path / "scene.yaml"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(InvalidInput) as info:
+        load_scene(path)
+    return [line.replace(str(path), "scene.yaml") for line in info.value.diagnostics]
+
+
+def test_builtin_scenes_load():
+    assert {"table-1", "table-2", "table-3"} <= set(builtin_scene_names())
+    for name in ("table-1", "table-2", "table-3"):
+        scene = resolve_scene(name)
+        assert len(scene.objects) == 9 and len(scene.categories) == 8
+
+
+def test_misspelt_shape_points_at_the_value(tmp_path):
+    text = GOOD_HEAD + CUP.replace("shape: cylinder", "shape: cylnder")
+    assert _problems(tmp_path, text) == [
+        "scene.yaml:14:12: error: unknown shape 'cylnder' (did you mean 'cylinder'?)"]
+
+
+def test_second_object_with_every_kind_of_mistake(tmp_path):
+    second = """  - instance: Cup
+    category: cup
+    tag: 1
+    pose: {position: [2.0, 0.30]}
+    shape: box
+    size: [0.022, -0.080, 0.1]
+    mass_kg: heavy
+    colour: purple
+    texture: x
+"""
+    problems = _problems(tmp_path, GOOD_HEAD + CUP + second)
+    assert sorted(problems) == sorted([
+        "scene.yaml:26:5: error: unknown key 'texture'",
+        "scene.yaml:18:15: error: duplicate instance 'Cup' (also object 1)",
+        "scene.yaml:20:10: error: duplicate tag 1 (also object 1)",
+        "scene.yaml:21:22: error: object 'Cup' at [2.0, 0.3] is not on the table",
+        "scene.yaml:23:19: error: must be positive, got -0.08",
+        "scene.yaml:24:14: error: expected a number, got str 'heavy'",
+        "scene.yaml:25:13: error: unknown colour 'purple'",
+    ])
+
+
+def test_missing_keys_and_bad_table(tmp_path):
+    text = GOOD_HEAD.replace("  top_height_m: 0.775\n", "  top_height_m: -1\n") + CUP.replace("    tag: 1\n", "")
+    problems = _problems(tmp_path, text)
+    assert "scene.yaml:4:17: error: must be positive, got -1" in problems
+    assert any(p.startswith("scene.yaml:10:5: error: missing key 'tag'") for p in problems)
+
+
+def test_place_off_the_table_and_wrong_format(tmp_path):
+    text = GOOD_HEAD.replace("htask_scene: 1", "htask_scene: 2").replace("[0.62, 0.10]", "[0.10, 0.10]") + CUP
+    assert sorted(_problems(tmp_path, text)) == sorted([
+        "scene.yaml:1:14: error: unsupported scene format 2; this htask reads 1",
+        "scene.yaml:8:17: error: place 'serving_area' is not on the table",
+    ])
+
+
+def test_not_yaml(tmp_path):
+    problems = _problems(tmp_path, "objects: [unclosed\n")
+    assert len(problems) == 1 and problems[0].startswith("scene.yaml:")
+
+
+@pytest.mark.parametrize("seed", [0, 1, 7, 42, 1234])
+def test_random_scene_is_valid_and_reproducible(seed):
+    template = resolve_scene("table-1")
+    scene = random_scene(seed, template)
+    assert scene == random_scene(seed, template), "same seed, same scene"
+    assert [(o.instance, o.category, o.tag, o.shape, o.size, o.mass_kg) for o in scene.objects] == \
+        [(o.instance, o.category, o.tag, o.shape, o.size, o.mass_kg) for o in template.objects]
+    for obj in scene.objects:
+        x, y = obj.position
+        assert X_RANGE[0] <= x <= X_RANGE[1] and abs(y) <= Y_MAX
+        assert scene.table.contains(x, y)
+        for place in scene.places.values():
+            assert math.dist(place, obj.position) > footprint_radius(obj) + 0.05, "keeps clear of places"
+    for a, b in itertools.combinations(scene.objects, 2):
+        assert math.dist(a.position, b.position) > footprint_radius(a) + footprint_radius(b), \
+            f"{a.instance} overlaps {b.instance}"
+
+
+def test_random_scenes_differ_between_seeds():
+    assert random_scene(1).objects != random_scene(2).objects
