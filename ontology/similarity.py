@@ -1,0 +1,256 @@
+"""Similarity of words to object categories: the paper's Jaccard index and better-founded measures.
+
+Measures (``--measure``):
+
+``jaccard`` (default, the paper's equation (1))
+    S(W, I) = |N(W) ∩ N(I)| / |N(W) ∪ N(I)|, with N the neighbourhood that
+    :mod:`htask.ontology.neighbours` defines (and ``docs/semantic-memory.md``
+    documents).  N(I) is the neighbourhood of the concepts ``objects.ttl``
+    says the category denotes; a category it does not list (any word given
+    with ``--items``) is taken as a word.
+
+``weighted-jaccard``
+    The same neighbourhoods with each member weighted by
+    how many of the term's seeds reach it (a node several senses or relations
+    agree on counts more): S = Σ min(wW, wI) / Σ max(wW, wI) (Ružička).
+
+``ppr``
+    Personalized PageRank (Agirre et al. 2009): the cosine of the two terms'
+    walk distributions over the whole store graph, glosses included
+    (:mod:`htask.ontology.ppr`).  It sees relatedness beyond the overlap of
+    two small neighbourhoods.
+
+A word the store does not know has no neighbourhood: its score is ``None``
+("unknown"), never 0, so that "unknown" and "unrelated" stay different.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+from htask.core.errors import UsageError
+from htask.ontology import vocab
+
+if TYPE_CHECKING:  # pragma: no cover
+    from htask.ontology.store import SemanticMemory
+
+MEASURES = ("jaccard", "weighted-jaccard", "ppr")
+DEFAULT_MEASURE = "jaccard"
+
+
+# --------------------------------------------------------------------------- pure measures
+
+
+def jaccard(a: set[str] | frozenset[str], b: set[str] | frozenset[str]) -> float:
+    """|a ∩ b| / |a ∪ b|; 0 for two empty sets."""
+    union = len(a | b)
+    return len(a & b) / union if union else 0.0
+
+
+def weighted_jaccard(a: Mapping[str, float], b: Mapping[str, float]) -> float:
+    """Ružička similarity Σ min / Σ max over the union of keys (Jaccard when all weights are 1)."""
+    keys = a.keys() | b.keys()
+    top = sum(min(a.get(k, 0.0), b.get(k, 0.0)) for k in keys)
+    bottom = sum(max(a.get(k, 0.0), b.get(k, 0.0)) for k in keys)
+    return top / bottom if bottom > 0 else 0.0
+
+
+def cosine(a: Any, b: Any) -> float:
+    """Cosine of two numpy vectors; 0 when either is all zeros."""
+    import numpy as np
+
+    na, nb = float(np.linalg.norm(a)), float(np.linalg.norm(b))
+    if na == 0 or nb == 0:
+        return 0.0
+    return float(a @ b) / (na * nb)
+
+
+# --------------------------------------------------------------------------- tables
+
+
+@dataclass(frozen=True)
+class ScoreRow:
+    """One word's scores against every item (None for all when the word is unknown)."""
+
+    word: str
+    scores: dict[str, float | None]
+    best: str | None
+    unknown: bool = False
+
+    def to_json(self, digits: int = 6) -> dict[str, Any]:
+        doc: dict[str, Any] = {
+            "word": self.word,
+            "scores": {k: (None if v is None else round(v, digits)) for k, v in self.scores.items()},
+            "best": self.best,
+        }
+        if self.unknown:
+            doc["unknown"] = True
+        return doc
+
+
+@dataclass(frozen=True)
+class ScoreTable:
+    """The paper's Table 1 layout: rows are words, columns are item categories."""
+
+    measure: str
+    items: tuple[str, ...]
+    rows: tuple[ScoreRow, ...]
+    unknown_items: tuple[str, ...] = field(default=())
+
+    def to_json(self) -> dict[str, Any]:
+        doc: dict[str, Any] = {"measure": self.measure, "items": list(self.items),
+                               "rows": [r.to_json() for r in self.rows]}
+        if self.unknown_items:
+            doc["unknown_items"] = list(self.unknown_items)
+        return doc
+
+
+def best_item(scores: Mapping[str, float | None]) -> str | None:
+    """The highest-scoring item (first of equals, in column order); None when nothing scores above 0."""
+    best, top = None, 0.0
+    for item, s in scores.items():
+        if s is not None and s > top:
+            best, top = item, s
+    return best
+
+
+# --------------------------------------------------------------------------- the scorer
+
+
+@dataclass(frozen=True)
+class Term:
+    """What gets scored: a word, or an object category resolved to its concepts."""
+
+    text: str
+    synsets: tuple[str, ...] = ()  # NLTK names, when objects.ttl names the sense
+    concepts: tuple[str, ...] = ()  # ConceptNet texts
+
+
+class Scorer:
+    """Scores words against items with one measure over one open store.
+
+    Item neighbourhoods (or walks) are computed once per scorer and kept, since
+    a scene's items are scored against every word of every utterance.
+    """
+
+    def __init__(self, memory: SemanticMemory, measure: str = DEFAULT_MEASURE) -> None:
+        if measure not in MEASURES:
+            raise UsageError(f"unknown measure '{measure}'; choose one of {', '.join(MEASURES)}")
+        self.memory = memory
+        self.measure = measure
+        self._profiles: dict[Term, Any] = {}
+
+    # -- terms
+
+    def item_term(self, category: str) -> Term:
+        from htask.ontology.objects import load_object_concepts
+
+        concept = load_object_concepts().get(category)
+        if concept is None:
+            return Term(vocab.normalise_word(category))
+        return Term(category, (concept.synset,) if concept.synset else (),
+                    (concept.concept,) if concept.concept else ())
+
+    @staticmethod
+    def word_term(word: str) -> Term:
+        return Term(vocab.normalise_word(word))
+
+    # -- profiles: whatever a measure compares (a set, a weighted set, a walk vector)
+
+    def profile(self, term: Term) -> Any:
+        """The term's neighbourhood (or walk); None when the store does not know it."""
+        if term in self._profiles:
+            return self._profiles[term]
+        if self.measure == "ppr":
+            from htask.ontology import ppr
+
+            graph = ppr.load_graph(self.memory)
+            result = graph.personalized(self._seeds(term))
+        else:
+            result = self._neighbourhood(term)
+        self._profiles[term] = result
+        return result
+
+    def _seeds(self, term: Term) -> dict[str, float]:
+        if term.synsets or term.concepts:
+            seeds = {vocab.synset(s): 1.0 for s in term.synsets}
+            seeds.update({vocab.concept(c): 1.0 for c in term.concepts})
+            return seeds
+        return {vocab.word(term.text): 1.0, vocab.concept(term.text): 1.0}
+
+    def _neighbourhood(self, term: Term) -> dict[str, float] | None:
+        from htask.ontology import neighbours
+
+        weights: dict[str, float] = {}
+        if term.synsets or term.concepts:
+            found = neighbours.of_concepts(self.memory, [vocab.synset(s) for s in term.synsets],
+                                           [vocab.concept(c) for c in term.concepts])
+        else:
+            found = neighbours.of_word(self.memory, term.text)
+        if found is None:
+            return None
+        for node, weight in found.items():
+            weights[node] = weights.get(node, 0.0) + weight
+        return weights
+
+    def compare(self, a: Any, b: Any) -> float | None:
+        if a is None or b is None:
+            return None
+        if self.measure == "ppr":
+            return cosine(a, b)
+        if self.measure == "weighted-jaccard":
+            return weighted_jaccard(a, b)
+        return jaccard(set(a), set(b))
+
+    def preload(self, terms: Sequence[Term]) -> None:
+        """Compute many profiles at once (the ppr walk runs them as one matrix product)."""
+        todo = [t for t in dict.fromkeys(terms) if t not in self._profiles]
+        if not todo:
+            return
+        if self.measure != "ppr":
+            for t in todo:
+                self.profile(t)
+            return
+        from htask.ontology import ppr
+
+        graph = ppr.load_graph(self.memory)
+        for start in range(0, len(todo), 64):
+            chunk = todo[start:start + 64]
+            seeds = [self._seeds(t) for t in chunk]
+            matrix = graph.personalized_many(seeds)
+            for col, term in enumerate(chunk):
+                known = any(iri in graph.index for iri in seeds[col])
+                self._profiles[term] = matrix[:, col].copy() if known else None
+
+    # -- the table
+
+    def score_terms(self, word: Term, items: Sequence[Term]) -> dict[str, float | None]:
+        profile = self.profile(word)
+        return {item.text: self.compare(profile, self.profile(item)) for item in items}
+
+    def table(self, words: Sequence[str], items: Sequence[str]) -> ScoreTable:
+        """Score every word against every item (the paper's Table 1 layout)."""
+        item_terms = [self.item_term(i) for i in items]
+        word_terms = [self.word_term(w) for w in words]
+        self.preload(item_terms + word_terms)
+        unknown_items = tuple(i for i, t in zip(items, item_terms) if self.profile(t) is None)
+        rows = []
+        for word, term in zip(words, word_terms):
+            profile = self.profile(term)
+            if profile is None:
+                rows.append(ScoreRow(word, {i: None for i in items}, None, unknown=True))
+                continue
+            scores = {col: self.compare(profile, self.profile(t)) for col, t in zip(items, item_terms)}
+            scores = {k: (None if v is None else _clean(v)) for k, v in scores.items()}
+            rows.append(ScoreRow(word, scores, best_item(scores)))
+        return ScoreTable(self.measure, tuple(items), tuple(rows), unknown_items)
+
+
+def _clean(value: float) -> float:
+    """Guard against NaN/inf from degenerate vectors; scores are in [0, 1]."""
+    if not math.isfinite(value):
+        return 0.0
+    return min(max(value, 0.0), 1.0)
