@@ -179,6 +179,12 @@ class World:
             self._joint_index[info[1].decode()] = i
             self._link_index[info[12].decode()] = i
         self._arms = {side: self._arm_handle(side) for side in kin.SIDES}
+        # Links that carry collision geometry (dummy frames have none), for collision queries.
+        self._solid_links = {side: tuple(i for i in self._arms[side].link_indices
+                                         if c.getCollisionShapeData(self.robot, i))
+                             for side in kin.SIDES}
+        self._body_links = tuple(self._link_index[n] for n in ("torso", "pedestal", "screen",
+                                                               "collision_head_link_1", "collision_head_link_2"))
         # Gravity compensation, as Baxter's own controller does: an upward force m*g at the centre of mass
         # of every link that moves, applied before each step.  Without it the URDF efforts (50 N*m at s1)
         # cannot hold an outstretched arm.  A held object is not compensated: its weight loads the motors.
@@ -427,30 +433,36 @@ class World:
             saved = c.getJointStates(self.robot, list(arm.joint_indices))
             for index, value in zip(arm.joint_indices, q):
                 c.resetJointState(self.robot, index, float(value), 0.0)
-        c.performCollisionDetection()
         ignore = set(ignore)
         other = self._arms["right" if side == "left" else "left"]
-        body_links = [self._link_index[n] for n in ("torso", "pedestal", "screen", "collision_head_link_1",
-                                                    "collision_head_link_2")] + [-1]
+        own = set(self._solid_links[side])
         found: list[Proximity] = []
         try:
-            for link in arm.link_indices:
-                for body in (self.table, self.ground, *self._tag_of_body):
-                    if body in ignore:
+            # Arm vs. separate bodies: one query per body covers every robot link; keep this arm's.
+            for body in (self.table, self.ground, *self._tag_of_body):
+                if body in ignore:
+                    continue
+                what = "table" if body == self.table else "floor" if body == self.ground else "object"
+                for cp in c.getClosestPoints(self.robot, body, margin):
+                    if cp[3] in own:
+                        found.append(Proximity(cp[3], body, cp[4], cp[8], what))
+            # Arm vs. the robot's own body and the other arm: exact queries only where the AABBs,
+            # grown by the margin, overlap (a few pairs instead of hundreds).
+            boxes = {link: c.getAABB(self.robot, link) for link in
+                     (*self._solid_links[side], *self._solid_links[other.side], *self._body_links)}
+            shoulders = set(self._solid_links[side][:2])  # the shoulder links sit on the torso by design
+            for link in self._solid_links[side]:
+                lo, hi = boxes[link]
+                for other_link, what in [(b, "body") for b in self._body_links] + \
+                        [(o, "other_arm") for o in self._solid_links[other.side]]:
+                    if what == "body" and link in shoulders:
                         continue
-                    for cp in c.getClosestPoints(self.robot, body, margin, linkIndexA=link):
-                        what = "table" if body == self.table else "floor" if body == self.ground else "object"
-                        found.append(Proximity(link, body, cp[4], cp[8], what))
-                if link in (arm.link_indices[0], arm.link_indices[1]):
-                    continue  # the shoulder links sit on the torso by design
-                for other_link in body_links:
+                    olo, ohi = boxes[other_link]
+                    if any(lo[k] - margin > ohi[k] or olo[k] - margin > hi[k] for k in range(3)):
+                        continue
                     for cp in c.getClosestPoints(self.robot, self.robot, margin, linkIndexA=link,
                                                  linkIndexB=other_link):
-                        found.append(Proximity(link, self.robot, other_link, cp[8], "body"))
-                for other_link in other.link_indices:
-                    for cp in c.getClosestPoints(self.robot, self.robot, margin, linkIndexA=link,
-                                                 linkIndexB=other_link):
-                        found.append(Proximity(link, self.robot, other_link, cp[8], "other_arm"))
+                        found.append(Proximity(link, self.robot, other_link, cp[8], what))
         finally:
             if saved is not None:
                 for index, state in zip(arm.joint_indices, saved):
