@@ -1,0 +1,456 @@
+"""Locate, build and open the semantic memory store.
+
+Layout of a store directory (``--store``, ``HTASK_STORE``, or the user cache dir)::
+
+    <store>/current          symlink -> builds/<build id>   (the store readers open)
+    <store>/builds/<id>/oxigraph/        the Oxigraph (RocksDB) database
+    <store>/builds/<id>/manifest.json    sources, their sha256, counts, version, time
+    <store>/build.lock                   held while a build runs
+
+A build writes a fresh ``builds/<id>`` and only then swaps ``current`` with one
+``os.replace`` of a symlink, which is atomic: a build that fails or is
+interrupted leaves ``current`` pointing at the previous, complete store.  The
+previous build is kept (a reader may still have it open) and older ones are
+removed.  Readers open the database read-only, so any number of processes can
+read at once; nothing ever writes into a build that ``current`` names.
+
+Bulk loading goes through pyoxigraph directly for speed; reading and querying
+go through rdflib's API (:attr:`SemanticMemory.graph`) over oxrdflib.
+"""
+
+from __future__ import annotations
+
+import io
+import itertools
+import json
+import os
+import shutil
+import time
+from collections import Counter
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from htask.core.errors import StoreError
+from htask.ontology import relations, vocab
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pyoxigraph
+    import rdflib
+
+MANIFEST_NAME = "manifest.json"
+FORMAT_VERSION = 1
+WORDNET_SYNSETS_TOTAL = 117_659  # for the progress bar only
+
+# The paper's figures for its semantic memory, shown next to ours by `htask ontology info`.
+PAPER_FIGURES = {
+    "synsets": 117_659,
+    "lemmas": 157_300,
+    "concepts": 1_653_804,
+    "relationships": 3_730_567,
+    "relation_types": 54,
+}
+
+Progress = Callable[[str, float, float | None], None]
+"""``progress(phase, done, total)``: a build's advance; ``total`` None when unknown."""
+
+
+def is_endpoint(location: str | os.PathLike[str]) -> bool:
+    """Whether ``--store`` names a SPARQL endpoint URL rather than a directory."""
+    text = str(location)
+    return text.startswith("http://") or text.startswith("https://")
+
+
+def default_location() -> Path:
+    """``HTASK_STORE``, else ``<user cache dir>/htask/store``."""
+    explicit = os.environ.get("HTASK_STORE")
+    if explicit:
+        return Path(explicit)
+    from htask.ontology.wordnet_source import cache_dir
+
+    return cache_dir() / "store"
+
+
+def resolve(location: str | os.PathLike[str] | None) -> str | Path:
+    """The store a command uses: an endpoint URL (str) or a store directory (Path)."""
+    if location is None or str(location) == "":
+        return default_location()
+    if is_endpoint(location):
+        return str(location)
+    return Path(location).expanduser()
+
+
+def current_build(store_dir: Path) -> Path | None:
+    """The complete build ``current`` names, or None when the store was never built."""
+    link = store_dir / "current"
+    if not link.is_symlink() and not link.exists():
+        return None
+    target = link.resolve()
+    if not (target / MANIFEST_NAME).exists() or not (target / "oxigraph").is_dir():
+        return None
+    return target
+
+
+def read_manifest(build_dir: Path) -> dict[str, Any]:
+    try:
+        return json.loads((build_dir / MANIFEST_NAME).read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        raise StoreError(f"store manifest {build_dir / MANIFEST_NAME} is unreadable: {exc}") from exc
+
+
+# --------------------------------------------------------------------------- build
+
+
+@dataclass
+class BuildStats:
+    """What a build loaded; becomes the manifest's ``counts``."""
+
+    triples: int = 0
+    synsets: int = 0
+    senses: int = 0
+    words: int = 0
+    concepts: int = 0
+    conceptnet_edges: int = 0
+    relations: Counter[str] = field(default_factory=Counter)
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "triples": self.triples,
+            "synsets": self.synsets,
+            "lemmas": self.senses,
+            "words": self.words,
+            "concepts": self.concepts,
+            "conceptnet_edges": self.conceptnet_edges,
+            "relationships": sum(self.relations.values()),
+            "relation_types": len(self.relations),
+            "relations": dict(sorted(self.relations.items())),
+        }
+
+
+_NT_ESCAPES = str.maketrans({"\\": "\\\\", '"': '\\"', "\n": "\\n", "\r": "\\r"})
+
+
+def ntriple(s: str, p: str, o: Any) -> str:
+    """One N-Triples line; ``o`` is an IRI string or a (text, datatype, language) literal tuple.
+
+    Bulk loads hand Oxigraph N-Triples text rather than Python term objects:
+    parsing happens in Rust and a build is several times faster.
+    """
+    if isinstance(o, str):
+        return f"<{s}> <{p}> <{o}> .\n"
+    value, datatype, language = o
+    text = value.translate(_NT_ESCAPES)
+    if language:
+        return f'<{s}> <{p}> "{text}"@{language} .\n'
+    if datatype:
+        return f'<{s}> <{p}> "{text}"^^<{datatype}> .\n'
+    return f'<{s}> <{p}> "{text}" .\n'
+
+
+class _LineStream(io.RawIOBase):
+    """A binary file object that reads N-Triples lines from a generator, without a temp file."""
+
+    def __init__(self, lines: Iterator[str]) -> None:
+        self._lines = lines
+        self._buffer = b""
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, target: Any) -> int:
+        size = len(target)
+        while len(self._buffer) < size:
+            chunk = "".join(itertools.islice(self._lines, 4096))
+            if not chunk:
+                break
+            self._buffer += chunk.encode("utf-8")
+        data, self._buffer = self._buffer[:size], self._buffer[size:]
+        target[: len(data)] = data
+        return len(data)
+
+
+def _wordnet_lines(stats: BuildStats, progress: Progress | None) -> Iterator[str]:
+    from htask.ontology import wordnet_source
+
+    counts = wordnet_source.WordNetCounts()
+    rel_of = {r.predicate: r.key for r in relations.WORDNET_RELATIONS}
+    rel_counter = stats.relations
+    n = 0
+    for s, p, o in wordnet_source.iter_triples(counts=counts):
+        key = rel_of.get(p)
+        if key is not None:
+            rel_counter["wn:" + key] += 1
+        n += 1
+        if progress is not None and n % 20000 == 0:
+            progress("WordNet", counts.synsets, WORDNET_SYNSETS_TOTAL)
+        yield ntriple(s, p, o)
+    stats.triples += n
+    stats.synsets += counts.synsets
+    stats.senses += counts.senses
+    stats.words += counts.words
+    if progress is not None:
+        progress("WordNet", counts.synsets, WORDNET_SYNSETS_TOTAL)
+
+
+def _conceptnet_lines(
+    path: Path, stats: BuildStats, progress: Progress | None, known_words: set[str]
+) -> Iterator[str]:
+    from htask.ontology import conceptnet_source
+
+    reader = conceptnet_source.ConceptNetReader(path)
+    n = 0
+    for s, p, o in reader.iter_triples(known_words=known_words):
+        n += 1
+        if progress is not None and n % 20000 == 0:
+            progress("ConceptNet", reader.bytes_read, reader.total_bytes)
+        yield ntriple(s, p, o)
+    stats.triples += n
+    stats.concepts += reader.counts.concepts
+    stats.words += reader.counts.new_words
+    stats.conceptnet_edges += reader.counts.edges
+    for relation, count in reader.counts.relations.items():
+        stats.relations["cn:" + relation] += count
+    stats.conceptnet_stats = reader.counts.as_dict()  # type: ignore[attr-defined]
+    if progress is not None:
+        progress("ConceptNet", reader.total_bytes, reader.total_bytes)
+
+
+def _sha256(path: Path) -> str:
+    import hashlib
+
+    digest = hashlib.sha256()
+    with open(path, "rb") as fp:
+        for block in iter(lambda: fp.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def _htask_version() -> str:
+    from importlib import metadata
+
+    try:
+        return metadata.version("htask")
+    except metadata.PackageNotFoundError:  # pragma: no cover - running from a bare checkout
+        return "unknown"
+
+
+class _BuildLock:
+    """An exclusive ``flock`` on ``<store>/build.lock``: one build of a store at a time."""
+
+    def __init__(self, store_dir: Path) -> None:
+        self.path = store_dir / "build.lock"
+        self._fd: int | None = None
+
+    def __enter__(self) -> _BuildLock:
+        import fcntl
+
+        self._fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(self._fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            fcntl.flock(self._fd, fcntl.LOCK_EX)  # another build runs: wait for it
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._fd is not None:
+            os.close(self._fd)  # closing releases the lock
+            self._fd = None
+
+
+def build(
+    store_dir: Path,
+    conceptnet: Path | None = None,
+    progress: Progress | None = None,
+) -> dict[str, Any]:
+    """Build WordNet (+ a ConceptNet assertions file) into ``store_dir`` atomically; return the manifest."""
+    import pyoxigraph as ox
+
+    if conceptnet is not None and not Path(conceptnet).is_file():
+        raise StoreError(f"ConceptNet file not found: {conceptnet}")
+    store_dir = Path(store_dir)
+    store_dir.mkdir(parents=True, exist_ok=True)
+    builds = store_dir / "builds"
+    builds.mkdir(exist_ok=True)
+    started = time.time()
+    with _BuildLock(store_dir):
+        build_id = time.strftime("%Y%m%dT%H%M%S", time.gmtime(started)) + f"-{os.getpid()}"
+        tmp = builds / f".partial-{build_id}"
+        shutil.rmtree(tmp, ignore_errors=True)
+        tmp.mkdir()
+        try:
+            manifest = _build_into(tmp, conceptnet, progress, started)
+            final = builds / build_id
+            os.replace(tmp, final)
+            _swap_current(store_dir, final)
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
+        _prune(store_dir)
+    return manifest
+
+
+def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, started: float) -> dict[str, Any]:
+    import pyoxigraph as ox
+
+    from htask.ontology import wordnet_source
+
+    wn_root = wordnet_source.wordnet_root()
+    sources: list[dict[str, Any]] = [
+        {"kind": "wordnet", "version": "3.0", "path": str(wn_root), "sha256": wordnet_source.source_checksums(wn_root)}
+    ]
+    if conceptnet is not None:
+        sources.append({"kind": "conceptnet", "path": str(Path(conceptnet).resolve()), "sha256": _sha256(Path(conceptnet))})
+    stats = BuildStats()
+    db = ox.Store(str(tmp / "oxigraph"))
+    nt = ox.RdfFormat.N_TRIPLES
+    try:
+        db.bulk_load(_LineStream(_wordnet_lines(stats, progress)), nt)
+        if conceptnet is not None:
+            known = _word_keys(db)
+            db.bulk_load(_LineStream(_conceptnet_lines(Path(conceptnet), stats, progress, known)), nt)
+        manifest: dict[str, Any] = {
+            "format": FORMAT_VERSION,
+            "htask_version": _htask_version(),
+            "built_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(started)),
+            "build_seconds": round(time.time() - started, 2),
+            "sources": sources,
+            "counts": stats.as_dict(),
+        }
+        if getattr(stats, "conceptnet_stats", None):
+            manifest["conceptnet"] = stats.conceptnet_stats  # type: ignore[attr-defined]
+        text = json.dumps(manifest, indent=2, sort_keys=False)
+        # The manifest also lives in the graph, so an endpoint loaded from an export carries it.
+        db.add(ox.Quad(ox.NamedNode(vocab.MANIFEST), ox.NamedNode(vocab.schema("manifestJson")), ox.Literal(text)))
+        db.flush()
+    finally:
+        del db
+    (tmp / MANIFEST_NAME).write_text(text + "\n", encoding="utf-8")
+    return manifest
+
+
+def _word_keys(db: pyoxigraph.Store) -> set[str]:
+    """The words WordNet defined, so ConceptNet adds only the word nodes it introduces."""
+    import pyoxigraph as ox
+
+    prefix = len(vocab.WORD)
+    pattern = db.quads_for_pattern(None, ox.NamedNode(vocab.RDF_TYPE), ox.NamedNode(vocab.WORD_CLASS), None)
+    return {q.subject.value[prefix:] for q in pattern}
+
+
+def _swap_current(store_dir: Path, final: Path) -> None:
+    link = store_dir / "current"
+    tmp_link = store_dir / f".current-{os.getpid()}"
+    if tmp_link.is_symlink() or tmp_link.exists():
+        tmp_link.unlink()
+    os.symlink(os.path.relpath(final, store_dir), tmp_link)
+    os.replace(tmp_link, link)
+
+
+def _prune(store_dir: Path) -> None:
+    """Keep the current build and the one before it (a reader may still have it open)."""
+    current = current_build(store_dir)
+    builds = sorted(
+        (p for p in (store_dir / "builds").iterdir() if p.is_dir() and not p.name.startswith(".")),
+        key=lambda p: p.stat().st_mtime,
+    )
+    keep = {current} | set(builds[-2:])
+    for path in builds:
+        if path not in keep:
+            shutil.rmtree(path, ignore_errors=True)
+    for path in (store_dir / "builds").glob(".partial-*"):
+        # Left by a build that was killed; it holds the lock no more (we hold it now).
+        shutil.rmtree(path, ignore_errors=True)
+
+
+# --------------------------------------------------------------------------- open
+
+
+@dataclass
+class SemanticMemory:
+    """An open store: rdflib's API for reading, plus pyoxigraph's for fast pattern lookups.
+
+    ``db`` is None for a SPARQL endpoint; code that wants speed checks it and
+    falls back to SPARQL through ``graph`` otherwise.
+    """
+
+    graph: rdflib.Graph
+    location: str
+    manifest: dict[str, Any]
+    db: pyoxigraph.Store | None = None
+    cache: dict[Any, Any] = field(default_factory=dict)
+
+    @property
+    def is_endpoint(self) -> bool:
+        return self.db is None
+
+    def query(self, sparql: str, bindings: dict[str, Any] | None = None) -> Any:
+        """Run a read-only SPARQL query with values bound by rdflib (never pasted into the text)."""
+        return self.graph.query(sparql, initBindings=bindings or {})
+
+
+def open_local(store_dir: Path) -> SemanticMemory:
+    """Open a built store read-only; StoreError when it is missing or unreadable."""
+    import pyoxigraph as ox
+    import rdflib
+    from oxrdflib import OxigraphStore
+    from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
+
+    build_dir = current_build(store_dir)
+    if build_dir is None:
+        raise StoreError(f"no semantic memory store at {store_dir} (run `htask ontology build`)")
+    manifest = read_manifest(build_dir)
+    try:
+        db = ox.Store.read_only(str(build_dir / "oxigraph"))
+    except OSError as exc:
+        raise StoreError(f"cannot open the store at {build_dir}: {exc}") from exc
+    # The default graph's identifier, so rdflib's queries run on the data, not on an empty named graph.
+    graph = rdflib.Graph(store=OxigraphStore(store=db), identifier=DATASET_DEFAULT_GRAPH_ID)
+    return SemanticMemory(graph=graph, location=str(store_dir), manifest=manifest, db=db)
+
+
+def open_memory(
+    location: str | os.PathLike[str] | None = None,
+    *,
+    build_if_missing: bool = True,
+    notify: Callable[[str], None] | None = None,
+    progress: Progress | None = None,
+) -> SemanticMemory:
+    """Open the store a command should use, building a WordNet-only one first if it is missing.
+
+    ``notify`` receives the one-line message saying a build is starting (the
+    CLI sends it to stderr); an endpoint URL is opened as a SPARQL store.
+    """
+    where = resolve(location)
+    if isinstance(where, str):
+        from htask.ontology.endpoint import open_endpoint
+
+        return open_endpoint(where)
+    if current_build(where) is None:
+        if not build_if_missing:
+            raise StoreError(f"no semantic memory store at {where} (run `htask ontology build`)")
+        if notify is not None:
+            notify(f"no semantic memory store at {where}; building it from WordNet (about a minute)...")
+        build(where, None, progress=progress)
+    return open_local(where)
+
+
+def export_ntriples(memory: SemanticMemory, out: Path, subjects: Iterable[str] | None = None) -> int:
+    """Write the store (or the triples of some subjects) as N-Triples; returns the triple count.
+
+    Used to load the same data into an ``oxigraph serve`` endpoint.
+    """
+    import pyoxigraph as ox
+
+    if memory.db is None:
+        raise StoreError("export needs a local store")
+    n = 0
+    with open(out, "wb") as fp:
+        if subjects is None:
+            memory.db.dump(fp, ox.RdfFormat.N_QUADS, from_graph=ox.DefaultGraph())
+            return len(memory.db)
+        for iri in subjects:
+            for q in memory.db.quads_for_pattern(ox.NamedNode(iri), None, None, None):
+                fp.write(f"{q.subject} {q.predicate} {q.object} .\n".encode())
+                n += 1
+    return n
