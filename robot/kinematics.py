@@ -176,9 +176,11 @@ def jacobian(side: str, q: np.ndarray | tuple[float, ...], frame: str = "gripper
     frames = fk_frames(side, q)
     tip = frames[{"wrist": 6, "hand": 7, "gripper": 8}[frame]]
     p = tip[:3, 3]
-    jac = np.zeros((6, 7))
-    for i in range(7):
-        z = frames[i][:3, 2]
-        jac[:3, i] = np.cross(z, p - frames[i][:3, 3])
-        jac[3:, i] = z
+    z = np.array([f[:3, 2] for f in frames[:7]])          # joint axes, 7x3
+    r = p - np.array([f[:3, 3] for f in frames[:7]])      # joint origin -> tip
+    jac = np.empty((6, 7))
+    jac[0] = z[:, 1] * r[:, 2] - z[:, 2] * r[:, 1]        # z x r, written out (np.cross is slow for 3-vectors)
+    jac[1] = z[:, 2] * r[:, 0] - z[:, 0] * r[:, 2]
+    jac[2] = z[:, 0] * r[:, 1] - z[:, 1] * r[:, 0]
+    jac[3:] = z.T
     return jac, tip
