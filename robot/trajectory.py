@@ -165,14 +165,33 @@ def time_parametrize(waypoints: np.ndarray | list, limits: JointLimits = BAXTER_
         t = np.append(t, duration)
     else:
         t[-1] = duration
-    q = np.asarray(timed(t, 0))
-    qd = np.asarray(timed(t, 1))
-    qdd = np.asarray(timed(t, 2))
+    q, qd, qdd = _sample(timed, path, t)
     # Pin the ends exactly: rest at the given start and goal.
     q[0], q[-1] = pts[0], pts[-1]
     qd[0] = qd[-1] = 0.0
     return SampledTrajectory(t, q, qd, qdd, rate_hz, duration, time.perf_counter() - started,
                              len(instance.problem_data.gridpoints))
+
+
+def _sample(timed, path, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """q, qd, qdd of the const-accel parametrisation at times ``t``.
+
+    Same formulas as ``ParametrizeConstAccel.__call__`` (s, sdot, sddot per
+    grid interval, then the chain rule through the spline), vectorised: the
+    library evaluates the interval of every sample in a Python loop, which
+    dominated planning time.  Falls back to the library call if its internals
+    are not there.
+    """
+    ts, vs, us, ss = (getattr(timed, name, None) for name in ("_ts", "_velocities", "_us", "_ss"))
+    if ts is None or vs is None or us is None or ss is None:
+        return np.asarray(timed(t, 0)), np.asarray(timed(t, 1)), np.asarray(timed(t, 2))
+    idx = np.clip(np.searchsorted(ts, t, side="right") - 1, 0, len(us) - 1)
+    dt = t - ts[idx]
+    u = us[idx]
+    v = vs[idx] + dt * u
+    s = np.clip(ss[idx] + dt * vs[idx] + 0.5 * dt * dt * u, ss[0], ss[-1])
+    d1, d2 = path(s, 1), path(s, 2)
+    return path(s), d1 * v[:, None], d2 * (v * v)[:, None] + d1 * u[:, None]
 
 
 def constant_velocity_duration(waypoints: np.ndarray | list, limits: JointLimits = BAXTER_ARM_LIMITS) -> float:

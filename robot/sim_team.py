@@ -1,0 +1,379 @@
+"""Baxter's arms as a :class:`~htask.robot.interface.RobotTeam` over one PyBullet world.
+
+Robots and arms:
+
+* ``robots=2``: robots ``left`` and ``right``, one per arm, running at the same
+  time.  Each arm owns its half of the table (``y >= -SHARED_HALF_WIDTH_M`` for
+  the left arm, mirrored for the right); an action whose object or
+  destination lies in the other arm's half is :data:`INFEASIBLE` for it.
+* ``robots=1``: one robot, ``baxter``, doing one action at a time with the arm
+  on the object's side of the table (the other arm if that one cannot plan
+  it).  This is the one-arm-at-a-time baseline of the makespan benchmark.
+
+One clock: :meth:`advance` steps the physics at 240 Hz, feeding every running
+arm its next control sample, until at least one action ends.  Every action
+has a step budget (its planned steps times :data:`BUDGET_FACTOR` plus
+:data:`BUDGET_SLACK_STEPS`); past it the action fails with
+:class:`~htask.core.errors.StepLimitExceeded` and the arm goes home.
+
+The arms never collide:
+
+1. **Shared-zone mutex.**  The strip ``|y| < SHARED_HALF_WIDTH_M`` (plus the
+   arm's own width) is one resource.  Before each segment the arm asks the
+   team; a segment whose endpoint path enters the strip needs the lock, and
+   the arm holds still until the other arm's segments leave the strip.
+2. **Closest-points watch.**  While both arms move, every
+   :data:`PROXIMITY_EVERY` steps PyBullet's closest points between the two
+   arms' links are queried; any pair under :data:`PROXIMITY_MARGIN_M` is
+   counted in :attr:`proximity_events` (a correct mutex keeps it at zero;
+   tests assert that).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Generator, Sequence
+
+import numpy as np
+
+from htask.core.errors import ObjectNotFound, RobotError, StepLimitExceeded
+from htask.robot import kinematics as kin
+from htask.robot.interface import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
+from htask.robot.limits_check import LimitMonitor
+from htask.robot.pick_place import ActionPlan, ArmContext, Planner, Sighting, execute
+from htask.robot.trajectory import SampledTrajectory, time_parametrize
+
+if TYPE_CHECKING:
+    from htask.robot.perception import Perception
+    from htask.robot.world import World
+
+SHARED_HALF_WIDTH_M = 0.15
+ARM_RADIUS_M = 0.08
+"""Half-width of the wrist and gripper around the endpoint path, for zone tests."""
+BUDGET_FACTOR = 1.5
+BUDGET_SLACK_STEPS = 720
+PROXIMITY_EVERY = 8
+PROXIMITY_MARGIN_M = 0.03
+SOLVER_ITERATIONS = 10
+"""PyBullet's default is 50; 10 keeps grasps and stacks stable here at a third of the cost."""
+SINGLE_ROBOT = "baxter"
+
+
+def make_perceive(perception: "Perception", side: str):
+    """A :data:`~htask.robot.pick_place.Perceive` over the tag cameras.
+
+    The requested camera is tried first; if it does not see the tag (an arm in
+    the way), the other cameras are asked, nearest-arm hand camera first.
+    """
+    other = "right" if side == "left" else "left"
+
+    def perceive(tag: int, camera: str) -> Sighting:
+        order = [camera] + [c for c in ("head", f"{side}_hand", f"{other}_hand") if c != camera]
+        for name in order:
+            seen = perception.detect([name])
+            if tag in seen:
+                det = seen[tag]
+                return Sighting(np.asarray(det.position, dtype=float), float(det.yaw))
+        raise ObjectNotFound(f"no camera sees tag {tag}")
+
+    return perceive
+
+
+@dataclass
+class _Running:
+    action: PickAndPlace
+    side: str
+    start_s: float
+    start_step: int
+    budget_steps: int
+    program: Generator[None, None, ActionOutcome] | None
+    immediate: ActionOutcome | None = None
+
+
+@dataclass
+class TeamStats:
+    limit_violations: int = 0
+    proximity_events: int = 0
+    min_arm_distance_m: float = float("inf")
+    lock_wait_steps: int = 0
+    plans: int = 0
+    plan_time_s: float = 0.0
+    segment_plan_times_s: list[float] = field(default_factory=list)
+
+
+class SimTeam:
+    """A :class:`RobotTeam` of Baxter arms in one :class:`~htask.robot.world.World`."""
+
+    def __init__(self, world: "World", robots: int = 2, *, seed: int = 0,
+                 perception: "Perception | None" = None) -> None:
+        from htask.robot.ik import ArmIK
+        from htask.robot.perception import Perception
+
+        if robots not in (1, 2):
+            raise ValueError("Baxter has one or two robots (arms)")
+        self.world = world
+        world.client.setPhysicsEngineParameter(numSolverIterations=SOLVER_ITERATIONS)
+        self.perception = perception or Perception(world, seed=seed)
+        self.monitor = LimitMonitor()
+        knowledge = {o.instance: o for o in world.scene.objects}
+        self.stacks: dict[str, str] = {}
+        self.contexts = {side: ArmContext(world, side, ArmIK(side, world.base_position), knowledge,
+                                          make_perceive(self.perception, side), self.monitor,
+                                          stacks=self.stacks)
+                         for side in kin.SIDES}
+        self.planners = {side: Planner(ctx) for side, ctx in self.contexts.items()}
+        self._robots = ("left", "right") if robots == 2 else (SINGLE_ROBOT,)
+        self._running: dict[str, _Running] = {}
+        self._plans: dict[tuple[str, str], tuple[tuple[float, ...], ActionPlan | RobotError]] = {}
+        self._lock: str | None = None
+        self._zone_cache: dict[int, tuple[SampledTrajectory, bool]] = {}
+        self.stats = TeamStats()
+        self.history: list[Finished] = []
+        self.plans_used: list[ActionPlan] = []
+
+    # ------------------------------------------------------------------ protocol
+    @property
+    def robots(self) -> tuple[str, ...]:
+        return self._robots
+
+    @property
+    def now_s(self) -> float:
+        return self.world.sim_time_s
+
+    def busy(self, robot: str) -> bool:
+        return robot in self._running
+
+    def estimate_cost(self, robot: str, action: PickAndPlace) -> float:
+        try:
+            return self._plan_for(robot, action).duration_s
+        except RobotError:
+            return INFEASIBLE
+
+    def begin(self, robot: str, action: PickAndPlace) -> None:
+        if robot not in self._robots:
+            raise ValueError(f"unknown robot {robot!r}")
+        if robot in self._running:
+            raise ValueError(f"robot {robot} is busy")
+        now, step = self.now_s, self.world.steps
+        try:
+            plan = self._plan_for(robot, action)
+        except RobotError as exc:
+            side = robot if robot != SINGLE_ROBOT else self._sides_for(action)[0]
+            self._running[robot] = _Running(action, side, now, step, 0, None,
+                                            ActionOutcome(False, 0.0, exc.kind, str(exc)))
+            return
+        self._plans.pop((robot, action.node_id), None)
+        budget = int(plan.duration_s * 240 * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
+        ctx = self.contexts[plan.side]
+        self.plans_used.append(plan)
+        program = execute(ctx, plan, self._gate)
+        self._running[robot] = _Running(action, plan.side, now, step, budget, program)
+
+    def advance(self) -> list[Finished]:
+        """Step the physics until at least one running action ends."""
+        finished: list[Finished] = []
+        if not self._running:
+            return finished
+        while not finished:
+            for robot, run in list(self._running.items()):
+                outcome = self._tick(run)
+                if outcome is not None:
+                    finished.append(self._finish(robot, run, outcome))
+            if finished:
+                break
+            self.world.step(1)
+            if len(self._running) == 2 and self.world.steps % PROXIMITY_EVERY == 0:
+                self._watch_arms()
+        return finished
+
+    # ------------------------------------------------------------------ internals
+    def _tick(self, run: _Running) -> ActionOutcome | None:
+        if run.program is None:
+            return run.immediate
+        try:
+            if self.world.steps - run.start_step > run.budget_steps:
+                run.program.throw(StepLimitExceeded(
+                    f"{run.side} arm: {run.action.obj} not done within {run.budget_steps} steps"))
+            next(run.program)
+        except StopIteration as stop:
+            return stop.value
+        return None
+
+    def _finish(self, robot: str, run: _Running, outcome: ActionOutcome) -> Finished:
+        del self._running[robot]
+        if self._lock == run.side:
+            self._lock = None
+        if run.program is not None and not outcome.success and outcome.failure != "placement":
+            self._go_home(run.side)
+        outcome.details.setdefault("arm", run.side)
+        knowledge = self.contexts[run.side].knowledge
+        if outcome.success and run.action.variant == "place" and run.action.destination in knowledge:
+            self.stacks[run.action.destination] = run.action.obj
+        self.stats.limit_violations = self.monitor.violations
+        done = Finished(robot, run.action, run.start_s, self.now_s, outcome)
+        self.history.append(done)
+        return done
+
+    def _go_home(self, side: str) -> None:
+        """After a failed action, drive the arm home (bounded steps; counted on the team clock)."""
+        ctx = self.contexts[side]
+        q, _ = self.world.arm_joint_states(side)
+        q = np.clip(q, ctx.ik.lower, ctx.ik.upper)
+        try:
+            traj = time_parametrize(np.array([q, ctx.home]))
+        except RobotError:
+            self.world.set_arm_joints(side, ctx.home)
+            return
+        self.monitor.check(traj.q, traj.qd, traj.qdd)
+        for i in range(1, len(traj)):
+            self.world.set_arm_targets(side, traj.q[i], traj.qd[i])
+            self.world.step(1)
+
+    def _sides_for(self, action: PickAndPlace) -> list[str]:
+        """For the single robot: the arm on the object's side first."""
+        ctx = self.contexts["left"]
+        obj = ctx.knowledge.get(action.obj)
+        y = 0.0
+        if obj is not None:
+            try:
+                y = float(ctx.perceive(obj.tag, "head").top[1])
+            except RobotError:
+                y = obj.position[1]  # only decides which arm to try first
+        return ["left", "right"] if y >= 0 else ["right", "left"]
+
+    def _where(self, action: PickAndPlace) -> tuple[float, ...]:
+        """Perceived positions the plan depends on (object, destination object)."""
+        ctx = self.contexts["left"]
+        out: list[float] = []
+        for name in (action.obj, action.destination):
+            obj = ctx.knowledge.get(name)
+            if obj is None:
+                continue
+            try:
+                out.extend(ctx.perceive(obj.tag, "head").top.tolist())
+            except RobotError:
+                out.append(float("nan"))
+        return tuple(out)
+
+    def _plan_for(self, robot: str, action: PickAndPlace) -> ActionPlan:
+        """A plan (or the error planning gave), re-used while the perceived poses it used stay put."""
+        key = (robot, action.node_id)
+        where = self._where(action)
+        cached = self._plans.get(key)
+        if cached is None or not _same_place(cached[0], where):
+            cached = (where, self._plan_uncached(robot, action))
+            self._plans[key] = cached
+        result = cached[1]
+        if isinstance(result, RobotError):
+            raise result
+        return result
+
+    def _plan_uncached(self, robot: str, action: PickAndPlace) -> ActionPlan | RobotError:
+        import time
+
+        sides = self._sides_for(action) if robot == SINGLE_ROBOT else [robot]
+        error: RobotError | None = None
+        started = time.perf_counter()
+        try:
+            for side in sides:
+                if robot != SINGLE_ROBOT and not self._targets_in_own_half(side, action):
+                    error = error or _OtherHalf(f"{side} arm: {action.obj} or its destination is in the "
+                                                f"other arm's half of the table")
+                    continue
+                try:
+                    plan = self.planners[side].plan(action)
+                except RobotError as exc:
+                    error = error or exc
+                    continue
+                if robot != SINGLE_ROBOT and not self._in_own_half(side, plan):
+                    error = error or _OtherHalf(f"{side} arm: {action.obj} or its destination is in the "
+                                                f"other arm's half of the table")
+                    continue
+                return plan
+        finally:
+            self.stats.plans += 1
+            self.stats.plan_time_s += time.perf_counter() - started
+        assert error is not None
+        return error
+
+    def _targets_in_own_half(self, side: str, action: PickAndPlace) -> bool:
+        """Cheap test before any IK: the perceived object and destination are on this arm's side."""
+        ctx = self.contexts[side]
+        sign = 1.0 if side == "left" else -1.0
+        ys: list[float] = []
+        if action.destination in self.world.scene.places:
+            ys.append(self.world.scene.places[action.destination][1])
+        for name in (action.obj, action.destination):
+            obj = ctx.knowledge.get(name)
+            if obj is not None:
+                try:
+                    ys.append(float(ctx.perceive(obj.tag, "head").top[1]))
+                except RobotError:
+                    pass
+        return all(sign * y >= -SHARED_HALF_WIDTH_M for y in ys)
+
+    def _in_own_half(self, side: str, plan: ActionPlan) -> bool:
+        sign = 1.0 if side == "left" else -1.0
+        points = [plan.grasp_point[1], plan.target_center[1]]
+        return all(sign * y >= -SHARED_HALF_WIDTH_M for y in points)
+
+    def _enters_zone(self, side: str, traj: SampledTrajectory) -> bool:
+        key = id(traj)
+        cached = self._zone_cache.get(key)
+        hit = cached[1] if cached is not None and cached[0] is traj else None
+        if hit is None:
+            hit = False
+            for i in np.linspace(0, max(0, len(traj) - 1), 10).astype(int) if len(traj) else []:
+                for frame in ("gripper", "wrist"):
+                    y = kin.fk(side, traj.q[i], frame)[1, 3]
+                    if abs(y) < SHARED_HALF_WIDTH_M + ARM_RADIUS_M:
+                        hit = True
+                        break
+                if hit:
+                    break
+            self._zone_cache[key] = (traj, hit)
+        return hit
+
+    def _gate(self, side: str, traj: SampledTrajectory) -> bool:
+        """May ``side`` start ``traj`` now?  Takes or frees the shared-zone lock."""
+        if len(self._robots) == 1:
+            return True
+        if self._enters_zone(side, traj):
+            if self._lock in (None, side):
+                self._lock = side
+                return True
+            self.stats.lock_wait_steps += 1
+            return False
+        if self._lock == side:
+            self._lock = None
+        return True
+
+    def _watch_arms(self) -> None:
+        c, robot = self.world.client, self.world.robot
+        left, right = self.world.arm("left"), self.world.arm("right")
+        for a in left.link_indices:
+            for b in right.link_indices:
+                for cp in c.getClosestPoints(robot, robot, PROXIMITY_MARGIN_M * 4, linkIndexA=a, linkIndexB=b):
+                    self.stats.min_arm_distance_m = min(self.stats.min_arm_distance_m, cp[8])
+                    if cp[8] < PROXIMITY_MARGIN_M:
+                        self.stats.proximity_events += 1
+
+
+REPLAN_DISTANCE_M = 0.015
+"""A cached plan is re-used while the objects it used are seen within this distance (head noise is 4 mm)."""
+
+
+def _same_place(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
+    if len(a) != len(b):
+        return False
+    diff = np.abs(np.asarray(a) - np.asarray(b))
+    return bool(np.all(np.isfinite(diff)) and diff.max() <= REPLAN_DISTANCE_M)
+
+
+class _OtherHalf(RobotError):
+    kind = "unreachable"
+
+
+def robot_arm(robot: str, outcome: ActionOutcome) -> str:
+    """The arm that did an action (the robot name, or the arm the single robot chose)."""
+    return str(outcome.details.get("arm", robot))
