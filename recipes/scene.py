@@ -67,6 +67,18 @@ class SceneObject:
     mass_kg: float
     colour: tuple[float, float, float, float]
 
+    def footprint(self) -> list[tuple[float, float]]:
+        """Convex outline on the table top (x, y), for overlap checks; circles as 16-gons."""
+        x0, y0 = self.position
+        if self.shape == "box":
+            hx, hy = self.size[0] / 2, self.size[1] / 2
+            corners = [(hx, hy), (-hx, hy), (-hx, -hy), (hx, -hy)]
+        else:
+            r = self.size[0]
+            corners = [(r * math.cos(k * math.pi / 8), r * math.sin(k * math.pi / 8)) for k in range(16)]
+        c, s = math.cos(math.radians(self.yaw_deg)), math.sin(math.radians(self.yaw_deg))
+        return [(x0 + c * dx - s * dy, y0 + s * dx + c * dy) for dx, dy in corners]
+
     @property
     def height_m(self) -> float:
         """Height of the object standing upright."""
@@ -93,6 +105,19 @@ class Scene:
 
     def instances_of(self, category: str) -> list[SceneObject]:
         return [o for o in self.objects if o.category == category]
+
+
+def footprints_overlap(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> bool:
+    """Separating-axis test for two convex polygons."""
+    for polygon in (a, b):
+        for i, (x1, y1) in enumerate(polygon):
+            x2, y2 = polygon[(i + 1) % len(polygon)]
+            nx, ny = y1 - y2, x2 - x1
+            pa = [nx * x + ny * y for x, y in a]
+            pb = [nx * x + ny * y for x, y in b]
+            if max(pa) <= min(pb) or max(pb) <= min(pa):
+                return False
+    return True
 
 
 def builtin_scene_path(name: str) -> Path:
@@ -240,8 +265,12 @@ class _SceneChecker:
                 colour_name = "grey"
             if None in (instance, category, tag, position, shape, size, mass):
                 continue
-            result.append(SceneObject(instance, category, int(tag), (position[0], position[1]), float(yaw),
-                                      shape, tuple(size), float(mass), COLOURS[colour_name]))
+            placed = SceneObject(instance, category, int(tag), (position[0], position[1]), float(yaw),
+                                 shape, tuple(size), float(mass), COLOURS[colour_name])
+            for other in result:
+                if footprints_overlap(placed.footprint(), other.footprint()):
+                    self.err(ptr + ("pose", "position"), f"object '{instance}' overlaps '{other.instance}' on the table")
+            result.append(placed)
         return result
 
 

@@ -117,3 +117,15 @@ def test_random_scene_is_valid_and_reproducible(seed):
 
 def test_random_scenes_differ_between_seeds():
     assert random_scene(1).objects != random_scene(2).objects
+
+
+def test_overlapping_objects_are_reported_at_the_second_position(tmp_path):
+    second = CUP.replace("instance: Cup", "instance: Cup2").replace("tag: 1", "tag: 2").replace(
+        "[0.56, 0.30]", "[0.58, 0.31]")
+    problems = _problems(tmp_path, GOOD_HEAD + CUP + second)
+    assert problems == ["scene.yaml:21:22: error: object 'Cup2' overlaps 'Cup' on the table"]
+
+
+def test_paper_scenes_have_no_overlaps():
+    for name in builtin_scene_names():
+        resolve_scene(name)  # raises InvalidInput on any overlap

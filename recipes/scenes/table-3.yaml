@@ -39,7 +39,7 @@ objects:
   - instance: Teapot
     category: teapot
     tag: 4
-    pose: {position: [0.52, -0.44], yaw_deg: 0}
+    pose: {position: [0.50, -0.52], yaw_deg: 0}
     shape: cylinder
     size: [0.022, 0.120]
     mass_kg: 0.3
