@@ -48,8 +48,61 @@ def _run_dry(
     return result, events
 
 
-# The PyBullet back end goes here: a `_run_sim(chosen, forest, scene, seed, gui, record)`
-# returning (RunResult, events) like _run_dry, selected in `run` below by --scene.
+def _run_sim(
+    chosen: "SkillTree", forest: list["SkillTree"], scene_name: str | None, seed: int | None, robots: int,
+    gui: bool, record: Path | None, as_json: bool,
+) -> tuple["RunResult", list["Event"], dict]:
+    """Run in PyBullet (DIRECT unless --gui): a scene file, or a random scene from --seed.
+
+    A progress line on stderr follows the executor's events; the report has the
+    simulation fields (placement errors, moved objects, limit violations, times).
+    """
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    from htask.cli.output import stderr
+    from htask.recipes.scene import resolve_scene
+    from htask.robot.sim_run import run_skill_in_sim
+
+    if scene_name is None:
+        from htask.robot.scene_random import random_scene
+
+        scene = random_scene(seed or 0)
+    else:
+        scene = resolve_scene(scene_name)
+    leaves = max(1, len(chosen.root.leaves()))
+    with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
+                  console=stderr, transient=True, disable=as_json and not stderr.is_terminal) as progress:
+        task = progress.add_task(f"{chosen.skill} on {scene.name}", total=leaves)
+
+        def on_event(event: "Event") -> None:
+            data = event.to_dict()
+            progress.update(task, description=f"t={float(data.get('time', 0.0)):6.1f} s  "
+                                              f"{data.get('node')} {data.get('new', '')} {data.get('robot') or ''}")
+
+        run = run_skill_in_sim(chosen, forest, scene, robots=robots, seed=seed or 0, gui=gui, record=record,
+                               on_event=on_event)
+    if record is not None:
+        note(f"wrote {run.frames} frames to {record}")
+    return run.result, run.events, run.report
+
+
+def _sim_table(report: dict) -> None:
+    from rich.table import Table
+
+    from htask.cli.output import stdout
+
+    table = Table(title=f"{report['skill']} in simulation: "
+                        f"{'succeeded' if report['success'] else 'failed'}, {report['sim_time_s']:.1f} s simulated "
+                        f"in {report['wall_time_s']:.1f} s, {report['limit_violations']} limit violations")
+    for column in ("action", "arm", "duration (s)", "success", "placement error (cm)"):
+        table.add_column(column)
+    for a in report["actions"]:
+        err = a.get("placement_error_m")
+        table.add_row(f"PicknPlace {a['object']} ({a['node']})", str(a.get("arm", a["robot"])),
+                      f"{a.get('duration_s', a['end'] - a['start']):.2f}",
+                      "yes" if a["success"] else f"no: {a['failure']}", "-" if err is None else f"{err * 100:.1f}")
+    stdout.print(table)
+    stdout.print(f"moved objects: {', '.join(report['moved_objects']) or 'none'}", markup=False)
 
 
 def _show(chosen: "SkillTree", result: "RunResult", events: list["Event"], as_json: bool) -> None:
@@ -78,11 +131,31 @@ def run(
         [], "--fail", help="Dry run only: this object instance or node id fails (repeatable), to see fallback."
     ),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document: skill, success, actions, events."),
+    scene: str | None = typer.Option(None, "--scene", help="Scene file (or built-in name) to run in PyBullet."),
+    seed: int | None = typer.Option(None, "--seed", help="Random scene from this seed (without --scene); perception noise seed."),
+    gui: bool = typer.Option(False, "--gui", help="Show the PyBullet window."),
+    record: Path | None = typer.Option(None, "--record", help="Write an animated GIF of the run (fixed camera)."),
 ) -> None:
     """Run a skill's task tree; prints every node's state per stage (the paper's Fig. 5), then a summary."""
-    if not dry_run:
-        raise UsageError("physics runs need --scene FILE or --dry-run for now")
+    if not dry_run and scene is None and seed is None:
+        raise UsageError("physics runs need --scene FILE (or --seed N for a random scene); or use --dry-run")
+    if dry_run and (scene is not None or gui or record is not None):
+        raise UsageError("--scene, --gui and --record are for physics runs, not --dry-run")
     chosen, forest = _load_forest(skill)
+    if not dry_run:
+        result, events, report = _run_sim(chosen, forest, scene, seed, robots, gui, record, as_json)
+        if trace is not None:
+            from htask.recipes.events import write_trace
+
+            note(f"wrote {write_trace(events, trace)} events to {trace}")
+        if as_json:
+            emit_json(report)
+        else:
+            _show(chosen, result, events, False)
+            _sim_table(report)
+        if not result.success:
+            raise TaskFailed(f"skill {result.skill} failed: {result.reason}")
+        return
     result, events = _run_dry(chosen, forest, robots, fail)
     if trace is not None:
         from htask.recipes.events import write_trace

@@ -1,0 +1,80 @@
+"""Record a simulation into an animated GIF from a fixed camera, in DIRECT mode.
+
+Rendering is the most expensive thing PyBullet does here (TinyRenderer is a
+software rasteriser), so frames are taken only every :data:`EVERY_STEPS`
+physics steps (30 Hz of simulated time) at a small size, and only when
+``--record`` asks for them.  The recorder wraps the world's ``step`` for the
+duration of the run, so the motion code does not know it is being filmed.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from htask.robot.world import World
+
+EVERY_STEPS = 8
+WIDTH, HEIGHT = 320, 240
+MAX_FRAMES = 3000
+CAMERA_TARGET = (0.55, 0.0, 0.85)
+CAMERA_DISTANCE = 1.9
+CAMERA_YAW = 60.0
+CAMERA_PITCH = -35.0
+
+
+class GifRecorder:
+    """Collects frames while attached; :meth:`save` writes them as one GIF (Pillow)."""
+
+    def __init__(self, world: "World", every: int = EVERY_STEPS, size: tuple[int, int] = (WIDTH, HEIGHT)) -> None:
+        self.world = world
+        self.every = every
+        self.size = size
+        self.frames: list = []
+        self._original = None
+        c = world.client
+        self._view = c.computeViewMatrixFromYawPitchRoll(CAMERA_TARGET, CAMERA_DISTANCE, CAMERA_YAW, CAMERA_PITCH,
+                                                         0.0, 2)
+        self._projection = c.computeProjectionMatrixFOV(50.0, size[0] / size[1], 0.05, 10.0)
+
+    def capture(self) -> None:
+        from PIL import Image
+
+        if len(self.frames) >= MAX_FRAMES:
+            return
+        w, h = self.size
+        c = self.world.client
+        _, _, rgba, _, _ = c.getCameraImage(w, h, self._view, self._projection, renderer=self.world.p.ER_TINY_RENDERER)
+        image = Image.frombuffer("RGBA", (w, h), bytes(bytearray(rgba)) if not hasattr(rgba, "tobytes")
+                                 else rgba.tobytes(), "raw", "RGBA", 0, 1)
+        self.frames.append(image.convert("RGB").quantize(colors=128))
+
+    def attach(self) -> None:
+        """Wrap ``world.step`` so that every ``every``-th physics step also takes a frame."""
+        world = self.world
+        original = world.step
+        self._original = original
+
+        def step(n: int = 1) -> None:
+            for _ in range(int(n)):
+                original(1)
+                if world.steps % self.every == 0:
+                    self.capture()
+
+        world.step = step  # type: ignore[method-assign]
+        self.capture()
+
+    def detach(self) -> None:
+        if self._original is not None:
+            del self.world.step  # back to the class method
+            self._original = None
+
+    def save(self, path: Path | str) -> int:
+        """Write the GIF (frame duration = simulated time between frames); returns the frame count."""
+        if not self.frames:
+            return 0
+        duration_ms = int(round(1000 * self.every * self.world.time_step))
+        first, rest = self.frames[0], self.frames[1:]
+        first.save(str(path), save_all=True, append_images=rest, duration=duration_ms, loop=0, optimize=False)
+        return len(self.frames)

@@ -1,0 +1,121 @@
+"""Run a skill's task tree on the simulated Baxter and report what the world says happened.
+
+The executor (:class:`htask.recipes.spreading.Executor`) and the report builder
+(:mod:`htask.recipes.report`) are the same as for ``--dry-run``; this module
+adds the physics: a :class:`~htask.robot.world.World`, a
+:class:`~htask.robot.sim_team.SimTeam`, and the fields only a simulation has -
+per-action placement error, which objects moved, limit violations, simulated
+and wall time.
+
+``moved_objects`` compares every object's final pose with its pose before the
+run (ground truth, evaluation only): an object counts as moved when its centre
+shifted more than :data:`MOVED_TOLERANCE_M` (the pick-and-place disturbance
+tolerance).  A correct run moves exactly the chosen skill's objects.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Callable
+
+import numpy as np
+
+from htask.robot.pick_place import DISTURB_TOLERANCE_M
+
+if TYPE_CHECKING:
+    from htask.recipes.events import Event
+    from htask.recipes.scene import Scene
+    from htask.recipes.spreading import RunResult
+    from htask.recipes.tree import SkillTree
+    from htask.robot.sim_team import SimTeam
+    from htask.robot.world import World
+
+MOVED_TOLERANCE_M = DISTURB_TOLERANCE_M
+
+
+@dataclass
+class SimRun:
+    """Everything a sim run produced: the executor's result, its events, the report, the team."""
+
+    result: "RunResult"
+    events: list["Event"]
+    report: dict[str, Any]
+    team: "SimTeam"
+    frames: int = 0
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+def _poses(world: "World") -> dict[str, np.ndarray]:
+    return {name: pose[0] for name, pose in world.oracle.poses().items()}
+
+
+def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scene: "Scene", *, robots: int = 2,
+                     seed: int = 0, gui: bool = False, record: Path | None = None,
+                     on_event: Callable[["Event"], None] | None = None,
+                     world: "World | None" = None) -> SimRun:
+    """Build a world for ``scene`` (or reuse ``world``, reset), run ``chosen`` and build the report.
+
+    ``forest`` is every skill the executor's SkillNode sits over (None: just
+    the chosen one).  ``record`` writes an animated GIF from a fixed camera.
+    """
+    from htask.recipes.report import build_run_report
+    from htask.recipes.spreading import Executor
+    from htask.robot.sim_team import SimTeam, robot_arm
+    from htask.robot.world import World
+
+    own_world = world is None
+    if world is None:
+        world = World(scene, gui=gui, seed=seed)
+    else:
+        world.reset()
+    recorder = None
+    try:
+        team = SimTeam(world, robots, seed=seed)
+        if record is not None:
+            from htask.robot.gif import GifRecorder
+
+            recorder = GifRecorder(world)
+            recorder.attach()
+        before = _poses(world)
+        start_steps = world.steps
+        started = time.perf_counter()
+        executor = Executor(forest or [chosen], team, skill=chosen.skill)
+        events: list[Event] = []
+
+        def consume(event: "Event") -> None:
+            events.append(event)
+            if on_event is not None:
+                on_event(event)
+
+        result = executor.run(consume)
+        wall = time.perf_counter() - started
+        after = _poses(world)
+        moved = sorted(name for name, pos in before.items()
+                       if name in after and float(np.linalg.norm(after[name] - pos)) > MOVED_TOLERANCE_M)
+        report = build_run_report(result, events)
+        by_key = {(f.action.node_id, f.start_s): f for f in result.finished}
+        for entry in report["actions"]:
+            finished = next((f for (node, start), f in by_key.items()
+                             if node == entry["node"] and abs(start - entry["start"]) < 1e-5), None)
+            if finished is not None:
+                entry["placement_error_m"] = finished.outcome.details.get("placement_error_m")
+                entry["arm"] = robot_arm(finished.robot, finished.outcome)
+                entry["duration_s"] = round(finished.end_s - finished.start_s, 6)
+            else:
+                entry.setdefault("placement_error_m", None)
+        report["moved_objects"] = moved
+        report["limit_violations"] = team.monitor.violations
+        report["sim_time_s"] = round((world.steps - start_steps) * world.time_step, 6)
+        report["wall_time_s"] = round(wall, 3)
+        report["arm_proximity_events"] = team.stats.proximity_events
+        frames = 0
+        if recorder is not None:
+            frames = recorder.save(record)
+        return SimRun(result, events, report, team, frames)
+    finally:
+        if recorder is not None:
+            recorder.detach()
+        if own_world and not gui:
+            world.close()
