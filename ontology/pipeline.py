@@ -18,6 +18,10 @@ if TYPE_CHECKING:  # pragma: no cover
     from htask.recipes.scene import Scene
 
 
+CONTEXT_WORD = "(utterance)"
+"""The ``word`` of the scores a walk from the whole utterance gives (``ppr`` only)."""
+
+
 @dataclass(frozen=True)
 class Understanding:
     """Everything the robot's decision rests on, in the order it was worked out."""
@@ -71,7 +75,9 @@ def understand(
     A content word with several terms (``thirsty`` and ``thirst``) is scored by
     each term and keeps, per item, the best; the term that gave the word's top
     score is reported in ``terms``.  ``uses`` (skill -> categories) defaults to
-    the built-in recipes.
+    the built-in recipes.  With ``ppr`` the choice uses one walk seeded by
+    all content words together (reported as the word ``(utterance)``); the
+    set measures choose over the per-word pairs, as the paper's Algorithm 1.
     """
     from htask.ontology.objects import skill_uses
 
@@ -104,5 +110,17 @@ def understand(
         else:
             chosen_terms[word.lemma] = best_term
         pairs.extend(ScoredPair(word.lemma, item, best_row[item]) for item in items)
-    choice = choose(pairs, uses if uses is not None else skill_uses())
+    choice_pairs = pairs
+    if scorer.measure == "ppr" and chosen_terms:
+        # A walk can start from the whole remark at once (UKB's context
+        # personalisation): each content word's terms share one word's mass, so
+        # a generic verb ("make") cannot outvote the word that carries the need.
+        seeds: dict[str, float] = {}
+        for word in analysis.words:
+            for text in word.terms:
+                seeds[text] = seeds.get(text, 0.0) + 1.0 / (len(word.terms) * len(analysis.words))
+        row = scorer.score_context(seeds, item_terms)
+        choice_pairs = [ScoredPair(CONTEXT_WORD, name, row[term.text]) for name, term in zip(items, item_terms)]
+        pairs.extend(choice_pairs)
+    choice = choose(choice_pairs, uses if uses is not None else skill_uses())
     return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, choice, tuple(unknown))

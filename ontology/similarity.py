@@ -182,7 +182,7 @@ class Scorer:
         return {vocab.word(term.text): 1.0, vocab.concept(term.text): 1.0}
 
     def _neighbourhood(self, term: Term) -> dict[str, float] | None:
-        from htask.ontology import neighbours
+        neighbours = _neighbours_module()
 
         weights: dict[str, float] = {}
         if term.synsets or term.concepts:
@@ -225,6 +225,18 @@ class Scorer:
                 known = any(iri in graph.index for iri in seeds[col])
                 self._profiles[term] = matrix[:, col].copy() if known else None
 
+    def score_context(self, words: Mapping[str, float], items: Sequence[Term]) -> dict[str, float | None]:
+        """``ppr`` only: one walk from several words at once (word -> seed weight) against ``items``."""
+        from htask.ontology import ppr
+
+        graph = ppr.load_graph(self.memory)
+        seeds: dict[str, float] = {}
+        for text, weight in words.items():
+            for iri in self._seeds(self.word_term(text)):
+                seeds[iri] = seeds.get(iri, 0.0) + weight
+        walk = graph.personalized(seeds)
+        return {item.text: (None if walk is None else self.compare(walk, self.profile(item))) for item in items}
+
     # -- the table
 
     def score_terms(self, word: Term, items: Sequence[Term]) -> dict[str, float | None]:
@@ -247,6 +259,20 @@ class Scorer:
             scores = {k: (None if v is None else _clean(v)) for k, v in scores.items()}
             rows.append(ScoreRow(word, scores, best_item(scores)))
         return ScoreTable(self.measure, tuple(items), tuple(rows), unknown_items)
+
+
+def _neighbours_module() -> Any:
+    """The store helper's N(term) definition, or the interim one while it is absent."""
+    try:
+        from htask.ontology import neighbours
+
+        if hasattr(neighbours, "of_word") and hasattr(neighbours, "of_concepts"):
+            return neighbours
+    except ModuleNotFoundError:
+        pass
+    from htask.ontology import term_neighbourhood
+
+    return term_neighbourhood
 
 
 def _clean(value: float) -> float:

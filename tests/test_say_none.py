@@ -1,0 +1,114 @@
+"""``htask say --robot none``: the six statements (golden JSON), the paper's quality checks, bad input."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from _store_access import store_location
+
+STATEMENTS = {
+    "I am thirsty": "tea",
+    "It is cold outside": "tea",
+    "I need something to drink": "tea",
+    "I am hungry": "sandwich",
+    "I want to make a sandwich": "sandwich",
+    "I need some food": "sandwich",
+}
+SKILL_OF = {"cup": "tea", "tea": "tea", "sugar": "tea", "bread": "sandwich", "meat": "sandwich",
+            "lettuce": "sandwich", "cheese": "sandwich", "teapot": None}
+PAPER_ROWS = {"hot": "tea", "hungry": "sandwich", "thirst": "tea", "sandwich": "sandwich", "drink": "tea",
+              "food": "sandwich", "burger": "sandwich", "coffee": "tea", "cold": "tea"}
+
+# Measured misses, kept visible (strict: a fix turns them into failures to update).
+# See the eval notes: WordNet alone ties "cold" to cold cuts (meat); the paper's
+# set Jaccard over one-hop neighbourhoods finds no overlap at all for feelings.
+KNOWN_MISSES = {
+    ("wordnet", "jaccard"): {"hot", "hungry", "thirst", "cold",
+                             "I am thirsty", "It is cold outside", "I am hungry"},
+    ("wordnet", "ppr"): {"cold", "It is cold outside"},
+}
+
+
+def _slug(text: str) -> str:
+    return "-".join(text.lower().split())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("statement", list(STATEMENTS))
+def test_say_none_golden(cli, golden, request, statement: str) -> None:
+    location = store_location(request, "wordnet")
+    result = cli("say", statement, "--robot", "none", "--store", location, "--json")
+    assert result.code == 0, result.stderr
+    doc = json.loads(result.stdout)
+    assert {"utterance", "words", "scores", "chosen_object", "skill", "confidence"} <= set(doc)
+    assert doc["utterance"] == statement
+    assert doc["skill"] in (None, "tea", "sandwich", "coffee")
+    if doc["skill"] is not None:
+        assert SKILL_OF[doc["chosen_object"]] == doc["skill"]
+        assert 0 < doc["confidence"] <= 1
+    golden(f"say/{_slug(statement)}.json", result.stdout)
+
+
+def _check(kind: str, measure: str, name: str, ok: bool) -> None:
+    if name in KNOWN_MISSES.get((kind, measure), set()):
+        if ok:
+            pytest.fail(f"{name!r} now passes on {kind}/{measure}: remove it from KNOWN_MISSES")
+        pytest.xfail(f"known miss on {kind}/{measure}")
+    assert ok, f"{name!r} chose the wrong skill on {kind}/{measure}"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", ["wordnet", "conceptnet"])
+@pytest.mark.parametrize("measure", ["jaccard", "ppr"])
+@pytest.mark.parametrize("statement", list(STATEMENTS))
+def test_statement_chooses_the_papers_skill(request, kind: str, measure: str, statement: str) -> None:
+    from htask.ontology.pipeline import understand
+    from htask.ontology.store import open_memory
+    from htask.recipes.scene import resolve_scene
+
+    memory = open_memory(store_location(request, kind), build_if_missing=False)
+    u = understand(statement, resolve_scene("table-1"), memory, measure=measure)
+    _check(kind, measure, statement, u.skill == STATEMENTS[statement])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", ["wordnet", "conceptnet"])
+@pytest.mark.parametrize("measure", ["jaccard", "ppr"])
+def test_table_rows_pick_the_papers_skill(request, kind: str, measure: str) -> None:
+    from htask.ontology.similarity import Scorer
+    from htask.ontology.store import open_memory
+
+    memory = open_memory(store_location(request, kind), build_if_missing=False)
+    table = Scorer(memory, measure).table(list(PAPER_ROWS), list(SKILL_OF))
+    misses = {r.word for r in table.rows if SKILL_OF.get(r.best) != PAPER_ROWS[r.word]}
+    expected = {w for w in KNOWN_MISSES.get((kind, measure), set()) if w in PAPER_ROWS}
+    assert misses == expected, f"rows missing the paper's skill on {kind}/{measure}: {sorted(misses)}"
+
+
+@pytest.mark.parametrize("text", ["", "   ", "x" * 10_000, "\x00\x07\x1b"])
+def test_bad_utterances_are_one_line_errors(cli, text: str) -> None:
+    result = cli("say", text, "--robot", "none", "--store", "/nonexistent/never-built", "--json")
+    assert result.code == 1
+    assert result.stderr.startswith("htask: error: ") and result.stderr.count("\n") == 1
+    assert result.stdout == ""
+
+
+def test_robot_sim_is_not_wired_yet(cli) -> None:
+    result = cli("say", "I am thirsty", "--robot", "sim")
+    assert result.code == 2 and "not wired" in result.stderr and result.stderr.count("\n") == 1
+
+
+def test_unknown_robot_is_a_usage_error(cli) -> None:
+    assert cli("say", "I am thirsty", "--robot", "r2d2").code == 2
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("text", ["Ich habe Durst", "我渴了"])
+def test_foreign_text_gets_a_clear_answer(cli, request, text: str) -> None:
+    location = store_location(request, "wordnet")
+    result = cli("say", text, "--robot", "none", "--store", location, "--json")
+    assert result.code == 0, result.stderr
+    doc = json.loads(result.stdout)
+    assert doc["skill"] is None and doc["reason"]
