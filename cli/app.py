@@ -19,6 +19,7 @@ COMMAND_MODULES = (
     "htask.cli.commands.ontology",
     "htask.cli.commands.language",
     "htask.cli.commands.say",
+    "htask.cli.commands.chat",
 )
 
 app = typer.Typer(

@@ -1,0 +1,158 @@
+"""Calibrate when the robot should not act: thresholds from a null distribution of random words.
+
+``python -m bench.calibrate_policy [--store DIR] [--measure M] [--scene S] [--size N] [--seed K] [--write]``
+
+A fixed, seeded sample of WordNet lemmas (single alphabetic words of at least
+three letters; nouns, verbs and adjectives; the scene's own item names left
+out) is scored against the scene's items with the same scorer ``htask say``
+uses.  Random words are what "nothing in particular was asked for" looks like,
+so :mod:`htask.ontology.policy` sets
+
+* ``min_score`` = the 95th percentile of their best skill scores, and
+* ``max_ratio`` = the 95th percentile of their second-skill / best-skill
+  ratios (among those relating to at least one skill; unset with fewer than
+  ``MIN_RATIO_SAMPLES`` of them).
+
+With ``--write`` the numbers and their provenance (sample size, seed,
+population, the store's manifest sources and counts, the items, the null
+quantiles, the run time) go into ``ontology/data/policy.json``, replacing the
+entry for the same measure and store kind.  The paper's six statements are
+then shown with the new thresholds, for information only: nothing here is
+fitted to them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import time
+from pathlib import Path
+from typing import Any
+
+PAPER_STATEMENTS = (
+    "I am thirsty", "It is cold outside", "I need something to drink",
+    "I am hungry", "I want to make a sandwich", "I need some food",
+)
+QUANTILES = (5, 25, 50, 75, 90, 95, 99)
+
+
+def population(exclude: set[str]) -> list[str]:
+    """Every eligible WordNet lemma, sorted, so a seed always draws the same sample."""
+    from htask.ontology.wordnet_source import open_wordnet
+
+    wn = open_wordnet()
+    names: set[str] = set()
+    for pos in ("n", "v", "a"):
+        for name in wn.all_lemma_names(pos=pos):
+            if name.isalpha() and name.islower() and len(name) >= 3 and name not in exclude:
+                names.add(name)
+    return sorted(names)
+
+
+def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> dict[str, Any]:
+    from htask.ontology import policy
+    from htask.ontology.objects import skill_uses
+    from htask.ontology.similarity import Scorer
+
+    started = time.perf_counter()
+    items = list(scene.categories)
+    words = population(set(items))
+    sample = random.Random(seed).sample(words, min(size, len(words)))
+    scorer = Scorer(memory, measure)
+    item_terms = [scorer.item_term(i) for i in items]
+    word_terms = [scorer.word_term(w) for w in sample]
+    scorer.preload(item_terms + word_terms)
+    rows = []
+    for term in word_terms:
+        row = scorer.score_terms(term, item_terms)
+        rows.append(None if all(v is None for v in row.values()) else row)
+        scorer._profiles.pop(term, None)  # keep memory flat over a large sample
+    uses = {s: tuple(c for c in cats if c in items) for s, cats in skill_uses().items()}
+    uses = {s: c for s, c in uses.items() if c}
+    null = policy.null_statistics(rows, uses)
+    min_score, max_ratio = policy.thresholds_from_null(null)
+    return {
+        "measure": measure,
+        "store": policy.store_key(memory.manifest),
+        "min_score": round(min_score, 6),
+        "max_ratio": None if max_ratio is None else round(max_ratio, 6),
+        "rule": {
+            "min_score": f"{policy.MIN_SCORE_PERCENTILE:g}th percentile of the random lemmas' best skill scores",
+            "max_ratio": f"{policy.MARGIN_PERCENTILE:g}th percentile of their second-skill/best-skill ratios "
+                         "(lemmas relating to at least one skill)",
+        },
+        "sample": {
+            "size": len(sample), "seed": seed, "population_size": len(words),
+            "population": "WordNet 3.0 lemmas (n, v, a), alphabetic, lower case, >= 3 letters, not an item name",
+            "unknown": null.unknown, "relating_to_a_skill": len(null.ratios),
+            "scoring_zero": sum(1 for b in null.best if b <= 0),
+        },
+        "null_quantiles": {
+            "best": {str(q): round(policy.percentile(null.best, q), 6) for q in QUANTILES} if null.best else {},
+            "ratio": {str(q): round(policy.percentile(null.ratios, q), 6) for q in QUANTILES} if null.ratios else {},
+        },
+        "scene": {"name": scene.name, "items": items},
+        "skills": {s: list(c) for s, c in sorted(uses.items())},
+        "store_manifest": {
+            "sources": memory.manifest.get("sources", []),
+            "counts": {k: v for k, v in memory.manifest.get("counts", {}).items() if k != "relations"},
+            "built_at": memory.manifest.get("built_at"),
+        },
+        "seconds": round(time.perf_counter() - started, 1),
+    }
+
+
+def write(entry: dict[str, Any], path: Path) -> None:
+    from htask.ontology.policy import POLICY_FORMAT
+
+    doc: dict[str, Any] = {"format": POLICY_FORMAT, "calibrations": []}
+    if path.exists():
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    doc["description"] = ("Thresholds of htask.ontology.policy, set from a null distribution of random WordNet "
+                          "lemmas by `python -m bench.calibrate_policy --write`; do not edit by hand.")
+    keep = [e for e in doc.get("calibrations", [])
+            if (e.get("measure"), e.get("store")) != (entry["measure"], entry["store"])]
+    doc["calibrations"] = sorted(keep + [entry], key=lambda e: (e["measure"], e["store"]))
+    path.write_text(json.dumps(doc, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+
+
+def main(argv: list[str]) -> None:
+    from htask.ontology.pipeline import understand
+    from htask.ontology.policy import Thresholds, decide, policy_path
+    from htask.ontology.store import open_memory
+    from htask.recipes.loader import load_builtin_recipes
+    from htask.recipes.scene import resolve_scene
+
+    parser = argparse.ArgumentParser(prog="python -m bench.calibrate_policy", description=__doc__.split("\n")[0])
+    parser.add_argument("--store", default=None)
+    parser.add_argument("--measure", default="jaccard")
+    parser.add_argument("--scene", default="table-1")
+    parser.add_argument("--size", type=int, default=1000)
+    parser.add_argument("--seed", type=int, default=20240601)
+    parser.add_argument("--write", action="store_true", help="update ontology/data/policy.json")
+    args = parser.parse_args(argv)
+
+    memory = open_memory(args.store)
+    scene = resolve_scene(args.scene)
+    entry = calibrate(memory, scene, args.measure, args.size, args.seed)
+    print(json.dumps({k: entry[k] for k in ("measure", "store", "min_score", "max_ratio", "sample",
+                                            "null_quantiles", "seconds")}, indent=2))
+    if args.write:
+        write(entry, policy_path())
+        print(f"wrote {policy_path()}")
+    thresholds = Thresholds(entry["min_score"], entry["max_ratio"], entry["measure"], entry["store"], entry)
+    recipes = load_builtin_recipes()
+    print(f"{'statement':<28} {'proposed':<9} {'decision':<16} {'best':>8} {'ratio':>6}")
+    for text in PAPER_STATEMENTS:
+        u = understand(text, scene, memory, measure=args.measure)
+        d = decide(u, scene, recipes, thresholds)
+        best = d.skill_scores.get(d.proposed or "", 0.0)
+        ratio = "-" if d.ratio is None else f"{d.ratio:.2f}"
+        print(f"{text:<28} {str(d.proposed):<9} {d.kind:<16} {best:>8.4f} {ratio:>6}")
+
+
+if __name__ == "__main__":
+    import sys
+
+    main(sys.argv[1:])
