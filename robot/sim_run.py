@@ -113,7 +113,8 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         frames = 0
         if recorder is not None:
             frames = recorder.save(record)
-        return SimRun(result, events, report, team, frames)
+        return SimRun(result, events, report, team, frames,
+                      {"final_positions": {name: pos.tolist() for name, pos in after.items()}})
     finally:
         if recorder is not None:
             recorder.detach()
