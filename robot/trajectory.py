@@ -62,6 +62,8 @@ class SampledTrajectory:
     optimal_duration_s: float = 0.0
     plan_time_s: float = 0.0
     gridpoints: int = 0
+    waypoints: np.ndarray | None = None
+    """The deduplicated joint waypoints it was timed over (for baselines and diagnostics)."""
 
     def __len__(self) -> int:
         return int(self.t.shape[0])
@@ -170,7 +172,7 @@ def time_parametrize(waypoints: np.ndarray | list, limits: JointLimits = BAXTER_
     q[0], q[-1] = pts[0], pts[-1]
     qd[0] = qd[-1] = 0.0
     return SampledTrajectory(t, q, qd, qdd, rate_hz, duration, time.perf_counter() - started,
-                             len(instance.problem_data.gridpoints))
+                             len(instance.problem_data.gridpoints), pts)
 
 
 def _sample(timed, path, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -1,0 +1,116 @@
+"""Simulation benchmark: speed of full skill runs, trajectory timing quality, one arm vs two.
+
+``python -m bench.sim [--quick]`` prints:
+
+1. real-time factor (simulated s / wall s) of tea and sandwich on the three
+   paper scenes in DIRECT mode, with the wall time split into planning
+   (IK + TOPP-RA + collision checks) and the rest (physics, control,
+   perception); and the bare physics step cost of the world for reference;
+2. TOPP-RA planning time per segment (all segments of those runs);
+3. each executed segment's duration against the TOPP-RA optimum and against
+   a constant-path-speed baseline over the same spline (whole run totals);
+4. makespan with one arm at a time (``--robots 1``) and with two arms, on the
+   paper scenes and on a variant of table-1 with the sugar moved to the
+   right arm's half (where the AND of tea can run on both arms at once).
+
+Numbers depend on the machine's load; run on a quiet machine to compare.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import statistics
+import sys
+import time
+
+SCENES = ("table-1", "table-2", "table-3")
+SKILLS = ("tea", "sandwich")
+
+
+def _run(skill: str, scene, robots: int):
+    from htask.recipes.loader import find_recipe
+    from htask.robot.sim_run import run_skill_in_sim
+
+    return run_skill_in_sim(find_recipe(skill), None, scene, robots=robots, seed=0)
+
+
+def _split_scene():
+    from htask.recipes.scene import resolve_scene
+
+    scene = resolve_scene("table-1")
+    objects = tuple(dataclasses.replace(o, position=(0.60, -0.52)) if o.instance == "Sugar" else o
+                    for o in scene.objects)
+    return dataclasses.replace(scene, name="table-1-split", objects=objects)
+
+
+def _step_cost(scene) -> float:
+    from htask.robot.sim_team import SOLVER_ITERATIONS
+    from htask.robot.world import World
+
+    with World(scene) as world:
+        world.client.setPhysicsEngineParameter(numSolverIterations=SOLVER_ITERATIONS)
+        world.step(240)
+        started = time.perf_counter()
+        world.step(1200)
+        return (time.perf_counter() - started) / 1200
+
+
+def main(argv: list[str]) -> None:
+    from htask.recipes.scene import resolve_scene
+    from htask.robot.trajectory import constant_velocity_duration
+
+    quick = "--quick" in argv
+    scenes = SCENES[:1] if quick else SCENES
+    print(f"bare physics step (table-1 world, no control): {_step_cost(resolve_scene('table-1')) * 1e3:.3f} ms "
+          f"(= {1 / 240 / _step_cost(resolve_scene('table-1')):.1f}x real time at most)")
+    print()
+    print(f"{'skill':<9}{'scene':<10}{'ok':<4}{'sim s':>7}{'wall s':>8}{'plan s':>8}{'RTF':>7}{'RTF excl. plan':>16}"
+          f"{'violations':>12}")
+    seg_times, executed, optimum, baseline = [], 0.0, 0.0, 0.0
+    action_plan, action_real = 0.0, 0.0
+    makespans: dict[tuple[str, str], dict[int, float]] = {}
+    for scene_name in scenes:
+        scene = resolve_scene(scene_name)
+        for skill in SKILLS:
+            run = _run(skill, scene, 2)
+            r = run.report
+            plan_s = run.team.stats.plan_time_s
+            sim, wall = r["sim_time_s"], r["wall_time_s"]
+            print(f"{skill:<9}{scene_name:<10}{'yes' if r['success'] else 'NO':<4}{sim:>7.1f}{wall:>8.1f}{plan_s:>8.1f}"
+                  f"{sim / wall:>7.1f}{sim / max(1e-9, wall - plan_s):>16.1f}{r['limit_violations']:>12}")
+            makespans.setdefault((skill, scene_name), {})[2] = sim
+            for plan in run.team.plans_used:
+                action_plan += plan.duration_s
+                for seg in [plan.to_hover] + plan.after_grasp + plan.after_release:
+                    traj = seg.traj
+                    if traj.empty or traj.waypoints is None:
+                        continue
+                    seg_times.append(traj.plan_time_s)
+                    executed += traj.duration_s
+                    optimum += traj.optimal_duration_s
+                    baseline += constant_velocity_duration(traj.waypoints)
+            action_real += sum(f.end_s - f.start_s for f in run.result.finished)
+    print()
+    if seg_times:
+        ms = sorted(t * 1e3 for t in seg_times)
+        print(f"TOPP-RA per segment: n={len(ms)}, median {statistics.median(ms):.1f} ms, "
+              f"mean {statistics.mean(ms):.1f} ms, max {ms[-1]:.1f} ms")
+    print(f"segment durations, all runs: executed (240 Hz samples) {executed:.2f} s, TOPP-RA optimum "
+          f"{optimum:.2f} s (+{(executed / optimum - 1) * 100:.2f} %), constant-speed baseline {baseline:.2f} s "
+          f"(TOPP-RA is {(1 - optimum / baseline) * 100:.0f} % shorter)")
+    print(f"whole actions: planned {action_plan:.1f} s, executed {action_real:.1f} s "
+          f"(includes lock waits; approach re-targets)")
+    print()
+    print(f"{'makespan':<10}{'scene':<15}{'1 arm s':>9}{'2 arms s':>10}{'speed-up':>10}")
+    extra = [] if quick else [("tea", _split_scene())]
+    for skill, scene in [(k, resolve_scene(s)) for s in scenes for k in SKILLS] + extra:
+        one = _run(skill, scene, 1).report
+        two = makespans.get((skill, scene.name), {}).get(2)
+        if two is None:
+            two = _run(skill, scene, 2).report["sim_time_s"]
+        print(f"{skill:<10}{scene.name:<15}{one['sim_time_s']:>9.1f}{two:>10.1f}{one['sim_time_s'] / two:>10.2f}"
+              f"{'' if one['success'] else '  (1 arm failed)'}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
