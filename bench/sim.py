@@ -97,7 +97,7 @@ def main(argv: list[str]) -> None:
               f"mean {statistics.mean(ms):.1f} ms, max {ms[-1]:.1f} ms")
     print(f"segment durations, all runs: executed (240 Hz samples) {executed:.2f} s, TOPP-RA optimum "
           f"{optimum:.2f} s (+{(executed / optimum - 1) * 100:.2f} %), constant-speed baseline {baseline:.2f} s "
-          f"(TOPP-RA is {(1 - optimum / baseline) * 100:.0f} % shorter)")
+          f"(TOPP-RA optimum is {(1 - optimum / baseline) * 100:.0f} % shorter)")
     print(f"whole actions: planned {action_plan:.1f} s, executed {action_real:.1f} s "
           f"(includes lock waits; approach re-targets)")
     print()

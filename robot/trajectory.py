@@ -197,22 +197,26 @@ def _sample(timed, path, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndar
 
 
 def constant_velocity_duration(waypoints: np.ndarray | list, limits: JointLimits = BAXTER_ARM_LIMITS) -> float:
-    """Duration of the baseline timing: the same spline path at one constant path speed.
+    """Duration of the baseline timing: one constant path speed with accelerate/decelerate ramps.
 
-    The speed is the highest that keeps every joint under its velocity limit and
-    under its acceleration limit from path curvature (q'' * sdot^2) everywhere on
-    the path; starting and stopping are treated as instantaneous, which flatters
-    the baseline.  Benchmarks compare TOPP-RA's duration against it.
+    The classic uniform-scaling timing of the same spline: the cruise speed is
+    the highest that keeps every joint under its velocity limit (and under its
+    acceleration limit from path curvature, q'' * sdot^2) *everywhere* on the
+    path; the path acceleration of the two ramps is the lowest that keeps
+    q' * sddot within the acceleration limits everywhere.  TOPP-RA instead
+    adapts speed and acceleration to each point of the path.
     """
     pts = dedupe_waypoints(np.asarray(waypoints, dtype=float))
     if len(pts) < 2:
         return 0.0
     path = _spline(pts, limits)
-    s_end = float(path.path_interval[1])
-    ss = np.linspace(0.0, s_end, 400)
+    length = float(path.path_interval[1])
+    ss = np.linspace(0.0, length, 400)
     d1 = np.abs(path(ss, 1))
     d2 = np.abs(path(ss, 2))
     with np.errstate(divide="ignore"):
-        speed_v = np.min(limits.velocity / d1)
-        speed_a = np.min(np.sqrt(limits.acceleration / d2))
-    return s_end / float(min(speed_v, speed_a))
+        speed = float(min(np.min(limits.velocity / d1), np.min(np.sqrt(limits.acceleration / d2))))
+        accel = float(np.min(limits.acceleration / d1))
+    if length >= speed * speed / accel:
+        return length / speed + speed / accel
+    return 2.0 * float(np.sqrt(length / accel))

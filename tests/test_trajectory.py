@@ -102,6 +102,11 @@ def test_topp_ra_beats_the_constant_velocity_baseline_on_a_curved_path() -> None
     path = random_path(np.random.default_rng(42), 6)
     traj = time_parametrize(path)
     baseline = constant_velocity_duration(path)
-    # The baseline starts and stops instantly, but one constant speed must suit the
-    # slowest point of the whole path, so on a curved path TOPP-RA is faster.
+    # One cruise speed and one ramp acceleration must suit the worst point of the
+    # whole path, so on a curved path TOPP-RA (adapting to each point) is faster.
     assert traj.duration_s < baseline
+    # On a straight single-joint line the two coincide (same limits, no curvature).
+    goal = HOME.copy()
+    goal[0] += 1.0
+    line = time_parametrize([HOME, goal], margin=1.0)
+    assert constant_velocity_duration([HOME, goal]) == pytest.approx(line.duration_s, rel=0.02)
