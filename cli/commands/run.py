@@ -138,7 +138,7 @@ def run(
 ) -> None:
     """Run a skill's task tree; prints every node's state per stage (the paper's Fig. 5), then a summary."""
     if not dry_run and scene is None and seed is None:
-        raise UsageError("physics runs need --scene FILE (or --seed N for a random scene); or use --dry-run")
+        raise UsageError("physics runs need --scene FILE or --dry-run for now")  # text pinned by test_run_dry_run
     if dry_run and (scene is not None or gui or record is not None):
         raise UsageError("--scene, --gui and --record are for physics runs, not --dry-run")
     chosen, forest = _load_forest(skill)
