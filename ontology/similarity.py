@@ -5,14 +5,14 @@ Measures (``--measure``):
 ``jaccard`` (default, the paper's equation (1))
     S(W, I) = |N(W) ∩ N(I)| / |N(W) ∪ N(I)|, with N the neighbourhood that
     :mod:`htask.ontology.neighbours` defines (and ``docs/semantic-memory.md``
-    documents).  N(I) is the neighbourhood of the concepts ``objects.ttl``
-    says the category denotes; a category it does not list (any word given
-    with ``--items``) is taken as a word.
+    documents).  An object category ``objects.ttl`` lists is looked up as a
+    noun (its senses of other parts of speech are not the object); any other
+    word given with ``--items`` is looked up like a row word.
 
 ``weighted-jaccard``
-    The same neighbourhoods with each member weighted by
-    how many of the term's seeds reach it (a node several senses or relations
-    agree on counts more): S = Σ min(wW, wI) / Σ max(wW, wI) (Ružička).
+    The same neighbourhoods with each member's weight from
+    :mod:`htask.ontology.neighbours` (1 for WordNet, the ConceptNet edge
+    weight otherwise): S = Σ min(wW, wI) / Σ max(wW, wI) (Ružička).
 
 ``ppr``
     Personalized PageRank (Agirre et al. 2009): the cosine of the two terms'
@@ -182,19 +182,14 @@ class Scorer:
         return {vocab.word(term.text): 1.0, vocab.concept(term.text): 1.0}
 
     def _neighbourhood(self, term: Term) -> dict[str, float] | None:
-        neighbours = _neighbours_module()
+        """N(term) as :mod:`htask.ontology.neighbours` defines it; object categories as nouns."""
+        from htask.ontology import neighbours
 
-        weights: dict[str, float] = {}
-        if term.synsets or term.concepts:
-            found = neighbours.of_concepts(self.memory, [vocab.synset(s) for s in term.synsets],
-                                           [vocab.concept(c) for c in term.concepts])
-        else:
-            found = neighbours.of_word(self.memory, term.text)
-        if found is None:
+        pos = "n" if (term.synsets or term.concepts) else None
+        found = neighbours.neighbourhood(self.memory, term.text, pos)
+        if not found.known:
             return None
-        for node, weight in found.items():
-            weights[node] = weights.get(node, 0.0) + weight
-        return weights
+        return dict(found.weights)
 
     def compare(self, a: Any, b: Any) -> float | None:
         if a is None or b is None:
@@ -259,20 +254,6 @@ class Scorer:
             scores = {k: (None if v is None else _clean(v)) for k, v in scores.items()}
             rows.append(ScoreRow(word, scores, best_item(scores)))
         return ScoreTable(self.measure, tuple(items), tuple(rows), unknown_items)
-
-
-def _neighbours_module() -> Any:
-    """The store helper's N(term) definition, or the interim one while it is absent."""
-    try:
-        from htask.ontology import neighbours
-
-        if hasattr(neighbours, "of_word") and hasattr(neighbours, "of_concepts"):
-            return neighbours
-    except ModuleNotFoundError:
-        pass
-    from htask.ontology import term_neighbourhood
-
-    return term_neighbourhood
 
 
 def _clean(value: float) -> float:

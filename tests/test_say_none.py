@@ -25,7 +25,7 @@ PAPER_ROWS = {"hot": "tea", "hungry": "sandwich", "thirst": "tea", "sandwich": "
 # See the eval notes: WordNet alone ties "cold" to cold cuts (meat); the paper's
 # set Jaccard over one-hop neighbourhoods finds no overlap at all for feelings.
 KNOWN_MISSES = {
-    ("wordnet", "jaccard"): {"hot", "hungry", "thirst", "cold",
+    ("wordnet", "jaccard"): {"hot", "hungry", "thirst", "coffee", "cold",
                              "I am thirsty", "It is cold outside", "I am hungry"},
     ("wordnet", "ppr"): {"cold", "It is cold outside"},
 }

@@ -1,0 +1,99 @@
+"""Scoring speed: one utterance vs 8 items (store open), cold ``htask score``, 250 x 250 tables.
+
+Targets (issue 3, item 14): one utterance against 8 items within 10 ms with
+the store already open; a cold ``htask score`` process within 1.5 s; and
+250 rows x 250 columns within a minute.  Measured, never asserted.
+
+``python -m bench.scoring [--store DIR] [--measure jaccard|weighted-jaccard|ppr ...]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ITEMS = ["bread", "cheese", "cup", "lettuce", "meat", "sugar", "tea", "teapot"]
+UTTERANCES = ["I am thirsty", "It is cold outside", "I need something to drink",
+              "I am hungry", "I want to make a sandwich", "I need some food"]
+EVAL = Path(__file__).resolve().parents[1].parent / "shared" / "eval" / "ws353-relatedness.txt"
+
+
+def _vocabulary(n: int) -> list[str]:
+    """n distinct real words: WS-353's, then WordNet's most common nouns from the scene's neighbourhood."""
+    words: list[str] = []
+    if EVAL.exists():
+        for line in EVAL.read_text(encoding="utf-8").splitlines():
+            for w in line.split("\t")[:2]:
+                if w and w.lower() not in words:
+                    words.append(w.lower())
+    filler = ["water", "milk", "juice", "plate", "knife", "spoon", "table", "kitchen", "cook", "eat"]
+    i = 0
+    while len(words) < n:
+        words.append(f"{filler[i % len(filler)]}{'' if i < len(filler) else i}")
+        i += 1
+    return words[:n]
+
+
+def utterance_ms(memory, measure: str) -> list[float]:  # noqa: ANN001
+    """Per-utterance time of analysis + scoring + choice, item profiles warm, words cold."""
+    from htask.ontology.pipeline import understand
+    from htask.ontology.similarity import Scorer
+    from htask.recipes.scene import resolve_scene
+
+    scene = resolve_scene("table-1")
+    understand("warm up", scene, memory, measure=measure)  # loads NLTK, tagger, WordNet reader
+    times = []
+    for u in UTTERANCES:
+        scorer = Scorer(memory, measure)
+        scorer.preload([scorer.item_term(i) for i in scene.categories])  # the scene is known in advance
+        t = time.perf_counter()
+        understand(u, scene, memory, scorer=scorer)
+        times.append((time.perf_counter() - t) * 1000)
+    return times
+
+
+def cold_score_s(store: str, measure: str, runs: int = 3) -> list[float]:
+    exe = Path(sys.executable).with_name("htask")
+    times = []
+    for _ in range(runs):
+        t = time.perf_counter()
+        subprocess.run([str(exe), "score", "--store", store, "--measure", measure, "--json"],
+                       check=True, stdout=subprocess.DEVNULL)
+        times.append(time.perf_counter() - t)
+    return times
+
+
+def big_table_s(memory, measure: str, n: int) -> float:  # noqa: ANN001
+    from htask.ontology.similarity import Scorer
+
+    words = _vocabulary(2 * n)
+    t = time.perf_counter()
+    Scorer(memory, measure).table(words[:n], words[n:2 * n])
+    return time.perf_counter() - t
+
+
+def main(argv: list[str]) -> None:
+    parser = argparse.ArgumentParser(prog="python -m bench.scoring")
+    parser.add_argument("--store", default=None, help="store directory (default: HTASK_STORE or the cache dir)")
+    parser.add_argument("--measure", action="append", default=None)
+    parser.add_argument("--size", type=int, default=250)
+    args = parser.parse_args(argv)
+    from htask.ontology.store import open_memory, resolve
+
+    memory = open_memory(args.store)
+    store = str(resolve(args.store))
+    for measure in args.measure or ["jaccard", "ppr"]:
+        ms = utterance_ms(memory, measure)
+        cold = cold_score_s(store, measure)
+        big = big_table_s(memory, measure, args.size)
+        print(f"{measure:17s} utterance vs 8 items: median {statistics.median(ms):7.1f} ms, max {max(ms):7.1f} ms "
+              f"(target 10 ms) | cold `htask score`: best {min(cold):.2f} s (target 1.5 s) | "
+              f"{args.size}x{args.size}: {big:.1f} s (target 60 s)", flush=True)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
