@@ -61,8 +61,8 @@ def main(argv: list[str]) -> None:
 
     quick = "--quick" in argv
     scenes = SCENES[:1] if quick else SCENES
-    print(f"bare physics step (table-1 world, no control): {_step_cost(resolve_scene('table-1')) * 1e3:.3f} ms "
-          f"(= {1 / 240 / _step_cost(resolve_scene('table-1')):.1f}x real time at most)")
+    step = _step_cost(resolve_scene("table-1"))
+    print(f"bare physics step (table-1 world, no control): {step * 1e3:.3f} ms (= {1 / 240 / step:.1f}x real time at most)")
     print()
     print(f"{'skill':<9}{'scene':<10}{'ok':<4}{'sim s':>7}{'wall s':>8}{'plan s':>8}{'RTF':>7}{'RTF excl. plan':>16}"
           f"{'violations':>12}")
