@@ -330,6 +330,9 @@ def execution_lines(turn: Turn, tree: SkillTree | None) -> list[str]:
     lines = [f"Skill {tree.skill}: {tree.name} - robots {', '.join(ex.robots)}", ""]
     lines.extend(render_stages(stages, rows, ex.robots).splitlines())
     lines.extend(render_summary(ex.report).splitlines())
+    if "moved_objects" in ex.report:  # the simulator's own account of the world
+        moved = ", ".join(ex.report["moved_objects"]) or "none"
+        lines.append(f"Moved objects: {moved}; joint limit violations: {ex.report.get('limit_violations', 0)}")
     return lines
 
 

@@ -145,14 +145,14 @@ def load_thresholds(measure: str, manifest: Mapping[str, Any] | None, path: Path
     source = path or policy_path()
     key = store_key(manifest)
     if not source.exists():
-        return Thresholds(None, None, measure, key, {"note": f"no calibration file at {source}"})
+        return Thresholds(None, None, measure, key, {"note": f"no calibration file {source.name}"})
     doc = _read(str(source))
     for entry in doc["calibrations"]:
         if entry.get("measure") == measure and entry.get("store") == key:
             ratio = entry.get("max_ratio")
             return Thresholds(float(entry["min_score"]), None if ratio is None else float(ratio), measure, key, entry)
     return Thresholds(None, None, measure, key,
-                      {"note": f"no calibration for measure '{measure}' on a {key} store in {source}"})
+                      {"note": f"no calibration for measure '{measure}' on a {key} store in {source.name}"})
 
 
 # --------------------------------------------------------------------------- calibration (pure)

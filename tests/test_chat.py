@@ -1,0 +1,189 @@
+"""``htask chat``: the dialogue state machine (scripted agent) and the command with lines piped in."""
+
+from __future__ import annotations
+
+import io
+import json
+from types import SimpleNamespace
+
+import pytest
+
+from htask.ontology import policy
+from htask.ontology.conversation import ASKING, CONFIRMING, IDLE, Conversation, match_skills, words_of
+from htask.recipes.loader import load_builtin_recipes
+
+RECIPES = load_builtin_recipes()
+
+
+def decision(kind: str, skill: str | None = None, candidates: tuple[str, ...] = ("tea", "sandwich"),
+             missing: tuple = ()) -> policy.Decision:
+    return policy.Decision(kind, skill if kind == policy.ACT else None, skill, candidates, {}, None, missing)
+
+
+class ScriptedAgent:
+    """Answers each request from a table; records what it was asked to perform."""
+
+    def __init__(self, table: dict[str, policy.Decision], feeling: str | None = None) -> None:
+        self.table = table
+        self.feeling = feeling
+        self.performed: list[str] = []
+        self.recipes = RECIPES
+
+    def consider(self, text: str):
+        choice = SimpleNamespace(chosen_object=None)
+        return SimpleNamespace(decision=self.table.get(text, decision(policy.ASK_NOTHING)), feeling=self.feeling,
+                               understanding=SimpleNamespace(choice=choice))
+
+    def decide_skill(self, skill: str) -> policy.Decision:
+        return decision(policy.ACT, skill, (skill,))
+
+    def lemmas(self, text: str) -> list[str]:
+        return words_of(text) + [w[:-2] for w in words_of(text) if w.endswith("es")]
+
+    def perform(self, skill: str, feeling, obj):
+        self.performed.append(skill)
+        return SimpleNamespace(success=True, to_json=lambda: {"skill": skill, "success": True})
+
+
+def texts(replies) -> list[str]:
+    return [r.text for r in replies]
+
+
+def test_vague_request_asks_then_an_answer_acts() -> None:
+    agent = ScriptedAgent({}, feeling="peckish")
+    talk = Conversation(agent)
+    question = talk.hear("I fancy something")
+    assert talk.state == ASKING and question[0].kind == "question"
+    assert "make tea (tea)" in question[0].text and "make a sandwich (sandwich)" in question[0].text
+    answer = talk.hear("tea, please")
+    assert [r.kind for r in answer] == ["accept", "done"]
+    assert answer[0].text == "You sound peckish. I'll make you a cup of tea."
+    assert answer[1].text == "Your tea is ready."
+    assert agent.performed == ["tea"] and talk.state == IDLE
+
+
+def test_answers_name_a_skill_by_name_or_object() -> None:
+    for answer, skill in [("the sandwich", "sandwich"), ("Sandwiches!", "sandwich"), ("some bread", "sandwich"),
+                          ("a cup of tea", "tea"), ("sugar", "tea")]:
+        agent = ScriptedAgent({})
+        talk = Conversation(agent)
+        talk.hear("hmm")
+        talk.hear(answer)
+        assert agent.performed == [skill], answer
+
+
+def test_no_never_mind_cancels() -> None:
+    agent = ScriptedAgent({})
+    talk = Conversation(agent)
+    talk.hear("hmm")
+    out = talk.hear("no, never mind")
+    assert texts(out) == ["All right, never mind."] and talk.state == IDLE and agent.performed == []
+
+
+def test_yes_answers_a_single_candidate_question() -> None:
+    agent = ScriptedAgent({"odd": decision(policy.ASK_LOW, "tea", ("tea",))})
+    talk = Conversation(agent)
+    assert talk.hear("odd")[0].text == "I'm not sure I understood. Would you like me to make tea?"
+    talk.hear("yes")
+    assert agent.performed == ["tea"]
+
+
+def test_an_unrelated_answer_is_a_new_request() -> None:
+    agent = ScriptedAgent({"I want a sandwich": decision(policy.ACT, "sandwich", ("sandwich",))})
+    talk = Conversation(agent)
+    talk.hear("hmm")
+    talk.hear("I want a sandwich")
+    assert agent.performed == ["sandwich"]
+
+
+def test_confirm_asks_before_acting() -> None:
+    agent = ScriptedAgent({"I am thirsty": decision(policy.ACT, "tea", ("tea",))}, feeling="thirsty")
+    talk = Conversation(agent, confirm=True)
+    offer = talk.hear("I am thirsty")
+    assert talk.state == CONFIRMING and agent.performed == []
+    assert offer[0].text == "You sound thirsty. I'll make you a cup of tea. Shall I go ahead? (yes/no)"
+    talk.hear("yes please")
+    assert agent.performed == ["tea"]
+    talk.hear("I am thirsty")
+    assert texts(talk.hear("no"))[0] == "All right, I won't make tea."
+    assert agent.performed == ["tea"] and talk.state == IDLE
+
+
+def test_missing_objects_are_reported_not_started() -> None:
+    agent = ScriptedAgent({"coffee please": decision(policy.MISSING, "coffee", (), (("Mug", "mug"),))})
+    out = Conversation(agent).hear("coffee please")
+    assert out[0].kind == "missing" and "mug (for Mug)" in out[0].text and agent.performed == []
+
+
+def test_several_requests_and_goodbye() -> None:
+    agent = ScriptedAgent({"a": decision(policy.ACT, "tea", ("tea",)), "b": decision(policy.ACT, "sandwich", ("sandwich",))})
+    talk = Conversation(agent)
+    for line in ["a", "", "b", "bye", "a"]:
+        if not talk.finished:
+            talk.hear(line)
+    assert agent.performed == ["tea", "sandwich"] and talk.finished
+
+
+def test_match_skills_uses_ids_names_and_categories() -> None:
+    assert match_skills(["tea"], ("tea", "sandwich"), RECIPES) == ["tea"]
+    assert match_skills(["lettuce"], ("tea", "sandwich"), RECIPES) == ["sandwich"]
+    assert match_skills(["bicycle"], ("tea", "sandwich"), RECIPES) == []
+    assert match_skills(["coffee"], ("tea",), RECIPES) == []  # not a candidate
+
+
+# --------------------------------------------------------------------------- the command
+
+
+@pytest.fixture
+def chat(cli, request, monkeypatch):
+    from _store_access import store_location
+
+    location = store_location(request, "wordnet")
+
+    def run(lines: list[str], *options: str):
+        monkeypatch.setattr("sys.stdin", io.StringIO("".join(line + "\n" for line in lines)))
+        return cli("chat", "--robot", "none", "--store", location, *options)
+
+    return run
+
+
+def robot_lines(stdout: str) -> list[str]:
+    return [line[len("robot> "):] for line in stdout.splitlines() if line.startswith("robot> ")]
+
+
+@pytest.mark.slow
+def test_chat_asks_then_acts_on_the_answer(chat) -> None:
+    result = chat(["Oh.", "tea, please"])  # "Oh." has no noun, verb or adjective to go on
+    assert result.code == 0, result.stderr
+    said = robot_lines(result.stdout)
+    assert len(said) == 2
+    assert "make tea (tea)" in said[0] and "make a sandwich (sandwich)" in said[0]
+    assert said[1] == "I'll make you a cup of tea."
+    assert "you> " in result.stderr and "you> " not in result.stdout
+
+
+@pytest.mark.slow
+def test_chat_never_mind_then_two_requests(chat) -> None:
+    result = chat(["Oh.", "no, never mind", "Oh.", "the sandwich", "Oh.", "tea, please"])
+    assert result.code == 0, result.stderr
+    said = robot_lines(result.stdout)
+    assert said[1] == "All right, never mind."
+    assert said[3] == "I'll make you a sandwich." and said[5] == "I'll make you a cup of tea."
+
+
+@pytest.mark.slow
+def test_chat_confirm_and_json(chat) -> None:
+    result = chat(["Oh.", "the sandwich", "yes", "Oh.", "tea", "no"], "--confirm", "--json")
+    assert result.code == 0, result.stderr
+    doc = json.loads(result.stdout)
+    kinds = [[r["kind"] for r in turn["replies"]] for turn in doc["turns"]]
+    assert kinds == [["question"], ["confirm"], ["accept"], ["question"], ["confirm"], ["cancel"]]
+    assert doc["turns"][2]["replies"][0]["skill"] == "sandwich"
+    assert doc["confirm"] is True
+
+
+@pytest.mark.slow
+def test_chat_acts_on_a_clear_request(chat) -> None:
+    result = chat(["I want to make a sandwich"])
+    assert result.code == 0, result.stderr
+    assert robot_lines(result.stdout) == ["I'll make you a sandwich."]
