@@ -79,7 +79,7 @@ objects:
   - instance: Cheese
     category: cheese
     tag: 9
-    pose: {position: [0.60, 0.16], yaw_deg: 0}
+    pose: {position: [0.58, 0.20], yaw_deg: 0}
     shape: box
     size: [0.040, 0.060, 0.030]
     mass_kg: 0.08

@@ -3,7 +3,7 @@
 # objects stand on the table top, so only x, y and yaw are given.
 htask_scene: 1
 name: table-3
-description: Both skills' objects mixed across the table.
+description: Both skills' objects mixed across the table; tea and sugar on opposite sides.
 table:
   top_height_m: 0.775      # Rethink's Gazebo cafe table (fact sheet section 1)
   center: [0.80, 0.0]
@@ -15,7 +15,7 @@ objects:
   - instance: Cup
     category: cup
     tag: 1
-    pose: {position: [0.66, -0.34], yaw_deg: 0}
+    pose: {position: [0.68, 0.30], yaw_deg: 0}
     shape: cylinder
     size: [0.022, 0.080]
     mass_kg: 0.12
@@ -31,7 +31,7 @@ objects:
   - instance: Sugar
     category: sugar
     tag: 3
-    pose: {position: [0.70, 0.28], yaw_deg: 0}
+    pose: {position: [0.56, -0.28], yaw_deg: 0}
     shape: cylinder
     size: [0.020, 0.090]
     mass_kg: 0.15
@@ -55,7 +55,7 @@ objects:
   - instance: Bread2
     category: bread
     tag: 6
-    pose: {position: [0.52, 0.26], yaw_deg: 0}
+    pose: {position: [0.52, 0.24], yaw_deg: 0}
     shape: box
     size: [0.040, 0.080, 0.025]
     mass_kg: 0.05
@@ -63,7 +63,7 @@ objects:
   - instance: Meat
     category: meat
     tag: 7
-    pose: {position: [0.56, -0.42], yaw_deg: 0}
+    pose: {position: [0.58, -0.42], yaw_deg: 0}
     shape: box
     size: [0.040, 0.070, 0.020]
     mass_kg: 0.06
@@ -71,7 +71,7 @@ objects:
   - instance: Lettuce
     category: lettuce
     tag: 8
-    pose: {position: [0.68, 0.42], yaw_deg: 0}
+    pose: {position: [0.68, 0.44], yaw_deg: 0}
     shape: box
     size: [0.040, 0.070, 0.020]
     mass_kg: 0.03
@@ -79,7 +79,7 @@ objects:
   - instance: Cheese
     category: cheese
     tag: 9
-    pose: {position: [0.60, 0.16], yaw_deg: 0}
+    pose: {position: [0.60, 0.20], yaw_deg: 0}
     shape: box
     size: [0.040, 0.060, 0.030]
     mass_kg: 0.08
