@@ -8,7 +8,8 @@ Definition (docs/semantic-memory.md holds the same text; keep them in step):
    rank <= ``spec.senses`` within their part of speech (rank 1 = WordNet's most
    frequent sense; ``senses=None`` takes them all) - plus the ConceptNet concept
    ``/c/en/<word>`` when the store has it.  Seeds are at hop 0.
-3. Expansion, ``spec.hops`` times, from the nodes of the previous hop:
+3. Expansion from the nodes of the previous hop, ``spec.hops`` (default 2) times
+   for WordNet and ``spec.conceptnet_hops`` (default 1) times for ConceptNet:
    * synset -> synset over every WordNet pointer whose row in
      :mod:`htask.ontology.relations` has ``neighbourhood=True``, followed in the
      direction WordNet states it (WordNet stores each inverse explicitly);
@@ -19,8 +20,9 @@ Definition (docs/semantic-memory.md holds the same text; keep them in step):
      edges whose weight is below ``spec.min_weight``.
 4. N(term) is the set of synset and concept IRIs reached, seeds included.  Each
    node records the hop it was first reached at and a weight: 1.0 for seeds and
-   WordNet edges, the ConceptNet edge weight (the largest, over parallel edges
-   and over the edges that first reach it) otherwise.
+   WordNet edges, the ConceptNet edge weight otherwise (the largest over the
+   edges that first reach it; a triple's weight is 1.0 unless its edge node
+   gives weights, then their maximum - see :mod:`htask.ontology.conceptnet_source`).
 
 WordNet and ConceptNet meet at the word node: ``cup`` seeds both ``cup.n.01``...
 and ``/c/en/cup``, so an intersection can come from either source.
@@ -44,7 +46,8 @@ class NeighbourhoodSpec:
     """The knobs of the definition above; the defaults are what scoring uses."""
 
     senses: int | None = None  # senses per part of speech (by rank); None = all
-    hops: int = 2
+    hops: int = 2  # WordNet hops
+    conceptnet_hops: int = 1  # ConceptNet hubs (food, person) reach tens of thousands of nodes at 2
     min_weight: float = 0.0  # ConceptNet edges lighter than this are not followed
 
 
@@ -106,6 +109,20 @@ _SENSE_PREDICATES = frozenset(
 )
 
 
+def _iri_list(iris: frozenset[str]) -> str:
+    return ", ".join(f"<{i}>" for i in sorted(iris))
+
+
+# %VALUES% is replaced by IRIs serialised by pyoxigraph (NamedNode.__str__), never by user text.
+_SYNSET_EDGE_QUERY = f"""SELECT ?s ?p ?o WHERE {{
+  VALUES ?s {{ %VALUES% }}
+  {{ ?s ?p ?o . FILTER(?p IN ({_iri_list(_SYNSET_PREDICATES)})) }}
+  UNION
+  {{ ?sense <{vocab.P_SYNSET}> ?s . ?sense ?p ?t . FILTER(?p IN ({_iri_list(_SENSE_PREDICATES)}))
+     ?t <{vocab.P_SYNSET}> ?o . }}
+}}"""
+
+
 def _relation_key(predicate: str) -> str:
     row = relations.by_predicate(predicate)
     return f"{row.source}:{row.key}" if row is not None else predicate
@@ -164,33 +181,41 @@ class _LocalAccess(_Access):
         return any(True for _ in self.db.quads_for_pattern(node, self.rdf_type, None, None))
 
     def synset_edges(self, synsets: list[str]) -> list[tuple[str, str, str]]:
-        out = []
-        db = self.db
-        for iri in synsets:
-            node = self.ox.NamedNode(iri)
-            for q in db.quads_for_pattern(node, None, None, None):
-                if q.predicate.value in _SYNSET_PREDICATES:
-                    out.append((iri, q.predicate.value, q.object.value))
-            for sq in db.quads_for_pattern(None, self.p_synset, node, None):
-                for q in db.quads_for_pattern(sq.subject, None, None, None):
-                    if q.predicate.value in _SENSE_PREDICATES:
-                        for target in self._objects(q.object, self.p_synset):
-                            out.append((iri, q.predicate.value, target.value))
+        # One SPARQL query per frontier, evaluated inside Oxigraph: a synset has
+        # many triples that are not pointers (gloss, labels, senses), and
+        # filtering them in Rust is several times faster than in Python.
+        out: list[tuple[str, str, str]] = []
+        for i in range(0, len(synsets), 500):
+            values = " ".join(str(self.ox.NamedNode(iri)) for iri in synsets[i : i + 500])
+            query = _SYNSET_EDGE_QUERY.replace("%VALUES%", values)
+            for row in self.db.query(query):
+                out.append((row[0].value, row[1].value, row[2].value))
         return out
 
     def concept_edges(self, concepts: list[str]) -> list[tuple[str, str, str, float]]:
         out = []
         db = self.db
+        cn_rel = vocab.CN_REL
         for iri in concepts:
             node = self.ox.NamedNode(iri)
-            for here, there in ((self.p_subj, self.p_obj), (self.p_obj, self.p_subj)):
+            weights: dict[tuple[str, str, str], float] = {}
+            for here in (self.p_subj, self.p_obj):
                 for eq in db.quads_for_pattern(None, here, node, None):
                     e = eq.subject
-                    rel = self._objects(e, self.p_rel)
-                    other = self._objects(e, there)
-                    weight = self._objects(e, self.p_weight)
-                    if rel and other:
-                        out.append((iri, rel[0].value, other[0].value, float(weight[0].value) if weight else 1.0))
+                    s, rel, o = self._objects(e, self.p_subj), self._objects(e, self.p_rel), self._objects(e, self.p_obj)
+                    ws = [float(w.value) for w in self._objects(e, self.p_weight)]
+                    if s and rel and o and ws:
+                        weights[(s[0].value, rel[0].value, o[0].value)] = max(ws)
+            for q in db.quads_for_pattern(node, None, None, None):
+                p = q.predicate.value
+                if p.startswith(cn_rel):
+                    o = q.object.value
+                    out.append((iri, p, o, weights.get((iri, p, o), 1.0)))
+            for q in db.quads_for_pattern(None, None, node, None):
+                p = q.predicate.value
+                if p.startswith(cn_rel):
+                    s = q.subject.value
+                    out.append((iri, p, s, weights.get((s, p, iri), 1.0)))
         return out
 
 
@@ -244,13 +269,20 @@ class _SparqlAccess(_Access):
     def concept_edges(self, concepts: list[str]) -> list[tuple[str, str, str, float]]:
         out = []
         for chunk in self._chunks(concepts):
-            q = f"""SELECT ?c ?rel ?other ?w WHERE {{ {self._values('c', chunk)}
-                {{ ?e <{vocab.P_EDGE_SUBJECT}> ?c ; <{vocab.P_EDGE_OBJECT}> ?other . }}
-                UNION {{ ?e <{vocab.P_EDGE_OBJECT}> ?c ; <{vocab.P_EDGE_SUBJECT}> ?other . }}
-                ?e <{vocab.P_EDGE_RELATION}> ?rel .
-                OPTIONAL {{ ?e <{vocab.P_WEIGHT}> ?w }} }}"""
+            q = f"""SELECT ?c ?rel ?other ?s ?o ?w WHERE {{ {self._values('c', chunk)}
+                {{ ?c ?rel ?other . BIND(?c AS ?s) BIND(?other AS ?o) }}
+                UNION {{ ?other ?rel ?c . BIND(?other AS ?s) BIND(?c AS ?o) }}
+                FILTER(STRSTARTS(STR(?rel), "{vocab.CN_REL}"))
+                OPTIONAL {{ ?e <{vocab.P_EDGE_SUBJECT}> ?s ; <{vocab.P_EDGE_RELATION}> ?rel ;
+                              <{vocab.P_EDGE_OBJECT}> ?o ; <{vocab.P_WEIGHT}> ?w }} }}"""
+            best: dict[tuple[str, str, str, str, str], float | None] = {}
             for r in self.memory.query(q):
-                out.append((str(r.c), str(r.rel), str(r.other), float(r.w) if r.w is not None else 1.0))
+                k = (str(r.c), str(r.rel), str(r.other), str(r.s), str(r.o))
+                w = float(r.w) if r.w is not None else None
+                old = best.get(k)
+                best[k] = w if old is None else (old if w is None else max(old, w))
+            for (c, rel, other, _s, _o), w in best.items():
+                out.append((c, rel, other, 1.0 if w is None else w))
         return out
 
 
@@ -305,7 +337,7 @@ def _compute(access: _Access, norm: str, pos: str | None, spec: NeighbourhoodSpe
     frontier = seeds
     for hop in range(1, spec.hops + 1):
         synsets = [n for n in frontier if n.startswith(vocab.WN)]
-        concepts = [n for n in frontier if n.startswith(vocab.CN_CONCEPT_EN)]
+        concepts = [n for n in frontier if n.startswith(vocab.CN_CONCEPT_EN)] if hop <= spec.conceptnet_hops else []
         found: dict[str, float] = {}
         for s, p, o in access.synset_edges(synsets):
             result.edges.append(Edge(s, _relation_key(p), o, 1.0))

@@ -20,7 +20,6 @@ go through rdflib's API (:attr:`SemanticMemory.graph`) over oxrdflib.
 
 from __future__ import annotations
 
-import io
 import itertools
 import json
 import os
@@ -113,6 +112,7 @@ class BuildStats:
     concepts: int = 0
     conceptnet_edges: int = 0
     relations: Counter[str] = field(default_factory=Counter)
+    conceptnet: dict[str, Any] | None = None  # the ConceptNet reader's own counts
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -128,90 +128,55 @@ class BuildStats:
         }
 
 
-_NT_ESCAPES = str.maketrans({"\\": "\\\\", '"': '\\"', "\n": "\\n", "\r": "\\r"})
+def _load_in_pieces(db: pyoxigraph.Store, chunks: Iterator[str], per_piece: int) -> None:
+    """Bulk-load N-Triples text ``per_piece`` chunks at a time.
 
-
-def ntriple(s: str, p: str, o: Any) -> str:
-    """One N-Triples line; ``o`` is an IRI string or a (text, datatype, language) literal tuple.
-
-    Bulk loads hand Oxigraph N-Triples text rather than Python term objects:
-    parsing happens in Rust and a build is several times faster.
+    One bulk load of everything buffers over a gigabyte inside Oxigraph; pieces
+    of a few hundred thousand triples keep the peak well under that at the same
+    speed (each piece becomes its own sorted files, merged by RocksDB later).
     """
-    if isinstance(o, str):
-        return f"<{s}> <{p}> <{o}> .\n"
-    value, datatype, language = o
-    text = value.translate(_NT_ESCAPES)
-    if language:
-        return f'<{s}> <{p}> "{text}"@{language} .\n'
-    if datatype:
-        return f'<{s}> <{p}> "{text}"^^<{datatype}> .\n'
-    return f'<{s}> <{p}> "{text}" .\n'
+    import pyoxigraph as ox
 
-
-class _LineStream(io.RawIOBase):
-    """A binary file object that reads N-Triples lines from a generator, without a temp file."""
-
-    def __init__(self, lines: Iterator[str]) -> None:
-        self._lines = lines
-        self._buffer = b""
-
-    def readable(self) -> bool:
-        return True
-
-    def readinto(self, target: Any) -> int:
-        size = len(target)
-        while len(self._buffer) < size:
-            chunk = "".join(itertools.islice(self._lines, 4096))
-            if not chunk:
-                break
-            self._buffer += chunk.encode("utf-8")
-        data, self._buffer = self._buffer[:size], self._buffer[size:]
-        target[: len(data)] = data
-        return len(data)
+    while True:
+        piece = "".join(itertools.islice(chunks, per_piece))
+        if not piece:
+            return
+        db.bulk_load(piece.encode("utf-8"), ox.RdfFormat.N_TRIPLES)
 
 
 def _wordnet_lines(stats: BuildStats, progress: Progress | None) -> Iterator[str]:
     from htask.ontology import wordnet_source
 
     counts = wordnet_source.WordNetCounts()
-    rel_of = {r.predicate: r.key for r in relations.WORDNET_RELATIONS}
-    rel_counter = stats.relations
-    n = 0
-    for s, p, o in wordnet_source.iter_triples(counts=counts):
-        key = rel_of.get(p)
-        if key is not None:
-            rel_counter["wn:" + key] += 1
-        n += 1
-        if progress is not None and n % 20000 == 0:
-            progress("WordNet", counts.synsets, WORDNET_SYNSETS_TOTAL)
-        yield ntriple(s, p, o)
-    stats.triples += n
+    for n, chunk in enumerate(wordnet_source.iter_ntriples(counts=counts), 1):
+        if progress is not None and n % 5000 == 0:
+            progress("WordNet", n, WORDNET_SYNSETS_TOTAL)
+        yield chunk
+    stats.triples += counts.triples
     stats.synsets += counts.synsets
     stats.senses += counts.senses
     stats.words += counts.words
+    for key, count in counts.relations.items():
+        stats.relations["wn:" + key] += count
     if progress is not None:
         progress("WordNet", counts.synsets, WORDNET_SYNSETS_TOTAL)
 
 
-def _conceptnet_lines(
-    path: Path, stats: BuildStats, progress: Progress | None, known_words: set[str]
-) -> Iterator[str]:
+def _conceptnet_lines(path: Path, stats: BuildStats, progress: Progress | None, known_words: set[str]) -> Iterator[str]:
     from htask.ontology import conceptnet_source
 
     reader = conceptnet_source.ConceptNetReader(path)
-    n = 0
-    for s, p, o in reader.iter_triples(known_words=known_words):
-        n += 1
+    for n, chunk in enumerate(reader.iter_ntriples(known_words=known_words), 1):
         if progress is not None and n % 20000 == 0:
             progress("ConceptNet", reader.bytes_read, reader.total_bytes)
-        yield ntriple(s, p, o)
-    stats.triples += n
+        stats.triples += chunk.count("\n")
+        yield chunk
     stats.concepts += reader.counts.concepts
     stats.words += reader.counts.new_words
     stats.conceptnet_edges += reader.counts.edges
     for relation, count in reader.counts.relations.items():
         stats.relations["cn:" + relation] += count
-    stats.conceptnet_stats = reader.counts.as_dict()  # type: ignore[attr-defined]
+    stats.conceptnet = reader.counts.as_dict()
     if progress is not None:
         progress("ConceptNet", reader.total_bytes, reader.total_bytes)
 
@@ -303,12 +268,11 @@ def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, s
         sources.append({"kind": "conceptnet", "path": str(Path(conceptnet).resolve()), "sha256": _sha256(Path(conceptnet))})
     stats = BuildStats()
     db = ox.Store(str(tmp / "oxigraph"))
-    nt = ox.RdfFormat.N_TRIPLES
     try:
-        db.bulk_load(_LineStream(_wordnet_lines(stats, progress)), nt)
+        _load_in_pieces(db, _wordnet_lines(stats, progress), per_piece=12_000)  # synsets: ~250k triples
         if conceptnet is not None:
             known = _word_keys(db)
-            db.bulk_load(_LineStream(_conceptnet_lines(Path(conceptnet), stats, progress, known)), nt)
+            _load_in_pieces(db, _conceptnet_lines(Path(conceptnet), stats, progress, known), per_piece=50_000)
         manifest: dict[str, Any] = {
             "format": FORMAT_VERSION,
             "htask_version": _htask_version(),
@@ -317,8 +281,8 @@ def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, s
             "sources": sources,
             "counts": stats.as_dict(),
         }
-        if getattr(stats, "conceptnet_stats", None):
-            manifest["conceptnet"] = stats.conceptnet_stats  # type: ignore[attr-defined]
+        if stats.conceptnet is not None:
+            manifest["conceptnet"] = stats.conceptnet
         text = json.dumps(manifest, indent=2, sort_keys=False)
         # The manifest also lives in the graph, so an endpoint loaded from an export carries it.
         db.add(ox.Quad(ox.NamedNode(vocab.MANIFEST), ox.NamedNode(vocab.schema("manifestJson")), ox.Literal(text)))

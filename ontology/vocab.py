@@ -11,7 +11,7 @@ Layout (``BASE`` is a reserved ``.invalid`` host: these are names, not addresses
 * sense    ``BASE/wn/sense/cup.n.01.cup``  (a lemma of a synset: NLTK's lemma name)
 * word     ``BASE/word/cup``               (shared by WordNet lemmas and ConceptNet concepts)
 * concept  ``http://conceptnet.io/c/en/cup`` (ConceptNet's own IRI for the concept)
-* edge     ``BASE/edge/<hash>``            (one ConceptNet assertion, carries its weight)
+* edge     ``BASE/edge/<hash>``            (a ConceptNet triple's node, carries its weights)
 * WordNet predicates ``BASE/wnrel/hypernym``; ConceptNet predicates ``http://conceptnet.io/r/IsA``
 * schema terms ``BASE/schema#Synset`` and friends.
 """
@@ -155,9 +155,9 @@ def concept_text(uri_or_text: str) -> str:
     return normalise_word(uri_or_text)
 
 
-def edge(edge_uri: str) -> str:
-    """IRI of a ConceptNet assertion, from its ``/a/[...]`` URI (hashed: those URIs hold brackets)."""
-    digest = hashlib.blake2b(edge_uri.encode("utf-8"), digest_size=12).hexdigest()
+def edge(key: str) -> str:
+    """IRI of a weighted ConceptNet edge node, from a string naming the edge (hashed: short, and safe)."""
+    digest = hashlib.blake2b(key.encode("utf-8"), digest_size=12).hexdigest()
     return EDGE + digest
 
 

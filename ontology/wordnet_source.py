@@ -15,13 +15,14 @@ import hashlib
 import os
 import shutil
 from collections.abc import Iterator
-from dataclasses import dataclass
+from collections import Counter
+from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from htask.core.errors import StoreError
-from htask.ontology import relations, vocab
+from htask.ontology import ntriples, relations, vocab
 
 if TYPE_CHECKING:  # pragma: no cover
     from nltk.corpus.reader.wordnet import WordNetCorpusReader
@@ -165,38 +166,28 @@ def source_checksums(root: Path | None = None) -> dict[str, str]:
     return sums
 
 
-# A literal object is a plain tuple (text, XSD datatype IRI or None, language or None):
-# a build makes over a million of them, and tuples cost a tenth of a dataclass.
-Lit = tuple[str, "str | None", "str | None"]
-
-
-def lit(value: str, datatype: str | None = None, language: str | None = None) -> Lit:
-    """A literal object; an IRI object is a plain ``str``."""
-    return (value, datatype, language)
-
-
-Triple = tuple[str, str, "str | Lit"]  # (subject IRI, predicate IRI, IRI or literal)
-
-
 @dataclass
 class WordNetCounts:
     synsets: int = 0
     senses: int = 0
     words: int = 0
-    synset_pointers: int = 0
-    sense_pointers: int = 0
+    triples: int = 0
+    relations: Counter[str] = field(default_factory=Counter)
 
 
 def _key(pos: str, offset: int) -> tuple[str, int]:
     return ("a" if pos == "s" else pos, offset)
 
 
-def iter_triples(reader: WordNetCorpusReader | None = None, counts: WordNetCounts | None = None) -> Iterator[Triple]:
-    """Every WordNet triple of the store, synset by synset.
+def iter_ntriples(reader: WordNetCorpusReader | None = None, counts: WordNetCounts | None = None) -> Iterator[str]:
+    """All of WordNet as N-Triples text, one string (several lines) per synset.
 
-    Lexical pointers (antonym, derivation, pertainym, participle, and the
-    lexical also-see/verb-group pointers) stay between sense nodes, exactly as
-    WordNet states them; semantic pointers are between synsets.
+    Per synset: type, label (NLTK name), pos, lexname, offset, gloss
+    (``skos:definition``), semantic pointers to synsets.  Per lemma: a sense
+    node (type, synset, word, rank within the word's senses of that part of
+    speech).  Per new word: type and label.  Lexical pointers (antonym,
+    derivation, pertainym, participle, and lexical also-see/verb-group) stay
+    between sense nodes, exactly as WordNet states them.
     """
     wn = reader or open_wordnet()
     counts = counts if counts is not None else WordNetCounts()
@@ -204,48 +195,58 @@ def iter_triples(reader: WordNetCorpusReader | None = None, counts: WordNetCount
     names = {_key(s.pos(), s.offset()): s.name() for s in synsets}
     offsets_by_lemma = wn._lemma_pos_offset_map  # lemma -> pos -> [offsets in sense order]
     words_seen: set[str] = set()
-    t_synset, t_sense, t_word = vocab.SYNSET_CLASS, vocab.SENSE_CLASS, vocab.WORD_CLASS
-    rdf_type, xsd_int = vocab.RDF_TYPE, vocab.XSD_INTEGER
+    rel_counts = counts.relations
+    pointer_rows = {r.symbol: (r.predicate, r.key) for r in relations.WORDNET_RELATIONS}
+    t = vocab.RDF_TYPE
+    c_syn, c_sense, c_word = vocab.SYNSET_CLASS, vocab.SENSE_CLASS, vocab.WORD_CLASS
+    label, p_pos, p_lex, p_off, p_def = vocab.RDFS_LABEL, vocab.P_POS, vocab.P_LEXNAME, vocab.P_OFFSET, vocab.SKOS_DEFINITION
+    p_synset, p_word, p_rank = vocab.P_SYNSET, vocab.P_WORD, vocab.P_RANK
+    xsd_int = vocab.XSD_INTEGER
+    lit = ntriples.literal
 
     for syn in synsets:
-        name = syn.name()
-        pos = syn.pos()
-        s_iri = vocab.synset(name)
+        name, pos, offset = syn.name(), syn.pos(), syn.offset()
+        s = vocab.synset(name)
         counts.synsets += 1
-        yield s_iri, rdf_type, t_synset
-        yield s_iri, vocab.RDFS_LABEL, (name, None, None)
-        yield s_iri, vocab.P_POS, (pos, None, None)
-        yield s_iri, vocab.P_LEXNAME, (syn.lexname(), None, None)
-        yield s_iri, vocab.P_OFFSET, (str(syn.offset()), xsd_int, None)
-        yield s_iri, vocab.SKOS_DEFINITION, (syn.definition(), None, "en")
+        lines = [
+            f"<{s}> <{t}> <{c_syn}> .\n<{s}> <{label}> {lit(name)} .\n<{s}> <{p_pos}> \"{pos}\" .\n"
+            f"<{s}> <{p_lex}> \"{syn.lexname()}\" .\n<{s}> <{p_off}> \"{offset}\"^^<{xsd_int}> .\n"
+            f"<{s}> <{p_def}> {lit(syn.definition(), language='en')} .\n"
+        ]
+        n = 6
         for symbol, targets in syn._pointers.items():
-            predicate = relations.wordnet_pointer(symbol).predicate
-            for t_pos, t_off in targets:
-                counts.synset_pointers += 1
-                yield s_iri, predicate, vocab.synset(names[_key(t_pos, t_off)])
-        lemmas = syn.lemmas()
-        for lemma in lemmas:
+            predicate, key = pointer_rows[symbol]
+            rel_counts[key] += len(targets)
+            n += len(targets)
+            lines.extend(f"<{s}> <{predicate}> <{vocab.synset(names[_key(tp, to)])}> .\n" for tp, to in targets)
+        for lemma in syn.lemmas():
             lname = lemma.name()
-            sense_iri = vocab.sense(name, lname)
+            sense = vocab.sense(name, lname)
             norm = vocab.normalise_word(lname)
-            w_iri = vocab.word(norm)
+            w = vocab.word(norm)
             counts.senses += 1
-            yield sense_iri, rdf_type, t_sense
-            yield sense_iri, vocab.RDFS_LABEL, (lname, None, None)
-            yield sense_iri, vocab.P_SYNSET, s_iri
-            yield sense_iri, vocab.P_WORD, w_iri
+            lines.append(f"<{sense}> <{t}> <{c_sense}> .\n<{sense}> <{p_synset}> <{s}> .\n<{sense}> <{p_word}> <{w}> .\n")
+            n += 3
             order = offsets_by_lemma.get(lname.lower(), {}).get(pos, [])
-            if syn.offset() in order:
-                yield sense_iri, vocab.P_RANK, (str(order.index(syn.offset()) + 1), xsd_int, None)
+            if offset in order:
+                lines.append(f"<{sense}> <{p_rank}> \"{order.index(offset) + 1}\"^^<{xsd_int}> .\n")
+                n += 1
             if norm not in words_seen:
                 words_seen.add(norm)
                 counts.words += 1
-                yield w_iri, rdf_type, t_word
-                yield w_iri, vocab.RDFS_LABEL, (norm, None, None)
+                lines.append(f"<{w}> <{t}> <{c_word}> .\n<{w}> <{label}> {lit(norm)} .\n")
+                n += 2
         for (source_lemma, symbol), targets in syn._lemma_pointers.items():
-            predicate = relations.wordnet_pointer(symbol).predicate
-            source_iri = vocab.sense(name, source_lemma)
+            predicate, key = pointer_rows[symbol]
+            source = vocab.sense(name, source_lemma)
+            rel_counts[key] += len(targets)
+            n += len(targets)
             for t_pos, t_off, t_index in targets:
                 target = wn.synset_from_pos_and_offset(t_pos, t_off)
-                counts.sense_pointers += 1
-                yield source_iri, predicate, vocab.sense(target.name(), target.lemmas()[t_index].name())
+                lines.append(f"<{source}> <{predicate}> <{vocab.sense(target.name(), target.lemmas()[t_index].name())}> .\n")
+        counts.triples += n
+        yield "".join(lines)
+    # NLTK keeps every synset it parsed (half a gigabyte); drop them so a
+    # ConceptNet import that follows does not carry them.  It is only a cache.
+    del synsets, names
+    wn._synset_offset_cache.clear()
