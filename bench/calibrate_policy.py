@@ -133,7 +133,7 @@ def main(argv: list[str]) -> None:
     parser.add_argument("--write", action="store_true", help="update ontology/data/policy.json")
     args = parser.parse_args(argv)
 
-    memory = open_memory(args.store)
+    memory = open_memory(args.store, build_if_missing=False)
     scene = resolve_scene(args.scene)
     entry = calibrate(memory, scene, args.measure, args.size, args.seed)
     print(json.dumps({k: entry[k] for k in ("measure", "store", "min_score", "max_ratio", "sample",

@@ -9,8 +9,10 @@ dialogue on the same pipeline:
   objects are missing is refused with the reason.
 * **asking** - a line answers the question.  It may name a candidate skill
   ("tea, please", "the sandwich": its id, a word of its name, or one of its
-  object categories, compared through the analysis lemmas), say yes (when one
-  skill was offered) or no ("no, never mind"), or be a new request altogether.
+  object categories, compared through the analysis lemmas) - or another skill,
+  which is then checked like any choice, so a skill whose objects are missing
+  is refused with the reason - say yes (when one skill was offered) or no
+  ("no, never mind"), or be a new request altogether.
 * **confirming** - yes starts the skill, no drops it; anything else is taken
   as a new request.
 
@@ -178,7 +180,11 @@ class Conversation:
     def _answer(self, text: str, words: list[str]) -> list[Reply]:
         assert self.pending is not None
         pending = self.pending
-        named = match_skills(self.agent.lemmas(text), pending.candidates, self.agent.recipes)
+        lemmas = self.agent.lemmas(text)
+        named = match_skills(lemmas, pending.candidates, self.agent.recipes)
+        if not named:
+            # A skill that was not offered (its objects may be missing): say so rather than guess.
+            named = match_skills(lemmas, sorted(self.agent.recipes), self.agent.recipes)
         if len(named) == 1:
             return self._chosen(named[0], pending)
         if is_no(words, text) and not named:
