@@ -1,9 +1,10 @@
 """The simulated world: one PyBullet client with floor, table, Baxter and the scene's objects.
 
 Why its own client: every :class:`World` owns a
-``pybullet_utils.bullet_client.BulletClient`` (DIRECT by default, GUI on
-request), so tests, benchmarks and two worlds in one process never share the
-global PyBullet connection (the ravens layout).
+:class:`htask.robot.bullet.BoundClient` (DIRECT by default, GUI on request),
+so tests, benchmarks and two worlds in one process never share the global
+PyBullet connection (the ravens layout); its functions are bound to the
+client id once, which keeps the per-call overhead of the hot control loop low.
 
 Separation of concerns (issue 4): the world *simulates*; it does not tell the
 task code where objects are.  The body -> tag map is private and used only by
@@ -150,11 +151,12 @@ class World:
     def __init__(self, scene: Scene, *, gui: bool = False, arm_pose: str = "untuck", seed: int = 0,
                  gravity_compensation: bool = True, allow_sleep: bool = True) -> None:
         import pybullet
-        from pybullet_utils.bullet_client import BulletClient
+
+        from htask.robot.bullet import BoundClient
 
         self.p = pybullet
         with _stdout_to_stderr():  # PyBullet's C code prints "argv[0]=" on fd 1; keep --json stdout clean
-            self.client = BulletClient(connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
+            self.client = BoundClient(pybullet.GUI if gui else pybullet.DIRECT)
         self.scene = scene
         self.seed = seed
         self.time_step = TIME_STEP
@@ -322,13 +324,20 @@ class World:
     def step(self, n: int = 1) -> None:
         """Advance ``n`` physics steps of 1/240 s (with gravity compensation of the robot's moving links)."""
         c = self.client
-        for _ in range(int(n)):
-            if self.gravity_compensation:
-                states = c.getLinkStates(self.robot, self._comp_links)
-                for link, weight, state in zip(self._comp_links, self._comp_weights, states):
-                    c.applyExternalForce(self.robot, link, weight, state[0], self.p.WORLD_FRAME)
-            c.stepSimulation()
-        self.steps += int(n)
+        n = int(n)
+        step_simulation = c.stepSimulation
+        if self.gravity_compensation:
+            get_states, apply_force = c.getLinkStates, c.applyExternalForce
+            robot, links, weights, frame = self.robot, self._comp_links, self._comp_weights, self.p.WORLD_FRAME
+            for _ in range(n):
+                states = get_states(robot, links)
+                for link, weight, state in zip(links, weights, states):
+                    apply_force(robot, link, weight, state[0], frame)
+                step_simulation()
+        else:
+            for _ in range(n):
+                step_simulation()
+        self.steps += n
 
     def settle(self, steps: int = 240) -> None:
         self.step(steps)
