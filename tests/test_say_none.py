@@ -22,12 +22,15 @@ PAPER_ROWS = {"hot": "tea", "hungry": "sandwich", "thirst": "tea", "sandwich": "
               "food": "sandwich", "burger": "sandwich", "coffee": "tea", "cold": "tea"}
 
 # Measured misses, kept visible (strict: a fix turns them into failures to update).
-# See the eval notes: WordNet alone ties "cold" to cold cuts (meat); the paper's
-# set Jaccard over one-hop neighbourhoods finds no overlap at all for feelings.
+# See docs/similarity-eval.md: both stores tie "cold" closest to meat (WordNet's
+# cold cuts, ConceptNet's cold meat); on WordNet alone the set Jaccard finds no
+# overlap at all for the feelings (hot, hungry, thirst, cold).
 KNOWN_MISSES = {
     ("wordnet", "jaccard"): {"hot", "hungry", "thirst", "coffee", "cold",
                              "I am thirsty", "It is cold outside", "I am hungry"},
     ("wordnet", "ppr"): {"cold", "It is cold outside"},
+    ("conceptnet", "jaccard"): {"cold", "I am thirsty", "It is cold outside"},
+    ("conceptnet", "ppr"): {"cold", "It is cold outside"},
 }
 
 
@@ -93,11 +96,6 @@ def test_bad_utterances_are_one_line_errors(cli, text: str) -> None:
     assert result.code == 1
     assert result.stderr.startswith("htask: error: ") and result.stderr.count("\n") == 1
     assert result.stdout == ""
-
-
-def test_robot_sim_is_not_wired_yet(cli) -> None:
-    result = cli("say", "I am thirsty", "--robot", "sim")
-    assert result.code == 2 and "not wired" in result.stderr and result.stderr.count("\n") == 1
 
 
 def test_unknown_robot_is_a_usage_error(cli) -> None:
