@@ -26,7 +26,7 @@ import os
 import shutil
 import time
 from collections import Counter
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -144,11 +144,11 @@ def _load_in_pieces(db: pyoxigraph.Store, chunks: Iterator[str], per_piece: int)
         db.bulk_load(piece.encode("utf-8"), ox.RdfFormat.N_TRIPLES)
 
 
-def _wordnet_lines(stats: BuildStats, progress: Progress | None) -> Iterator[str]:
+def _wordnet_lines(stats: BuildStats, progress: Progress | None, known_words: set[str]) -> Iterator[str]:
     from htask.ontology import wordnet_source
 
     counts = wordnet_source.WordNetCounts()
-    for n, chunk in enumerate(wordnet_source.iter_ntriples(counts=counts), 1):
+    for n, chunk in enumerate(wordnet_source.iter_ntriples(counts=counts, known_words=known_words), 1):
         if progress is not None and n % 5000 == 0:
             progress("WordNet", n, WORDNET_SYNSETS_TOTAL)
         yield chunk
@@ -268,16 +268,24 @@ def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, s
         sources.append({"kind": "conceptnet", "path": str(Path(conceptnet).resolve()), "sha256": _sha256(Path(conceptnet))})
     stats = BuildStats()
     db = ox.Store(str(tmp / "oxigraph"))
+    words: set[str] = set()  # normalised words given a node so far, shared by both sources
+    phases: dict[str, float] = {}
     try:
-        _load_in_pieces(db, _wordnet_lines(stats, progress), per_piece=12_000)  # synsets: ~250k triples
+        # ConceptNet first: a corrupt or truncated file then fails the build in
+        # seconds, not after the WordNet half.
         if conceptnet is not None:
-            known = _word_keys(db)
-            _load_in_pieces(db, _conceptnet_lines(Path(conceptnet), stats, progress, known), per_piece=50_000)
+            t0 = time.time()
+            _load_in_pieces(db, _conceptnet_lines(Path(conceptnet), stats, progress, words), per_piece=50_000)
+            phases["conceptnet"] = round(time.time() - t0, 2)
+        t0 = time.time()
+        _load_in_pieces(db, _wordnet_lines(stats, progress, words), per_piece=12_000)  # ~250k triples a piece
+        phases["wordnet"] = round(time.time() - t0, 2)
         manifest: dict[str, Any] = {
             "format": FORMAT_VERSION,
             "htask_version": _htask_version(),
             "built_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(started)),
             "build_seconds": round(time.time() - started, 2),
+            "phase_seconds": phases,
             "sources": sources,
             "counts": stats.as_dict(),
         }
@@ -291,15 +299,6 @@ def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, s
         del db
     (tmp / MANIFEST_NAME).write_text(text + "\n", encoding="utf-8")
     return manifest
-
-
-def _word_keys(db: pyoxigraph.Store) -> set[str]:
-    """The words WordNet defined, so ConceptNet adds only the word nodes it introduces."""
-    import pyoxigraph as ox
-
-    prefix = len(vocab.WORD)
-    pattern = db.quads_for_pattern(None, ox.NamedNode(vocab.RDF_TYPE), ox.NamedNode(vocab.WORD_CLASS), None)
-    return {q.subject.value[prefix:] for q in pattern}
 
 
 def _swap_current(store_dir: Path, final: Path) -> None:
@@ -397,24 +396,3 @@ def open_memory(
             notify(f"no semantic memory store at {where}; building it from WordNet (about a minute)...")
         build(where, None, progress=progress)
     return open_local(where)
-
-
-def export_ntriples(memory: SemanticMemory, out: Path, subjects: Iterable[str] | None = None) -> int:
-    """Write the store (or the triples of some subjects) as N-Triples; returns the triple count.
-
-    Used to load the same data into an ``oxigraph serve`` endpoint.
-    """
-    import pyoxigraph as ox
-
-    if memory.db is None:
-        raise StoreError("export needs a local store")
-    n = 0
-    with open(out, "wb") as fp:
-        if subjects is None:
-            memory.db.dump(fp, ox.RdfFormat.N_QUADS, from_graph=ox.DefaultGraph())
-            return len(memory.db)
-        for iri in subjects:
-            for q in memory.db.quads_for_pattern(ox.NamedNode(iri), None, None, None):
-                fp.write(f"{q.subject} {q.predicate} {q.object} .\n".encode())
-                n += 1
-    return n

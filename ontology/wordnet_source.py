@@ -179,7 +179,11 @@ def _key(pos: str, offset: int) -> tuple[str, int]:
     return ("a" if pos == "s" else pos, offset)
 
 
-def iter_ntriples(reader: WordNetCorpusReader | None = None, counts: WordNetCounts | None = None) -> Iterator[str]:
+def iter_ntriples(
+    reader: WordNetCorpusReader | None = None,
+    counts: WordNetCounts | None = None,
+    known_words: set[str] | None = None,
+) -> Iterator[str]:
     """All of WordNet as N-Triples text, one string (several lines) per synset.
 
     Per synset: type, label (NLTK name), pos, lexname, offset, gloss
@@ -187,14 +191,15 @@ def iter_ntriples(reader: WordNetCorpusReader | None = None, counts: WordNetCoun
     node (type, synset, word, rank within the word's senses of that part of
     speech).  Per new word: type and label.  Lexical pointers (antonym,
     derivation, pertainym, participle, and lexical also-see/verb-group) stay
-    between sense nodes, exactly as WordNet states them.
+    between sense nodes, exactly as WordNet states them.  ``known_words``
+    (normalised) already have a word node - ConceptNet's - and gains WordNet's.
     """
     wn = reader or open_wordnet()
     counts = counts if counts is not None else WordNetCounts()
     synsets = list(wn.all_synsets())
     names = {_key(s.pos(), s.offset()): s.name() for s in synsets}
     offsets_by_lemma = wn._lemma_pos_offset_map  # lemma -> pos -> [offsets in sense order]
-    words_seen: set[str] = set()
+    words_seen: set[str] = known_words if known_words is not None else set()
     rel_counts = counts.relations
     pointer_rows = {r.symbol: (r.predicate, r.key) for r in relations.WORDNET_RELATIONS}
     t = vocab.RDF_TYPE

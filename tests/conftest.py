@@ -64,3 +64,7 @@ def shared_path(*parts: str) -> Path:
     if not path.exists():
         pytest.skip(f"../shared/{'/'.join(parts)} is not available")
     return path
+
+
+# Built semantic-memory stores (session scope, cached in .pytest_cache): wordnet_store, conceptnet_store.
+from ontology_fixtures import conceptnet_store, wordnet_store  # noqa: E402,F401
