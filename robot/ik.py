@@ -27,6 +27,7 @@ API: ``ArmIK(side).solve(position, rotation, seed=q)`` and
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Sequence
 
@@ -127,10 +128,14 @@ class ArmIK:
         return best
 
     def solve(self, position: Sequence[float], rotation: np.ndarray | None = None,
-              seed: Sequence[float] | None = None) -> IKResult:
+              seed: Sequence[float] | None = None, *, max_attempts: int | None = None) -> IKResult:
         """Joint angles putting the endpoint at ``position`` (world) with ``rotation`` (3x3, world).
 
-        ``rotation=None`` solves for position only.
+        ``rotation=None`` solves for position only.  ``max_attempts`` caps the
+        starts tried (the seed first, then the rest and neutral poses, then the
+        random restarts): ``max_attempts=1`` asks only "is there a solution
+        continuous with the seed?", which fails in one descent instead of
+        fifteen when the answer is no.
         """
         target = np.asarray(position, dtype=float) - self.base_position
         if not self.reachable(position):
@@ -141,6 +146,8 @@ class ArmIK:
         seeds = [np.asarray(seed, dtype=float)] if seed is not None else []
         seeds += [self.rest, np.asarray(kin.NAMED_POSES["neutral"][self.side])]
         seeds += [rng.uniform(self.lower, self.upper) for _ in range(self.restarts)]
+        if max_attempts is not None:
+            seeds = seeds[:max(1, max_attempts)]
         best_error = np.inf
         for attempt, start in enumerate(seeds, start=1):
             q, iterations, pos_err, ori_err = self._descend(np.clip(start, self.lower, self.upper), target, rotation)
@@ -155,30 +162,38 @@ class ArmIK:
     def _errors(self, q: np.ndarray, target: np.ndarray, rotation: np.ndarray | None):
         jac, tip = kin.jacobian(self.side, q)
         e_pos = target - tip[:3, 3]
+        pos_err = math.sqrt(e_pos.dot(e_pos))
         if rotation is None:
-            return jac[:3], e_pos, e_pos, float(np.linalg.norm(e_pos)), 0.0
+            return jac[:3], e_pos, e_pos, pos_err, 0.0
         e_rot = rotation_error(rotation, tip[:3, :3])
-        return jac, np.concatenate([e_pos, e_rot]), e_pos, float(np.linalg.norm(e_pos)), float(np.linalg.norm(e_rot))
+        return jac, np.concatenate([e_pos, e_rot]), e_pos, pos_err, math.sqrt(e_rot.dot(e_rot))
 
     def _descend(self, q: np.ndarray, target: np.ndarray, rotation: np.ndarray | None):
         """Damped least squares with clamping; returns (q, iterations, position error, orientation error)."""
-        lam2 = self.damping ** 2
+        # The constant matrices are built once per descent, not per iteration (this loop runs
+        # thousands of times per plan; numpy's per-call overhead dominates at this size).
+        m = 3 if rotation is None else 6
+        damped = self.damping ** 2 * np.eye(m)
+        regular = 1e-6 * np.eye(m)
+        eye7 = np.eye(7)
+        lower, upper, rest = self.lower, self.upper, self.rest
+        pos_stop, ori_stop = self.position_tolerance_m * 0.1, self.orientation_tolerance_rad * 0.1
         pos_err = ori_err = np.inf
         iterations = 0
         for iterations in range(1, self.max_iterations + 1):
             jac, err, _, pos_err, ori_err = self._errors(q, target, rotation)
-            if pos_err < self.position_tolerance_m * 0.1 and ori_err < self.orientation_tolerance_rad * 0.1:
+            if pos_err < pos_stop and ori_err < ori_stop:
                 break
-            jjt = jac @ jac.T
-            solve = np.linalg.solve(jjt + lam2 * np.eye(jjt.shape[0]), err)
-            dq = jac.T @ solve
+            jac_t = jac.T
+            jjt = jac.dot(jac_t)
+            dq = jac_t.dot(np.linalg.solve(jjt + damped, err))
             # Null-space pull toward the rest pose keeps the elbow and wrist away from their limits.
-            pinv = jac.T @ np.linalg.inv(jjt + 1e-6 * np.eye(jjt.shape[0]))
-            dq += (np.eye(7) - pinv @ jac) @ (0.1 * (self.rest - q))
-            step = np.max(np.abs(dq))
+            pinv = jac_t.dot(np.linalg.inv(jjt + regular))
+            dq += (eye7 - pinv.dot(jac)).dot(0.1 * (rest - q))
+            step = np.abs(dq).max()
             if step > 0.4:
                 dq *= 0.4 / step
-            q = np.clip(q + dq, self.lower, self.upper)
+            q = np.minimum(np.maximum(q + dq, lower), upper)
         else:
             _, _, _, pos_err, ori_err = self._errors(q, target, rotation)
         return q, iterations, pos_err, ori_err

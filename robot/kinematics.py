@@ -137,6 +137,7 @@ def rot_z(angle: float) -> np.ndarray:
 
 
 _ORIGINS = [transform(xyz, rpy) for xyz, rpy in ARM_JOINT_ORIGINS]
+_ORIGIN_STACK = np.array(_ORIGINS)
 _HAND = transform((0.0, 0.0, HAND_OFFSET_Z), (0.0, 0.0, 0.0))
 _GRIPPER = transform((0.0, 0.0, HAND_OFFSET_Z + GRIPPER_BASE_OFFSET_Z + ENDPOINT_OFFSET_Z), (0.0, 0.0, 0.0))
 
@@ -155,13 +156,22 @@ def fk_frames(side: str, q: np.ndarray | tuple[float, ...]) -> list[np.ndarray]:
     Returns nine 4x4 matrices in ``base``: index i < 7 is the link turned by
     joint i (its z axis is that joint's axis), 7 is ``hand``, 8 is ``gripper``.
     """
+    # origin @ Rz(angle) only mixes the origin's first two columns, so all seven joint transforms
+    # are built at once from the stacked origins (no 4x4 eye/assign per joint: IK calls this
+    # thousands of times per plan), then chained.
+    angles = np.asarray(q, dtype=float)
+    c = np.cos(angles)[:, None]
+    s = np.sin(angles)[:, None]
+    local = _ORIGIN_STACK.copy()
+    local[:, :, 0] = c * _ORIGIN_STACK[:, :, 0] + s * _ORIGIN_STACK[:, :, 1]
+    local[:, :, 1] = c * _ORIGIN_STACK[:, :, 1] - s * _ORIGIN_STACK[:, :, 0]
     t = _MOUNTS[side]
     frames = []
-    for origin, angle in zip(_ORIGINS, np.asarray(q, dtype=float)):
-        t = t @ origin @ rot_z(angle)
+    for joint in local:
+        t = t.dot(joint)  # ndarray.dot: half the call overhead of @ for 4x4 matrices
         frames.append(t)
-    frames.append(t @ _HAND)
-    frames.append(t @ _GRIPPER)
+    frames.append(t.dot(_HAND))
+    frames.append(t.dot(_GRIPPER))
     return frames
 
 
@@ -176,8 +186,9 @@ def jacobian(side: str, q: np.ndarray | tuple[float, ...], frame: str = "gripper
     frames = fk_frames(side, q)
     tip = frames[{"wrist": 6, "hand": 7, "gripper": 8}[frame]]
     p = tip[:3, 3]
-    z = np.array([f[:3, 2] for f in frames[:7]])          # joint axes, 7x3
-    r = p - np.array([f[:3, 3] for f in frames[:7]])      # joint origin -> tip
+    joints = np.array(frames[:7])
+    z = joints[:, :3, 2]                                  # joint axes, 7x3
+    r = p - joints[:, :3, 3]                              # joint origin -> tip
     jac = np.empty((6, 7))
     jac[0] = z[:, 1] * r[:, 2] - z[:, 2] * r[:, 1]        # z x r, written out (np.cross is slow for 3-vectors)
     jac[1] = z[:, 2] * r[:, 0] - z[:, 0] * r[:, 2]
