@@ -355,16 +355,22 @@ class Planner:
 
         base = top_down_rotation(yaw)
         last: RobotError | None = None
-        for axis in (np.array([1.0, 0.0, 0.0]), np.array([-1.0, 0.0, 0.0]),
-                     np.array([0.0, 1.0, 0.0]), np.array([0.0, -1.0, 0.0])):
-            try:
-                qs, q = [], q_start
-                for deg in POUR_TILT_DEG:
-                    q = self.ctx.ik.solve(point, tilt_rotation(axis, math.radians(deg)) @ base, seed=q).q
-                    qs.append(q)
-                return qs
-            except IKFailed as exc:
-                last = exc
+        axes = (np.array([1.0, 0.0, 0.0]), np.array([-1.0, 0.0, 0.0]),
+                np.array([0.0, 1.0, 0.0]), np.array([0.0, -1.0, 0.0]))
+        # First every axis with IK seeded only by the previous tilt step (a continuous tilt, and a
+        # failing axis costs one descent instead of fifteen restarts: about 0.8 s per pour otherwise),
+        # then, only if no axis tilts continuously, the full restarting solver.
+        for attempts in (1, None):
+            for axis in axes:
+                try:
+                    qs, q = [], q_start
+                    for deg in POUR_TILT_DEG:
+                        q = self.ctx.ik.solve(point, tilt_rotation(axis, math.radians(deg)) @ base, seed=q,
+                                              max_attempts=attempts).q
+                        qs.append(q)
+                    return qs
+                except IKFailed as exc:
+                    last = exc
         assert last is not None
         raise last
 
