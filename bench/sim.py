@@ -81,7 +81,7 @@ def main(argv: list[str]) -> None:
             makespans.setdefault((skill, scene_name), {})[2] = sim
             for plan in run.team.plans_used:
                 action_plan += plan.duration_s
-                for seg in [plan.to_hover] + plan.after_grasp + plan.after_release:
+                for seg in [plan.to_hover, plan.descend] + plan.after_grasp + plan.after_release:
                     traj = seg.traj
                     if traj.empty or traj.waypoints is None:
                         continue

@@ -4,18 +4,24 @@ Sequence of a ``place`` action (all heights are of the gripper endpoint):
 
 1. **to hover**: home -> above the object at a clearance height over every
    object on the table (TOPP-RA over IK waypoints);
-2. **approach**: hover -> grasp point, a Ruckig jerk-limited move re-targeted
-   online: the hand camera re-detects the object's tag every
+2. **descend**: straight down (TOPP-RA over IK waypoints on the vertical line)
+   to a pre-grasp point :data:`PREGRASP_ABOVE_TOP_M` above the object's top;
+3. **approach**: pre-grasp -> grasp point, a Ruckig jerk-limited move
+   re-targeted online: the hand camera re-detects the object's tag every
    :data:`REPERCEIVE_EVERY` steps, and if it moved (someone pushed it) the IK
-   goal is recomputed and Ruckig bends the motion toward it;
-3. **grasp**: close the fingers, then attach only if the closed gripper is on
+   goal is recomputed and Ruckig bends the motion toward it.  Ruckig moves on
+   a straight line in *joint* space; over the whole hover height that line
+   bows up to 12 mm sideways in Cartesian space, enough for an open finger to
+   land on a 4 cm-wide object and tip it over, so the joint-space part is
+   kept to the last few centimetres;
+4. **grasp**: close the fingers, then attach only if the closed gripper is on
    the object (:mod:`htask.robot.grasp`);
-4. **lift** straight up to the carry height (clear of every object, counting
+5. **lift** straight up to the carry height (clear of every object, counting
    the held object's own length below the fingers);
-5. **carry** at that height to above the destination;
-6. **lower** until the object's bottom is :data:`DROP_CLEARANCE_M` above its
+6. **carry** at that height to above the destination;
+7. **lower** until the object's bottom is :data:`DROP_CLEARANCE_M` above its
    support (the table, or the top of the object it is stacked on);
-7. **release** and **retreat** up and back home.
+8. **release** and **retreat** up and back home.
 
 A ``pour`` action carries the object above the cup, tilts it by turning the
 gripper about a horizontal axis (through the endpoint, IK per tilt step) and
@@ -61,7 +67,10 @@ DISTURB_TOLERANCE_M = 0.01
 CLEARANCE_M = 0.05
 """Free-space segments keep the gripper (and the held object) this far above every object top."""
 HOVER_M = 0.10
-"""Approach starts at least this far above the grasp point."""
+"""The descent starts at least this far above the grasp point."""
+PREGRASP_ABOVE_TOP_M = 0.015
+"""The Ruckig approach starts with the endpoint this far above the object's top (the finger blades reach
+5 mm below the endpoint, so they are 1 cm clear of the top there)."""
 GRASP_DEPTH_M = 0.03
 """Endpoint this far below the object's top (or half its height, if less)."""
 DROP_CLEARANCE_M = 0.005
@@ -148,6 +157,8 @@ class ActionPlan:
     q_grasp: np.ndarray
     approach_duration_s: float
     to_hover: Segment
+    descend: Segment
+    q_pregrasp: np.ndarray
     after_grasp: list[Segment]
     after_release: list[Segment]
     target_center: np.ndarray
@@ -156,7 +167,7 @@ class ActionPlan:
 
     @property
     def duration_s(self) -> float:
-        steps = (self.to_hover.traj.duration_s + self.approach_duration_s
+        steps = (self.to_hover.traj.duration_s + self.descend.traj.duration_s + self.approach_duration_s
                  + sum(s.traj.duration_s for s in self.after_grasp + self.after_release))
         extra = (GRASP_SETTLE_STEPS + grasping.CLOSE_STEPS + grasping.OPEN_STEPS + SETTLE_STEPS) / 240.0
         if self.pour_segments is not None:
@@ -263,8 +274,11 @@ class Planner:
         for yaw in grasp_yaws(obj, seen.yaw, gripper_yaw(home_rot)):
             try:
                 q_hover = self._ik(hover, yaw, home)
-                q_grasp = self._line(hover, grasp_point, yaw, q_hover, 2)[-1]
-                return self._plan_rest(action, obj, seen, grasp_point, hover, yaw, q_hover, q_grasp)
+                pregrasp = grasp_point.copy()
+                pregrasp[2] = min(hover[2], seen.top[2] + PREGRASP_ABOVE_TOP_M)
+                q_descend = self._line(hover, pregrasp, yaw, q_hover, 2)
+                q_grasp = self._line(pregrasp, grasp_point, yaw, q_descend[-1], 1)[-1]
+                return self._plan_rest(action, obj, seen, grasp_point, hover, yaw, q_hover, q_descend, q_grasp)
             except (IKFailed, PlanningFailed) as exc:
                 last = exc
         assert last is not None
@@ -287,14 +301,17 @@ class Planner:
         return seen.top[:2].copy(), float(seen.top[2]), name
 
     def _plan_rest(self, action: PickAndPlace, obj: SceneObject, seen: Sighting, grasp_point: np.ndarray,
-                   hover: np.ndarray, yaw: float, q_hover: np.ndarray, q_grasp: np.ndarray) -> ActionPlan:
+                   hover: np.ndarray, yaw: float, q_hover: np.ndarray, q_descend: list[np.ndarray],
+                   q_grasp: np.ndarray) -> ActionPlan:
         ctx = self.ctx
         world = ctx.world
         depth = grasp_depth(obj)
         below = obj.height_m - depth  # held object's length under the endpoint
         carry_z = max(ctx.clear_z + below, hover[2])
         to_hover = self._segment("to hover", [ctx.home, q_hover])
-        approach = plan_point_to_point(q_hover, q_grasp)
+        descend = Segment("descend", time_parametrize(np.array([q_hover] + q_descend)))
+        q_pregrasp = q_descend[-1]
+        approach = plan_point_to_point(q_pregrasp, q_grasp)
         lift_point = np.array([grasp_point[0], grasp_point[1], carry_z])
         q_lift = self._line(grasp_point, lift_point, yaw, q_grasp, 3)
         segments: list[Segment] = [Segment("lift", time_parametrize(np.array([q_grasp] + q_lift)), True)]
@@ -330,7 +347,7 @@ class Planner:
         after_release.append(self._segment("home", [q_up[-1], ctx.home]))
         others = tuple(n for n in ctx.knowledge if n != action.obj)
         return ActionPlan(action, ctx.side, obj, seen, grasp_point, yaw, q_hover, q_grasp, approach.duration_s,
-                          to_hover, segments, after_release, target_center, others, pour)
+                          to_hover, descend, q_pregrasp, segments, after_release, target_center, others, pour)
 
     def _carry(self, segments: list[Segment], start: np.ndarray, end: np.ndarray, yaw: float,
                q_start: np.ndarray, name: str) -> np.ndarray:
@@ -421,11 +438,13 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
         world.set_gripper(side, 1.0)
         yield from wait(plan.to_hover.traj, ctx.home)
         yield from _play(ctx, plan.to_hover.traj)
+        yield from wait(plan.descend.traj, plan.q_hover)
+        yield from _play(ctx, plan.descend.traj)
         # Approach: Ruckig, re-targeted when the hand camera sees the object elsewhere.
         zero = np.zeros((2, 7))
-        yield from wait(SampledTrajectory(np.zeros(2), np.array([plan.q_hover, plan.q_grasp]), zero, zero),
-                        plan.q_hover)
-        move = OnlineMove(plan.q_hover, plan.q_grasp)
+        yield from wait(SampledTrajectory(np.zeros(2), np.array([plan.q_pregrasp, plan.q_grasp]), zero, zero),
+                        plan.q_pregrasp)
+        move = OnlineMove(plan.q_pregrasp, plan.q_grasp)
         grasp_point = plan.grasp_point.copy()
         qs, qds, qdds = [], [], []
         steps = 0
