@@ -2,10 +2,12 @@
 
 ``python -m bench.sim [--quick]`` prints:
 
-1. real-time factor (simulated s / wall s) of tea and sandwich on the three
-   paper scenes in DIRECT mode, with the wall time split into planning
-   (IK + TOPP-RA + collision checks) and the rest (physics, control,
-   perception); and the bare physics step cost of the world for reference;
+1. real-time factor (simulated s / wall s, and simulated s / CPU s of this
+   process, which is less sensitive to other load on a shared machine) of tea
+   and sandwich on the three paper scenes in DIRECT mode, with the wall time
+   split into planning (IK + TOPP-RA + collision checks) and the rest
+   (physics, control, perception); and the bare physics step cost of the
+   world for reference;
 2. TOPP-RA planning time per segment (all segments of those runs);
 3. each executed segment's duration against the TOPP-RA optimum and against
    a constant-path-speed baseline over the same spline (whole run totals);
@@ -32,6 +34,13 @@ def _run(skill: str, scene, robots: int):
     from htask.robot.sim_run import run_skill_in_sim
 
     return run_skill_in_sim(find_recipe(skill), None, scene, robots=robots, seed=0)
+
+
+def _timed_run(skill: str, scene, robots: int):
+    """A run and the CPU seconds this process spent on it."""
+    started = time.process_time()
+    run = _run(skill, scene, robots)
+    return run, time.process_time() - started
 
 
 def _split_scene():
@@ -64,20 +73,23 @@ def main(argv: list[str]) -> None:
     step = _step_cost(resolve_scene("table-1"))
     print(f"bare physics step (table-1 world, no control): {step * 1e3:.3f} ms (= {1 / 240 / step:.1f}x real time at most)")
     print()
-    print(f"{'skill':<9}{'scene':<10}{'ok':<4}{'sim s':>7}{'wall s':>8}{'plan s':>8}{'RTF':>7}{'RTF excl. plan':>16}"
-          f"{'violations':>12}")
+    import toppra  # noqa: F401  (the one-off toppra/scipy import is not part of any run)
+
+    print(f"{'skill':<9}{'scene':<10}{'ok':<4}{'sim s':>7}{'wall s':>8}{'cpu s':>7}{'plan s':>8}{'RTF':>7}"
+          f"{'RTF cpu':>9}{'RTF excl. plan':>16}{'violations':>12}")
     seg_times, executed, optimum, baseline = [], 0.0, 0.0, 0.0
     action_plan, action_real = 0.0, 0.0
     makespans: dict[tuple[str, str], dict[int, float]] = {}
     for scene_name in scenes:
         scene = resolve_scene(scene_name)
         for skill in SKILLS:
-            run = _run(skill, scene, 2)
+            run, cpu = _timed_run(skill, scene, 2)
             r = run.report
             plan_s = run.team.stats.plan_time_s
             sim, wall = r["sim_time_s"], r["wall_time_s"]
-            print(f"{skill:<9}{scene_name:<10}{'yes' if r['success'] else 'NO':<4}{sim:>7.1f}{wall:>8.1f}{plan_s:>8.1f}"
-                  f"{sim / wall:>7.1f}{sim / max(1e-9, wall - plan_s):>16.1f}{r['limit_violations']:>12}")
+            print(f"{skill:<9}{scene_name:<10}{'yes' if r['success'] else 'NO':<4}{sim:>7.1f}{wall:>8.1f}{cpu:>7.1f}"
+                  f"{plan_s:>8.1f}{sim / wall:>7.1f}{sim / cpu:>9.1f}{sim / max(1e-9, wall - plan_s):>16.1f}"
+                  f"{r['limit_violations']:>12}")
             makespans.setdefault((skill, scene_name), {})[2] = sim
             for plan in run.team.plans_used:
                 action_plan += plan.duration_s
