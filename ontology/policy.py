@@ -269,9 +269,13 @@ def decide(
     thresholds: Thresholds,
 ) -> Decision:
     """Apply the three checks of the module docstring to Algorithm 1's choice."""
+    from htask.ontology.pipeline import CONTEXT_WORD
+
     uses = {skill: tuple(dict.fromkeys(t.categories)) for skill, t in recipes.items()}
     row: dict[str, float | None] = {}
-    for pair in understanding.pairs:
+    # The pairs Algorithm 1 chose over: with ``ppr`` that is the walk from the whole utterance.
+    pairs = [p for p in understanding.pairs if p.word == CONTEXT_WORD] or list(understanding.pairs)
+    for pair in pairs:
         if pair.score is not None and (row.get(pair.item) is None or pair.score > row[pair.item]):  # type: ignore[operator]
             row[pair.item] = pair.score
     bests = skill_bests(row, uses)

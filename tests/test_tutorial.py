@@ -1,0 +1,62 @@
+"""docs/tutorial.md stays true: the coffee recipe validates, its tree is as shown, and `htask say` picks it."""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+import pytest
+
+from htask.recipes.scene import load_scene
+
+REPO = Path(__file__).resolve().parents[1]
+TUTORIAL = REPO / "docs" / "tutorial.md"
+COFFEE_SCENE = REPO / "tests" / "data" / "coffee-table.yaml"
+
+
+def test_tutorial_shows_the_recipe_as_shipped() -> None:
+    text = TUTORIAL.read_text(encoding="utf-8")
+    recipe = (REPO / "recipes" / "coffee.yaml").read_text(encoding="utf-8")
+    body = recipe[recipe.index("htask_format:"):]
+    assert body.strip() in text, "docs/tutorial.md's coffee recipe differs from recipes/coffee.yaml"
+
+
+def test_coffee_recipe_validates_and_its_tree_is_as_documented(cli) -> None:
+    result = cli("validate-recipe", "recipes/coffee.yaml")
+    assert result.code == 0, result.stderr
+    infix = cli("tree", "recipes/coffee.yaml", "--format", "infix")
+    assert infix.code == 0
+    assert infix.stdout.strip() in TUTORIAL.read_text(encoding="utf-8")
+
+
+def test_coffee_scene_has_the_coffee_things() -> None:
+    scene = load_scene(COFFEE_SCENE)
+    assert {"mug", "coffee", "milk", "cream"} <= set(scene.categories)
+    assert {o.instance for o in scene.objects} >= {"Mug", "Coffee", "Milk", "Cream"}
+
+
+@pytest.mark.slow
+def test_say_picks_the_taught_skill(cli, request) -> None:
+    from _store_access import store_location
+
+    location = store_location(request, "wordnet")
+    result = cli("say", "I need some caffeine", "--scene", str(COFFEE_SCENE), "--robot", "none",
+                 "--store", location, "--json")
+    assert result.code == 0, result.stderr
+    doc = json.loads(result.stdout)
+    assert doc["skill"] == "coffee" and doc["chosen_object"] in ("mug", "coffee", "milk", "cream")
+    assert doc["reply"] == "I'll make you a coffee." and doc["execution"] is None
+
+
+@pytest.mark.slow
+def test_chat_says_what_is_missing_for_coffee_on_table_1(cli, request, monkeypatch) -> None:
+    from _store_access import store_location
+
+    location = store_location(request, "wordnet")
+    monkeypatch.setattr("sys.stdin", io.StringIO("Oh.\ncoffee, please\n"))
+    result = cli("chat", "--robot", "none", "--store", location)
+    assert result.code == 0, result.stderr
+    said = [line for line in result.stdout.splitlines() if line.startswith("robot> ")]
+    assert "coffee" not in said[0]  # not offered: table-1 has none of its things
+    assert "mug (for Mug)" in said[1] and "won't start" in said[1]
