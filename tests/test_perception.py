@@ -34,12 +34,18 @@ def test_all_cameras_together_see_every_object_with_arms_untucked(scene):
 
 
 def test_an_arm_occludes_the_head_camera():
-    """table-3 in untuck: the left gripper hangs between the head camera and the sugar."""
-    with World(resolve_scene("table-3")) as world:
+    """In untuck the left gripper hangs between the head camera and a sugar placed below it."""
+    scene = resolve_scene("table-3")
+    below_left_gripper = [0.70, 0.28, scene.table.top_height_m + 0.045]
+    with World(scene) as world:
         perception = Perception(world)
+        world.move_object("Sugar", below_left_gripper)
+        world.step(60)
         assert 3 not in perception.detect(["head"])
         assert perception.locate("Sugar").camera == "left_hand"
         world.reset("tuck")
+        world.move_object("Sugar", below_left_gripper)
+        world.step(60)
         assert 3 in perception.detect(["head"])
 
 
