@@ -106,3 +106,23 @@ def test_explain_on_the_real_store(request) -> None:
         for step in path.steps[1:]:
             source, key = step.relation.split(":")
             assert source in ("wordnet", "conceptnet") and key
+
+
+@pytest.mark.slow
+def test_say_explain_json_and_text(cli, request) -> None:
+    import json
+
+    from _store_access import store_location
+
+    location = store_location(request, "wordnet")
+    result = cli("say", "I need some food", "--robot", "none", "--explain", "--store", location, "--json")
+    assert result.code == 0, result.stderr
+    doc = json.loads(result.stdout)
+    explanation = doc["explanation"]
+    assert explanation["item"] == doc["chosen_object"]
+    assert explanation["paths"] and explanation["paths"][0]["word"] == "food"  # the deciding word first
+    for path in explanation["paths"]:
+        assert path["length"] == len(path["steps"]) and path["path"].startswith(path["word"])
+    text = cli("say", "I need some food", "--robot", "none", "--explain", "--store", location)
+    assert text.code == 0 and f"Why {doc['chosen_object']}:" in text.stdout
+    assert explanation["paths"][0]["steps"][-1]["text"] in text.stdout

@@ -204,3 +204,10 @@ def test_tree_order_objects_and_done(say, sim_cache, scene: str, text: str, skil
     done = {key: last.views[(key, run.robots[0])].done for key, _ in last.views}
     assert executed_ok(tree.root, done) == []
     assert last.status.get("skill") == "succeeded"
+
+
+@pytest.mark.parametrize("options", [["--robot", "none", "--gui"], ["--robot", "none", "--record", "x.gif"],
+                                     ["--robot", "r2d2"], ["--robots", "3"]])
+def test_robot_options_are_checked_before_any_work(cli, options: list[str]) -> None:
+    result = cli("say", "I am thirsty", *options, "--store", "/nonexistent/never-built")
+    assert result.code == 2, result.stderr
