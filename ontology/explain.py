@@ -15,7 +15,8 @@ the direction the store states it.  A word node is only ever a start: the
 neighbourhoods do not pass through words, so neither do explanations.
 
 It is a bounded bidirectional breadth-first search: from the word's node on
-one side and the object's concepts (``objects.ttl``) on the other, expanding
+one side and the seeds of the object's neighbourhood (the ones its score
+used) on the other, expanding
 the smaller frontier one level at a time, until the two meet, the path would
 exceed :data:`MAX_HOPS` edges, or :data:`MAX_NODES` nodes have been visited.
 All shortest paths through distinct meeting nodes are kept, up to
@@ -75,6 +76,8 @@ class Path:
     def short(self) -> str:
         """``thirsty -> thirst -> ... -> tea``: each node by its head word."""
         names = [_head(n) for n in self.nodes]
+        if names and self.item and names[-1] != self.item:
+            names[-1] = f"{names[-1]} (a sense of '{self.item}')"  # e.g. kernel.n.03, one of the senses of "meat"
         out: list[str] = []
         for name in names:
             if not out or out[-1] != name:
@@ -333,17 +336,17 @@ def find_paths(
     return sorted(paths, key=lambda p: (len(p.steps), p.short()))
 
 
-def item_seeds(category: str) -> list[str]:
-    """The concepts ``objects.ttl`` says a category denotes (its own word's concept when it says none)."""
-    from htask.ontology.objects import load_object_concepts
+def item_seeds(memory: SemanticMemory, category: str) -> list[str]:
+    """Where the object's side starts: the seeds of the item's neighbourhood, exactly as scoring takes them.
 
-    concept = load_object_concepts().get(category)
-    if concept is None:
-        return [vocab.concept(category)]
-    seeds = [vocab.synset(concept.synset)] if concept.synset else []
-    if concept.concept:
-        seeds.append(vocab.concept(concept.concept))
-    return seeds
+    The scorer compares N(category) over the category word's noun senses and
+    its ConceptNet concept (:meth:`htask.ontology.similarity.Scorer._neighbourhood`),
+    so the explanation starts from the same nodes; a path then shows the
+    overlap a score came from.
+    """
+    from htask.ontology.neighbours import NeighbourhoodSpec, neighbourhood
+
+    return sorted(neighbourhood(memory, category, "n", NeighbourhoodSpec(hops=0)).seeds)
 
 
 def explain(memory: SemanticMemory, understanding: Understanding, item: str | None = None) -> Explanation:
@@ -354,7 +357,7 @@ def explain(memory: SemanticMemory, understanding: Understanding, item: str | No
     if memory.db is None:
         return Explanation(target, (), ("explanations need a local store, not a SPARQL endpoint",))
     graph = _Graph(memory)
-    seeds = item_seeds(target)
+    seeds = item_seeds(memory, target)
     paths: list[Path] = []
     notes: list[str] = []
     seen: set[str] = set()

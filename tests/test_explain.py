@@ -79,9 +79,10 @@ def test_bounds_are_respected() -> None:
     assert find_paths(memory, ["unheard"], SEEDS) == []
 
 
-def test_item_seeds_come_from_objects_ttl() -> None:
-    assert item_seeds("tea") == [vocab.synset("tea.n.01"), vocab.concept("tea")]
-    assert item_seeds("lettuce")[0] == vocab.synset("lettuce.n.03")
+def test_item_seeds_are_the_scored_neighbourhood_seeds() -> None:
+    memory = mini_memory(True)
+    # noun senses of the word, plus its ConceptNet concept: what N(tea) starts from when scoring
+    assert item_seeds(memory, "tea") == sorted([vocab.synset("tea.n.01"), vocab.concept("tea")])
 
 
 @pytest.mark.slow
@@ -100,7 +101,7 @@ def test_explain_on_the_real_store(request) -> None:
     assert food, result.notes
     for path in food:
         assert path.steps[0].source == vocab.word("food")
-        assert path.steps[-1].target in item_seeds("bread")
+        assert path.steps[-1].target in item_seeds(memory, "bread")
         for a, b in zip(path.steps, path.steps[1:]):
             assert a.target == b.source  # a connected chain
         for step in path.steps[1:]:
