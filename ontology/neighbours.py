@@ -123,6 +123,42 @@ _SYNSET_EDGE_QUERY = f"""SELECT ?s ?p ?o WHERE {{
 }}"""
 
 
+# Two queries, not one with OPTIONAL: Oxigraph evaluates such an OPTIONAL as a
+# join against every edge node of the store, which takes seconds per query.
+_CONCEPT_EDGE_QUERY = f"""SELECT ?c ?rel ?other ?s ?o WHERE {{
+  VALUES ?c {{ %VALUES% }}
+  {{ ?c ?rel ?other . BIND(?c AS ?s) BIND(?other AS ?o) }}
+  UNION {{ ?other ?rel ?c . BIND(?other AS ?s) BIND(?c AS ?o) }}
+  FILTER(STRSTARTS(STR(?rel), "{vocab.CN_REL}"))
+}}"""
+_EDGE_WEIGHT_QUERY = f"""SELECT ?s ?rel ?o ?w WHERE {{
+  VALUES ?c {{ %VALUES% }}
+  {{ ?e <{vocab.P_EDGE_SUBJECT}> ?c }} UNION {{ ?e <{vocab.P_EDGE_OBJECT}> ?c }}
+  ?e <{vocab.P_EDGE_SUBJECT}> ?s ; <{vocab.P_EDGE_RELATION}> ?rel ; <{vocab.P_EDGE_OBJECT}> ?o ; <{vocab.P_WEIGHT}> ?w .
+}}"""
+
+
+def _weighted(
+    edges: Any, weights: Any
+) -> list[tuple[str, str, str, float]]:
+    """(concept, relation, other, s, o) edges + (s, relation, o, weight) rows -> edges with their weight.
+
+    A triple's weight is 1.0 without an edge node, else the largest weight on its node.
+    """
+    best: dict[tuple[str, str, str], float] = {}
+    for s, rel, o, w in weights:
+        key = (s, rel, o)
+        best[key] = max(best.get(key, w), w)
+    seen: set[tuple[str, str, str, str, str]] = set()
+    out = []
+    for c, rel, other, s, o in edges:
+        if (c, rel, other, s, o) in seen:
+            continue
+        seen.add((c, rel, other, s, o))
+        out.append((c, rel, other, best.get((s, rel, o), 1.0)))
+    return out
+
+
 def _relation_key(predicate: str) -> str:
     row = relations.by_predicate(predicate)
     return f"{row.source}:{row.key}" if row is not None else predicate
@@ -267,22 +303,17 @@ class _SparqlAccess(_Access):
         return out
 
     def concept_edges(self, concepts: list[str]) -> list[tuple[str, str, str, float]]:
-        out = []
+        from rdflib import URIRef
+
+        out: list[tuple[str, str, str, float]] = []
         for chunk in self._chunks(concepts):
-            q = f"""SELECT ?c ?rel ?other ?s ?o ?w WHERE {{ {self._values('c', chunk)}
-                {{ ?c ?rel ?other . BIND(?c AS ?s) BIND(?other AS ?o) }}
-                UNION {{ ?other ?rel ?c . BIND(?other AS ?s) BIND(?c AS ?o) }}
-                FILTER(STRSTARTS(STR(?rel), "{vocab.CN_REL}"))
-                OPTIONAL {{ ?e <{vocab.P_EDGE_SUBJECT}> ?s ; <{vocab.P_EDGE_RELATION}> ?rel ;
-                              <{vocab.P_EDGE_OBJECT}> ?o ; <{vocab.P_WEIGHT}> ?w }} }}"""
-            best: dict[tuple[str, str, str, str, str], float | None] = {}
-            for r in self.memory.query(q):
-                k = (str(r.c), str(r.rel), str(r.other), str(r.s), str(r.o))
-                w = float(r.w) if r.w is not None else None
-                old = best.get(k)
-                best[k] = w if old is None else (old if w is None else max(old, w))
-            for (c, rel, other, _s, _o), w in best.items():
-                out.append((c, rel, other, 1.0 if w is None else w))
+            values = " ".join(URIRef(i).n3() for i in chunk)
+            edges = [tuple(str(t) for t in r) for r in self.memory.query(_CONCEPT_EDGE_QUERY.replace("%VALUES%", values))]
+            weights = [
+                (str(r.s), str(r.rel), str(r.o), float(r.w))
+                for r in self.memory.query(_EDGE_WEIGHT_QUERY.replace("%VALUES%", values))
+            ]
+            out.extend(_weighted(edges, weights))
         return out
 
 

@@ -96,3 +96,15 @@ def test_conceptnet_store_neighbourhoods(conceptnet_store: Path) -> None:
     )
     weights = [w for node, w in tea.weights.items() if node.startswith(vocab.CN_CONCEPT_EN)]
     assert max(weights) > 1.0  # ConceptNet 4 vote counts come through
+
+
+@pytest.mark.slow
+def test_sparql_access_agrees_on_conceptnet_weights(conceptnet_store: Path) -> None:
+    """The endpoint (SPARQL) form reads ConceptNet edges and weights exactly as the pattern form."""
+    from dataclasses import replace
+
+    memory = open_local(conceptnet_store)
+    as_endpoint = replace(memory, db=None, cache={})
+    for word in ("tea", "thirst", "cold"):
+        a, b = neighbourhood(memory, word), neighbourhood(as_endpoint, word)
+        assert a.hops == b.hops and a.weights == b.weights
