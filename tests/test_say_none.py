@@ -30,7 +30,7 @@ KNOWN_MISSES = {
                              "I am thirsty", "It is cold outside", "I am hungry"},
     ("wordnet", "ppr"): {"cold", "It is cold outside"},
     ("conceptnet", "jaccard"): {"cold", "I am thirsty", "It is cold outside"},
-    ("conceptnet", "ppr"): {"cold", "It is cold outside"},
+    ("conceptnet", "ppr"): {"cold"},
 }
 
 
