@@ -10,6 +10,8 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from _tree_shapes import tree_shapes
+
 from htask.core.sourcefile import SourceError, parse_yaml
 from htask.recipes import registry as reg
 from htask.recipes.compiler import compile_document
@@ -18,14 +20,7 @@ from htask.recipes.validate import check_document
 
 Shape = Any  # "leaf" or (kind, [Shape, ...])
 
-shapes = st.recursive(
-    st.just("leaf"),
-    lambda inner: st.one_of(
-        st.tuples(st.sampled_from(["then", "and"]), st.lists(inner, min_size=1, max_size=4)),
-        st.tuples(st.just("or"), st.lists(inner, min_size=2, max_size=4)),
-    ),
-    max_leaves=30,
-)
+shapes = tree_shapes(max_children=4, max_leaves=30)
 
 
 def build(shape: Shape, names: list[str], draw_destination) -> dict[str, Any]:

@@ -13,20 +13,15 @@ from collections import Counter
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from _tree_shapes import tree_shapes
+
 from htask.recipes.events import CLAIMED, DONE
 from htask.recipes.spreading import Executor
 from htask.recipes.synthetic import tree_from_spec
 from htask.recipes.tree import NodeKind, TaskNode
 from htask.robot.fake import FakeTeam, Scripted
 
-shapes = st.recursive(
-    st.just("leaf"),
-    lambda inner: st.one_of(
-        st.tuples(st.sampled_from(["then", "and"]), st.lists(inner, min_size=1, max_size=3)),
-        st.tuples(st.just("or"), st.lists(inner, min_size=2, max_size=3)),
-    ),
-    max_leaves=24,
-)
+shapes = tree_shapes(max_children=3, max_leaves=24)
 
 
 def depth(shape) -> int:
