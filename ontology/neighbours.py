@@ -184,13 +184,18 @@ class _Access:
 
 
 class _LocalAccess(_Access):
-    """pyoxigraph quad patterns on a local store: no SPARQL parsing, a few microseconds each."""
+    """pyoxigraph quad patterns on a local store: no SPARQL parsing, a few microseconds each.
 
-    def __init__(self, db: Any) -> None:
+    Synset pointers come from :mod:`htask.ontology.synset_graph`, the same edges
+    read out of the store once and kept as arrays (a query per hop cost ~9 ms).
+    """
+
+    def __init__(self, db: Any, memory: SemanticMemory | None = None) -> None:
         import pyoxigraph as ox
 
         self.ox = ox
         self.db = db
+        self.memory = memory
         n = ox.NamedNode
         self.p_word, self.p_synset, self.p_rank = n(vocab.P_WORD), n(vocab.P_SYNSET), n(vocab.P_RANK)
         self.p_subj, self.p_obj = n(vocab.P_EDGE_SUBJECT), n(vocab.P_EDGE_OBJECT)
@@ -217,6 +222,13 @@ class _LocalAccess(_Access):
         return any(True for _ in self.db.quads_for_pattern(node, self.rdf_type, None, None))
 
     def synset_edges(self, synsets: list[str]) -> list[tuple[str, str, str]]:
+        if self.memory is not None:
+            from htask.ontology import synset_graph
+
+            return synset_graph.load(self.memory, _SYNSET_PREDICATES, _SENSE_PREDICATES).edges(synsets)
+        return self.query_synset_edges(synsets)
+
+    def query_synset_edges(self, synsets: list[str]) -> list[tuple[str, str, str]]:
         # One SPARQL query per frontier, evaluated inside Oxigraph: a synset has
         # many triples that are not pointers (gloss, labels, senses), and
         # filtering them in Rust is several times faster than in Python.
@@ -320,7 +332,7 @@ class _SparqlAccess(_Access):
 def _access(memory: SemanticMemory) -> _Access:
     found = memory.cache.get("_access")
     if found is None:
-        found = _LocalAccess(memory.db) if memory.db is not None else _SparqlAccess(memory)
+        found = _LocalAccess(memory.db, memory) if memory.db is not None else _SparqlAccess(memory)
         memory.cache["_access"] = found
     return found
 
