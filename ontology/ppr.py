@@ -29,8 +29,6 @@ in well under a second.
 
 from __future__ import annotations
 
-import hashlib
-import json
 import os
 import re
 from dataclasses import dataclass
@@ -106,16 +104,8 @@ class WalkGraph:
         return x
 
 
-def _manifest_key(memory: SemanticMemory) -> str:
-    text = json.dumps({"sources": memory.manifest.get("sources"), "counts": memory.manifest.get("counts"),
-                       "format": GRAPH_FORMAT}, sort_keys=True)
-    return hashlib.sha256(text.encode()).hexdigest()[:20]
-
-
 def cache_file(memory: SemanticMemory) -> Path:
-    from htask.ontology.wordnet_source import cache_dir
-
-    return cache_dir() / "ppr" / f"graph-{_manifest_key(memory)}.npz"
+    return memory.derived_cache_file("ppr", "graph", GRAPH_FORMAT)
 
 
 def load_graph(memory: SemanticMemory) -> WalkGraph:

@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from htask.core.errors import StoreError
-from htask.ontology import relations, vocab
+from htask.ontology import vocab
 
 if TYPE_CHECKING:  # pragma: no cover
     import pyoxigraph
@@ -350,6 +350,21 @@ class SemanticMemory:
     def query(self, sparql: str, bindings: dict[str, Any] | None = None) -> Any:
         """Run a read-only SPARQL query with values bound by rdflib (never pasted into the text)."""
         return self.graph.query(sparql, initBindings=bindings or {})
+
+    def derived_cache_file(self, folder: str, stem: str, format_version: int) -> Path:
+        """Where a cache derived from this store lives: ``<cache>/<folder>/<stem>-<key>.npz``.
+
+        The key hashes the manifest's sources and counts with the cache's own
+        format version, so a rebuilt or different store never reads another's
+        cache; the store itself stays the source of truth.
+        """
+        import hashlib
+
+        from htask.ontology.wordnet_source import cache_dir
+
+        text = json.dumps({"sources": self.manifest.get("sources"), "counts": self.manifest.get("counts"),
+                           "format": format_version}, sort_keys=True)
+        return cache_dir() / folder / f"{stem}-{hashlib.sha256(text.encode()).hexdigest()[:20]}.npz"
 
 
 def open_local(store_dir: Path) -> SemanticMemory:

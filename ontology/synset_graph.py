@@ -15,8 +15,6 @@ and only used for local stores (SPARQL endpoints keep the query path).
 
 from __future__ import annotations
 
-import hashlib
-import json
 import os
 import tempfile
 import zipfile
@@ -94,11 +92,7 @@ def build(memory: "SemanticMemory", synset_predicates: frozenset[str],
 
 
 def cache_file(memory: "SemanticMemory") -> Path:
-    from htask.ontology.wordnet_source import cache_dir
-
-    text = json.dumps({"sources": memory.manifest.get("sources"), "counts": memory.manifest.get("counts"),
-                       "format": GRAPH_FORMAT}, sort_keys=True)
-    return cache_dir() / "neighbours" / f"synsets-{hashlib.sha256(text.encode()).hexdigest()[:20]}.npz"
+    return memory.derived_cache_file("neighbours", "synsets", GRAPH_FORMAT)
 
 
 def _write(graph: SynsetGraph, path: Path) -> None:
