@@ -23,6 +23,16 @@ How an object comes to move with the hand, in two layers:
    ``2 * mu * GRIP_FORCE_N`` (:data:`HOLD_FORCE_N`), so an object too heavy
    for that grip, or one yanked by a collision, still gets away.
 
+While the constraint holds, the contact pairs between the fingers and the
+held object are switched off and the fingers are held at the opening they
+closed to.  Why: both layers transmit the same grip, and the finger contacts
+are rows of the robot's 19-DOF multibody in Bullet's solver - about 135 us a
+step, more than the rest of the world together.  The held object still
+collides with everything else (table, other objects, the rest of the robot).
+The object is released with the pairs still off (it drops the last few
+millimetres onto its support as the fingers open); :func:`restore_contacts`
+switches them back on once the fingers are open.
+
 Slip detection: while holding, the object's pose in the endpoint frame is
 compared with the pose at grasp time; a drift beyond :data:`SLIP_TOLERANCE_M`
 (2 cm) or losing contact on both fingers raises
@@ -103,11 +113,20 @@ def attach(world: "World", side: str, grasp_point: Sequence[float],
                       f"{tolerance_m * 100:.1f} cm)")
     rel_pos, rel_orn = _relative_pose(world, side, body)
     arm = world.arm(side)
-    constraint = world.client.createConstraint(
+    # The constraint hangs on the physical link carrying the endpoint frame (the wrist, once fixed links are
+    # merged), and PyBullet wants its parent frame in that link's centre-of-mass frame.
+    c = world.client
+    com_pos, com_orn = c.getLinkState(world.robot, arm.endpoint_link, computeForwardKinematics=True)[:2]
+    o_pos, o_orn = c.getBasePositionAndOrientation(body)
+    inv_pos, inv_orn = c.invertTransform(com_pos, com_orn)
+    in_link_pos, in_link_orn = c.multiplyTransforms(inv_pos, inv_orn, o_pos, o_orn)
+    constraint = c.createConstraint(
         world.robot, arm.endpoint_link, body, -1, world.p.JOINT_FIXED, [0, 0, 0],
-        parentFramePosition=rel_pos.tolist(), childFramePosition=[0, 0, 0],
-        parentFrameOrientation=rel_orn.tolist(), childFrameOrientation=[0, 0, 0, 1])
+        parentFramePosition=list(in_link_pos), childFramePosition=[0, 0, 0],
+        parentFrameOrientation=list(in_link_orn), childFrameOrientation=[0, 0, 0, 1])
     world.client.changeConstraint(constraint, maxForce=HOLD_FORCE_N)
+    world.set_gripper(side, opening, force=GRIP_FORCE_N)  # stay where they stopped on the object
+    world.set_finger_contacts(side, body, False)
     return Grasp(side, body, constraint, rel_pos, rel_orn, error, opening)
 
 
@@ -121,10 +140,26 @@ def check_slip(world: "World", grasp: Grasp, tolerance_m: float = SLIP_TOLERANCE
 
 
 def release(world: "World", grasp: Grasp | None) -> None:
-    """Remove the constraint (if any) and open the fingers; the caller gives them :data:`OPEN_STEPS` steps."""
+    """Remove the constraint (if any) and open the fingers; the caller gives them :data:`OPEN_STEPS` steps,
+    then calls :func:`restore_contacts`."""
     if grasp is not None:
         try:
             world.client.removeConstraint(grasp.constraint)
         except Exception:  # already removed by a reset
             pass
         world.set_gripper(grasp.side, 1.0)
+
+
+def restore_contacts(world: "World", grasp: Grasp | None) -> None:
+    """Switch the finger-object contact pairs back on; call once the fingers have opened.
+
+    Not at :func:`release` itself: the fingers still sit where they closed,
+    and the object may have shifted a millimetre in the hand while carried,
+    so switching contacts on there would start from a small overlap and kick
+    a light object off its support.
+    """
+    if grasp is not None:
+        try:
+            world.set_finger_contacts(grasp.side, grasp.body, True)
+        except Exception:  # the body is gone (removed from the world)
+            pass

@@ -98,7 +98,7 @@ class TagDetector:
         self.world = world
         self.spec = spec
         self.rng = rng
-        self.link = world.link_index(spec.link)
+        self.link = world.link_index(spec.link)  # the physical link carrying the camera frame
         self._own_links = self._mount_links()
 
     def _mount_links(self) -> set[int]:
@@ -115,7 +115,7 @@ class TagDetector:
 
     def pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Camera position and view rotation in the world (column z is the viewing direction)."""
-        position, quat = self.world.link_pose(self.link)
+        position, quat = self.world.frame_pose(self.spec.link)
         rot = np.array(self.world.client.getMatrixFromQuaternion(quat)).reshape(3, 3)
         return position, rot @ _rot_x(self.spec.tilt_rad)
 

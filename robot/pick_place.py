@@ -409,6 +409,20 @@ def _play(ctx: ArmContext, traj: SampledTrajectory, on_step: Callable[[int], Non
         yield
 
 
+def _from_here(seg: Segment, q_now: np.ndarray) -> Segment:
+    """``seg`` re-timed to start at ``q_now`` when the arm is not at its planned start.
+
+    After Ruckig re-targeted the approach (the object was moved), the hand
+    grasps away from the planned grasp configuration; the lift then starts
+    from there and joins the planned path at its next waypoint, instead of
+    the hand snapping back to the planned start with the object in it.
+    """
+    traj = seg.traj
+    if traj.empty or traj.waypoints is None or np.max(np.abs(traj.q[0] - q_now)) <= 1e-6:
+        return seg
+    return Segment(seg.name, time_parametrize(np.vstack([q_now, traj.waypoints[1:]])), seg.holding)
+
+
 def _hold(ctx: ArmContext, q: np.ndarray, steps: int) -> Generator[None, None, None]:
     for _ in range(steps):
         ctx.world.set_arm_targets(ctx.side, q, np.zeros(7))
@@ -479,6 +493,8 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
         held = grasping.attach(world, side, grasp_point)
         plan_details = {"retargets": move.retargets}
         for index, seg in enumerate(plan.after_grasp):
+            if index == 0:
+                seg = _from_here(seg, q_now)
             yield from wait(seg.traj, seg.traj.q[0] if len(seg.traj) else q_now)
 
             def slip_check(i: int) -> None:
@@ -490,9 +506,10 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
                 yield from _hold(ctx, seg.traj.q[-1], POUR_HOLD_STEPS)
             grasping.check_slip(world, held)
         grasping.release(world, held)
-        held = None
         q_release = plan.after_grasp[-1].traj.q[-1]
         yield from _hold(ctx, q_release, grasping.OPEN_STEPS)
+        grasping.restore_contacts(world, held)
+        held = None
         for seg in plan.after_release:
             yield from wait(seg.traj, seg.traj.q[0])
             yield from _play(ctx, seg.traj)
@@ -500,6 +517,7 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
     except RobotError as exc:
         if held is not None:
             grasping.release(world, held)
+            grasping.restore_contacts(world, held)
         return ActionOutcome(False, (world.steps - start_steps) * world.time_step, exc.kind, str(exc))
     duration = (world.steps - start_steps) * world.time_step
     return judge(world, plan, before, duration, plan_details)

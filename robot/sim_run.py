@@ -106,7 +106,7 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
             else:
                 entry.setdefault("placement_error_m", None)
         report["moved_objects"] = moved
-        report["limit_violations"] = team.monitor.violations
+        report["limit_violations"] = team.limit_violations
         report["sim_time_s"] = round((world.steps - start_steps) * world.time_step, 6)
         report["wall_time_s"] = round(wall, 3)
         report["arm_proximity_events"] = team.stats.proximity_events

@@ -115,6 +115,7 @@ class SimTeam:
         world.client.setPhysicsEngineParameter(numSolverIterations=SOLVER_ITERATIONS)
         self.perception = perception or Perception(world, seed=seed)
         self.monitor = LimitMonitor()
+        self._jumps_at_start = world.command_jumps
         knowledge = {o.instance: o for o in world.scene.objects}
         self.stacks: dict[str, str] = {}
         self.contexts = {side: ArmContext(world, side, ArmIK(side, world.base_position), knowledge,
@@ -130,6 +131,11 @@ class SimTeam:
         self.stats = TeamStats()
         self.history: list[Finished] = []
         self.plans_used: list[ActionPlan] = []
+
+    @property
+    def limit_violations(self) -> int:
+        """Trajectory samples outside the limits, plus commanded jumps the world saw since this team began."""
+        return self.monitor.violations + self.world.command_jumps - self._jumps_at_start
 
     # ------------------------------------------------------------------ protocol
     @property
@@ -209,7 +215,7 @@ class SimTeam:
         knowledge = self.contexts[run.side].knowledge
         if outcome.success and run.action.variant == "place" and run.action.destination in knowledge:
             self.stacks[run.action.destination] = run.action.obj
-        self.stats.limit_violations = self.monitor.violations
+        self.stats.limit_violations = self.limit_violations
         done = Finished(robot, run.action, run.start_s, self.now_s, outcome)
         self.history.append(done)
         return done
@@ -217,7 +223,9 @@ class SimTeam:
     def _go_home(self, side: str) -> None:
         """After a failed action, drive the arm home (bounded steps; counted on the team clock)."""
         ctx = self.contexts[side]
-        q, _ = self.world.arm_joint_states(side)
+        # A kinematic arm is exactly at its last command; a dynamic one starts from where it really is.
+        q = self.world.arm_command(side) if self.world.arm_control == "kinematic" else \
+            self.world.arm_joint_states(side)[0]
         q = np.clip(q, ctx.ik.lower, ctx.ik.upper)
         try:
             traj = time_parametrize(np.array([q, ctx.home]))

@@ -22,27 +22,62 @@ of :meth:`World.step` calls, never wall time.  Objects at rest may fall asleep
 (``allow_sleep``, Bullet deactivation): nine resting objects otherwise cost
 more per step than the whole robot.  A contact wakes them; a constraint or an
 external force does not, so call :meth:`World.wake` before attaching one.
-The robot's moving links are gravity-compensated (an upward m*g at each link's
-centre of mass before every step), as Baxter's own controller does.
+
+The URDF is loaded with ``URDF_MERGE_FIXED_LINKS``: every link on a fixed joint
+(endpoint, cameras, finger tips, torso, head spheres) becomes part of its
+moving parent, which about halves the cost of the robot in a physics step.
+Such frames have no PyBullet link index of their own; :meth:`World.frame_pose`
+and :meth:`World.link_index` look them up by URDF name
+(:mod:`htask.robot.urdf_frames`), so nothing depends on link numbering.
+
+Arm control (``arm_control``):
+
+* ``"kinematic"`` (default): each arm's seven joints follow the commanded
+  trajectory sample exactly - before every physics step the joints are set to
+  the commanded position *and velocity* (``resetJointStatesMultiDof``), then
+  the step integrates the whole world.  The arm joints have no motors; the
+  fingers and the head stay position-controlled, so grasping is still the
+  fingers squeezing the object under a capped force, contacts and friction
+  act on everything the arm touches, and a held object moves only through the
+  grasp.  Why: the seven joint motors per arm (and the gravity compensation
+  they need) were over half of the cost of a step; Baxter's own joint
+  controller tracks such slow, limit-respecting trajectories within a few
+  milliradians, so tracking error is not what this simulation studies.
+  Within a step the unmotorised joints do feel gravity, so joint states read
+  right after a step sit up to about 0.5 mrad (0.2 mm at the endpoint) off the
+  commanded sample, with up to 0.1 rad/s of sag velocity; the next step's
+  command sets them exactly again.
+* ``"dynamic"``: joint position motors with the URDF efforts and gravity
+  compensation of the moving links (an upward m*g at each link's centre of
+  mass before every step), as Baxter's own controller does.
+
+In both modes a commanded arm sample that lies farther from the previous one
+than the joint velocity limits allow in one step is counted in
+:attr:`World.command_jumps` (a jump is a limit violation the trajectory
+monitor cannot see).
 
 API summary
 -----------
-``World(scene, gui=False, arm_pose="untuck", seed=0, gravity_compensation=True)``
+``World(scene, gui=False, arm_pose="untuck", seed=0, gravity_compensation=True, arm_control="kinematic")``
 ``world.client``, ``world.robot`` (body id), ``world.table``, ``world.ground``,
 ``world.time_step``, ``world.sim_time_s``, ``world.scene``.
 ``world.arm(side)`` -> :class:`ArmHandle` with ``joint_indices``, ``joint_names``,
 ``lower``/``upper``/``velocity``/``effort``, ``finger_joints``, ``finger_links``,
-``pad_links``, ``endpoint_link``, ``hand_camera_link``, ``link_indices``.
+``pad_links``, ``endpoint_link`` / ``endpoint_frame``, ``hand_camera_link`` / ``hand_camera_frame``,
+``link_indices`` (``*_link`` are the physical links that carry those frames after merging).
 ``step(n)``, ``settle(steps=240)``, ``reset()`` (objects back to the scene, arms to a pose).
 ``set_arm_joints(side, q)`` (teleport, also holds there), ``set_arm_targets(side, q, qd=None)``
 (position control), ``arm_joint_states(side)`` -> (q, qd).
 ``set_gripper(side, opening, teleport=False)`` (0 closed .. 1 open; both fingers together),
 ``gripper_opening(side)``.
 ``set_head_pan(angle, teleport=False)``, ``wake(body)``.
-``link_pose(link)`` (world pose of a robot link, e.g. endpoint), ``endpoint_pose(side)``.
+``link_pose(link)`` (world pose of a physical robot link's URDF frame), ``frame_pose(name)`` (any URDF
+link frame by name, merged or not), ``endpoint_pose(side)``; ``link_index(name)`` (the physical link carrying
+the named URDF link).
 ``arm_collisions(side, margin, q=None, ignore=())`` -> list of :class:`Proximity` (arm links vs
 objects, table, floor, robot body, other arm); ``in_collision(side, q, margin)``.
-``bodies_touching_pads(side)`` -> bodies in contact with both finger pads (for grasp code).
+``bodies_touching_pads(side)`` -> bodies in contact with both finger pads (for grasp code);
+``set_finger_contacts(side, body, enabled)``.
 ``oracle.object_pose(instance)`` / ``oracle.poses()`` (evaluation only);
 ``object_pose(body)`` -> (position, quaternion) of a body (evaluation only).
 """
@@ -53,7 +88,7 @@ import contextlib
 import math
 import os
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Sequence
 
@@ -61,6 +96,8 @@ import numpy as np
 
 from htask.recipes.scene import BASE_HEIGHT_M, Scene, SceneObject
 from htask.robot import kinematics as kin
+from htask.robot.limits_check import BAXTER_ARM_LIMITS
+from htask.robot.urdf_frames import merged_frames
 
 URDF_PATH = Path(__file__).resolve().parent / "urdf" / "baxter.urdf"
 TIME_STEP = 1.0 / 240.0
@@ -72,6 +109,10 @@ TAG_THICKNESS = 0.001
 OBJECT_FRICTION = 1.0
 FINGER_FRICTION = 1.5
 TABLE_FRICTION = 0.6
+ARM_CONTROL_MODES = ("kinematic", "dynamic")
+_JUMP_LIMIT = tuple((BAXTER_ARM_LIMITS.velocity * TIME_STEP + 0.5 * BAXTER_ARM_LIMITS.acceleration * TIME_STEP ** 2
+                     + 1e-9).tolist())
+"""Largest per-step change of a commanded arm joint that respects the velocity and acceleration limits."""
 
 
 @contextlib.contextmanager
@@ -92,9 +133,35 @@ def _stdout_to_stderr():
         os.close(saved)
 
 
+@contextlib.contextmanager
+def _quiet_stdout():
+    """Discard what C code prints on file descriptor 1 for a moment (URDF merge log)."""
+    sys.stdout.flush()
+    try:
+        saved = os.dup(1)
+        null = os.open(os.devnull, os.O_WRONLY)
+    except OSError:
+        yield
+        return
+    try:
+        os.dup2(null, 1)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(null)
+
+
 @dataclass(frozen=True)
 class ArmHandle:
-    """PyBullet indices of one arm, looked up by name from the URDF."""
+    """PyBullet indices of one arm, looked up by name from the URDF.
+
+    After fixed-link merging, ``endpoint_link``, ``hand_link`` and
+    ``hand_camera_link`` are all the wrist (the physical link carrying those
+    frames) and ``pad_links`` equal ``finger_links``; poses of the frames
+    themselves come from :meth:`World.frame_pose` with ``endpoint_frame`` /
+    ``hand_camera_frame``.
+    """
 
     side: str
     joint_names: tuple[str, ...]
@@ -110,7 +177,23 @@ class ArmHandle:
     hand_link: int
     hand_camera_link: int
     link_indices: tuple[int, ...]
-    """Every link of this arm, arm_mount excluded (for collision queries)."""
+    """Every physical link of this arm (for collision queries)."""
+    endpoint_frame: str = ""
+    hand_camera_frame: str = ""
+
+
+_ZERO_RATES = [[0.0]] * 7
+
+
+@dataclass
+class _KinematicArm:
+    """One arm's commanded sample, in the nested-list form ``resetJointStatesMultiDof`` takes."""
+
+    joints: list[int]
+    q: list[list[float]] = field(default_factory=lambda: [[0.0]] * 7)
+    qd: list[list[float]] = field(default_factory=lambda: _ZERO_RATES)
+    last: list[float] = field(default_factory=lambda: [0.0] * 7)
+    """The previous commanded positions (for the jump count)."""
 
 
 @dataclass(frozen=True)
@@ -149,7 +232,8 @@ class World:
     """Floor, table, Baxter and the objects of one scene in a private PyBullet client."""
 
     def __init__(self, scene: Scene, *, gui: bool = False, arm_pose: str = "untuck", seed: int = 0,
-                 gravity_compensation: bool = True, allow_sleep: bool = True) -> None:
+                 gravity_compensation: bool = True, allow_sleep: bool = True,
+                 arm_control: str = "kinematic") -> None:
         import pybullet
 
         from htask.robot.bullet import BoundClient
@@ -163,6 +247,10 @@ class World:
         self.steps = 0
         self.arm_pose = arm_pose
         self.allow_sleep = allow_sleep
+        if arm_control not in ARM_CONTROL_MODES:
+            raise ValueError(f"arm_control must be one of {ARM_CONTROL_MODES}")
+        self.arm_control = arm_control
+        self.command_jumps = 0
         c = self.client
         c.setTimeStep(TIME_STEP)
         c.setGravity(0.0, 0.0, GRAVITY)
@@ -172,35 +260,47 @@ class World:
         self.ground = self._make_ground()
         self.table = self._make_table()
         self.base_position = np.array([0.0, 0.0, BASE_HEIGHT_M])
-        self.robot = c.loadURDF(str(URDF_PATH), self.base_position.tolist(), [0, 0, 0, 1], useFixedBase=True,
-                                flags=pybullet.URDF_USE_INERTIA_FROM_FILE)
+        with _quiet_stdout():  # the merge prints one line per merged link on fd 1
+            self.robot = c.loadURDF(str(URDF_PATH), self.base_position.tolist(), [0, 0, 0, 1], useFixedBase=True,
+                                    flags=pybullet.URDF_USE_INERTIA_FROM_FILE | pybullet.URDF_MERGE_FIXED_LINKS)
         self._joint_index: dict[str, int] = {}
-        self._link_index: dict[str, int] = {}
+        physical: dict[str, int] = {c.getBodyInfo(self.robot)[0].decode(): -1}
         for i in range(c.getNumJoints(self.robot)):
             info = c.getJointInfo(self.robot, i)
             self._joint_index[info[1].decode()] = i
-            self._link_index[info[12].decode()] = i
+            physical[info[12].decode()] = i
+        self._physical_links = physical
+        self._frames = merged_frames(URDF_PATH)
+        # Every URDF link name -> the physical link carrying it (itself unless merged).
+        self._link_index: dict[str, int] = {name: physical[f.body_link] for name, f in self._frames.items()}
+        self._frame_offsets = {name: (f.offset[:3, 3].tolist(), list(f.offset_quaternion))
+                               for name, f in self._frames.items() if f.merged}
         self._arms = {side: self._arm_handle(side) for side in kin.SIDES}
         # Links that carry collision geometry (dummy frames have none), for collision queries.
         self._solid_links = {side: tuple(i for i in self._arms[side].link_indices
                                          if c.getCollisionShapeData(self.robot, i))
                              for side in kin.SIDES}
-        self._body_links = tuple(self._link_index[n] for n in ("torso", "pedestal", "screen",
-                                                               "collision_head_link_1", "collision_head_link_2"))
+        self._body_links = tuple(sorted({self._link_index[n] for n in ("torso", "pedestal", "screen",
+                                                                       "collision_head_link_1",
+                                                                       "collision_head_link_2")}))
         # Gravity compensation, as Baxter's own controller does: an upward force m*g at the centre of mass
         # of every link that moves, applied before each step.  Without it the URDF efforts (50 N*m at s1)
         # cannot hold an outstretched arm.  A held object is not compensated: its weight loads the motors.
         self.gravity_compensation = gravity_compensation
-        moving = [i for side in kin.SIDES for i in self._arms[side].link_indices] + [self._link_index["head"],
-                                                                                     self._link_index["screen"],
-                                                                                     self._link_index["head_camera"]]
+        moving = sorted({i for side in kin.SIDES for i in self._arms[side].link_indices}
+                        | {self._link_index[n] for n in ("head", "screen", "head_camera")})
         masses = {i: c.getDynamicsInfo(self.robot, i)[0] for i in moving}
         self._comp_links = sorted(i for i in moving if masses[i] > 1e-3)  # dummy frames weigh 1e-4 kg
         self._comp_weights = [[0.0, 0.0, -GRAVITY * masses[i]] for i in self._comp_links]
         self.head_pan_joint = self._joint_index["head_pan"]
         self.head_camera_link = self._link_index["head_camera"]
+        # Kinematic arms: no joint motors on the arm joints (PyBullet gives every joint a velocity motor).
+        self._kinematic = {side: _KinematicArm(list(self._arms[side].joint_indices)) for side in kin.SIDES}
+        if arm_control == "kinematic":
+            joints = [i for side in kin.SIDES for i in self._arms[side].joint_indices]
+            c.setJointMotorControlArray(self.robot, joints, pybullet.VELOCITY_CONTROL, forces=[0.0] * len(joints))
         for side in kin.SIDES:
-            for link in self._arms[side].finger_links + self._arms[side].pad_links:
+            for link in sorted(set(self._arms[side].finger_links + self._arms[side].pad_links)):
                 c.changeDynamics(self.robot, link, lateralFriction=FINGER_FRICTION, spinningFriction=0.002,
                                  frictionAnchor=1)
         # Bodies -> tag ids: private; only perception reads it.
@@ -293,18 +393,19 @@ class World:
         fingers = tuple(self._joint_index[n] for n in spec.finger_joint_names)
         finger_links = (self._link_index[f"{letter}_gripper_l_finger"], self._link_index[f"{letter}_gripper_r_finger"])
         pads = (self._link_index[f"{letter}_gripper_l_finger_tip"], self._link_index[f"{letter}_gripper_r_finger_tip"])
-        links = tuple(i for name, i in self._link_index.items()
-                      if (name.startswith(side + "_") or name.startswith(letter + "_gripper_"))
-                      and name != f"{side}_arm_mount")
+        links = tuple(sorted(i for name, i in self._physical_links.items()
+                             if i >= 0 and (name.startswith(side + "_") or name.startswith(letter + "_gripper_"))))
         return ArmHandle(side, spec.joint_names, joints, spec.lower, spec.upper, spec.velocity, spec.effort,
                          (fingers[0], fingers[1]), finger_links, pads, self._link_index[spec.endpoint_link],
-                         self._link_index[f"{side}_hand"], self._link_index[spec.hand_camera_link], links)
+                         self._link_index[f"{side}_hand"], self._link_index[spec.hand_camera_link], links,
+                         spec.endpoint_link, spec.hand_camera_link)
 
     # ----------------------------------------------------------------- lookup
     def arm(self, side: str) -> ArmHandle:
         return self._arms[side]
 
     def link_index(self, name: str) -> int:
+        """The physical link (PyBullet index, -1 = base) that carries URDF link ``name``."""
         return self._link_index[name]
 
     def joint_index(self, name: str) -> int:
@@ -322,11 +423,25 @@ class World:
 
     # ----------------------------------------------------------------- stepping
     def step(self, n: int = 1) -> None:
-        """Advance ``n`` physics steps of 1/240 s (with gravity compensation of the robot's moving links)."""
+        """Advance ``n`` physics steps of 1/240 s.
+
+        Kinematic arms: before each step every arm is set to its commanded
+        sample (position and velocity); the velocity applies to the first step
+        only, after which the arm holds the position until the next command.
+        Dynamic arms: gravity compensation of the robot's moving links.
+        """
         c = self.client
         n = int(n)
         step_simulation = c.stepSimulation
-        if self.gravity_compensation:
+        if self.arm_control == "kinematic":
+            reset, robot = c.resetJointStatesMultiDof, self.robot
+            arms = tuple(self._kinematic.values())
+            for _ in range(n):
+                for arm in arms:
+                    reset(robot, arm.joints, arm.q, targetVelocities=arm.qd)
+                    arm.qd = _ZERO_RATES
+                step_simulation()
+        elif self.gravity_compensation:
             get_states, apply_force = c.getLinkStates, c.applyExternalForce
             robot, links, weights, frame = self.robot, self._comp_links, self._comp_weights, self.p.WORLD_FRAME
             for _ in range(n):
@@ -343,13 +458,22 @@ class World:
         self.step(steps)
 
     def reset(self, arm_pose: str | None = None) -> None:
-        """Objects back to their scene poses at rest, arms to a named pose, grippers open, head forward."""
+        """Objects back to their scene poses at rest, arms to a named pose, grippers open, head forward.
+
+        With ``allow_sleep`` the objects start asleep: they stand exactly on the
+        table top with zero velocity, which is where Bullet's deactivation
+        would put them after 2 s of solving nine resting contacts (about a
+        tenth of a second of wall time per run).  The first contact wakes them.
+        """
         c = self.client
         for body, obj in self._spec_of_body.items():
             position, quat = self.object_spawn_pose(obj)
             c.resetBasePositionAndOrientation(body, position, quat)
             c.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0])
-            self.wake(body)
+            if self.allow_sleep:
+                c.changeDynamics(body, -1, activationState=self.p.ACTIVATION_STATE_SLEEP)
+            else:
+                self.wake(body)
         pose = arm_pose or self.arm_pose
         for side in kin.SIDES:
             self.set_arm_joints(side, kin.NAMED_POSES[pose][side])
@@ -358,15 +482,43 @@ class World:
 
     # ----------------------------------------------------------------- control
     def set_arm_joints(self, side: str, q: Sequence[float]) -> None:
-        """Teleport an arm to ``q`` (zero velocity) and hold it there with position control."""
-        arm = self._arms[side]
-        for index, value in zip(arm.joint_indices, q):
-            self.client.resetJointState(self.robot, index, float(value), 0.0)
-        self.set_arm_targets(side, q)
+        """Teleport an arm to ``q`` (zero velocity) and hold it there (not counted as a jump)."""
+        arm = self._kinematic[side]
+        arm.last = [float(v) for v in q]
+        arm.q = [[v] for v in arm.last]
+        arm.qd = _ZERO_RATES
+        self.client.resetJointStatesMultiDof(self.robot, arm.joints, arm.q, targetVelocities=arm.qd)
+        if self.arm_control == "dynamic":
+            self._motor_targets(side, q, None)
 
     def set_arm_targets(self, side: str, q: Sequence[float], qd: Sequence[float] | None = None,
                         position_gain: float = 0.3, velocity_gain: float = 1.0) -> None:
-        """Position-control targets (optionally with target velocities), forces capped at the URDF efforts."""
+        """Command the arm's next sample: joint positions ``q`` and (optionally) velocities ``qd``.
+
+        Kinematic arms take it exactly at the next step; dynamic arms get
+        position-control targets with forces capped at the URDF efforts (the
+        gains apply to them only).  A sample farther from the previous one than
+        the limits allow in one step counts in :attr:`command_jumps`.
+        """
+        arm = self._kinematic[side]
+        # Plain floats, not numpy: this runs every control step and numpy's per-call cost is microseconds.
+        q_new = q.tolist() if isinstance(q, np.ndarray) else [float(v) for v in q]
+        for new, old, limit in zip(q_new, arm.last, _JUMP_LIMIT):
+            if abs(new - old) > limit:
+                self.command_jumps += 1
+                break
+        arm.last = q_new
+        if self.arm_control == "kinematic":
+            arm.q = [[v] for v in q_new]
+            if qd is None:
+                arm.qd = _ZERO_RATES
+            else:
+                arm.qd = [[v] for v in (qd.tolist() if isinstance(qd, np.ndarray) else qd)]
+            return
+        self._motor_targets(side, q, qd, position_gain, velocity_gain)
+
+    def _motor_targets(self, side: str, q: Sequence[float], qd: Sequence[float] | None,
+                       position_gain: float = 0.3, velocity_gain: float = 1.0) -> None:
         arm = self._arms[side]
         kwargs = {}
         if qd is not None:
@@ -375,6 +527,10 @@ class World:
             self.robot, list(arm.joint_indices), self.p.POSITION_CONTROL,
             targetPositions=[float(v) for v in q], forces=list(arm.effort),
             positionGains=[position_gain] * 7, velocityGains=[velocity_gain] * 7, **kwargs)
+
+    def arm_command(self, side: str) -> np.ndarray:
+        """The arm's last commanded joint positions (where a kinematic arm is; a dynamic one's target)."""
+        return np.array(self._kinematic[side].last)
 
     def arm_joint_states(self, side: str) -> tuple[np.ndarray, np.ndarray]:
         states = self.client.getJointStates(self.robot, list(self._arms[side].joint_indices))
@@ -413,8 +569,25 @@ class World:
         state = self.client.getLinkState(self.robot, link, computeForwardKinematics=True)
         return np.array(state[4]), np.array(state[5])
 
+    def frame_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """World pose (position, quaternion xyzw) of the URDF link frame ``name``, merged or not."""
+        link = self._link_index[name]
+        if link >= 0:
+            position, quat = self.link_pose(link)
+        else:  # the base: its URDF frame from the centre-of-mass pose PyBullet reports
+            c = self.client
+            com_pos, com_orn = c.getBasePositionAndOrientation(self.robot)
+            local_pos, local_orn = c.getDynamicsInfo(self.robot, -1)[3:5]
+            inv_pos, inv_orn = c.invertTransform(local_pos, local_orn)
+            position, quat = (np.array(v) for v in c.multiplyTransforms(com_pos, com_orn, inv_pos, inv_orn))
+        offset = self._frame_offsets.get(name)
+        if offset is None:
+            return position, quat
+        pos, orn = self.client.multiplyTransforms(position.tolist(), quat.tolist(), offset[0], offset[1])
+        return np.array(pos), np.array(orn)
+
     def endpoint_pose(self, side: str) -> tuple[np.ndarray, np.ndarray]:
-        return self.link_pose(self._arms[side].endpoint_link)
+        return self.frame_pose(self._arms[side].endpoint_frame)
 
     def object_pose(self, body: int) -> tuple[np.ndarray, np.ndarray]:
         """Ground-truth pose of a body (evaluation only; decisions use perception)."""
@@ -436,12 +609,11 @@ class World:
         ``ignore`` lists body ids to skip (e.g. the held object).
         """
         c = self.client
-        arm = self._arms[side]
         saved = None
+        joints = self._kinematic[side].joints
         if q is not None:
-            saved = c.getJointStates(self.robot, list(arm.joint_indices))
-            for index, value in zip(arm.joint_indices, q):
-                c.resetJointState(self.robot, index, float(value), 0.0)
+            saved = c.getJointStates(self.robot, joints)
+            c.resetJointStatesMultiDof(self.robot, joints, [[float(v)] for v in q])
         ignore = set(ignore)
         other = self._arms["right" if side == "left" else "left"]
         own = set(self._solid_links[side])
@@ -474,8 +646,8 @@ class World:
                         found.append(Proximity(link, self.robot, other_link, cp[8], what))
         finally:
             if saved is not None:
-                for index, state in zip(arm.joint_indices, saved):
-                    c.resetJointState(self.robot, index, state[0], state[1])
+                c.resetJointStatesMultiDof(self.robot, joints, [[state[0]] for state in saved],
+                                           targetVelocities=[[state[1]] for state in saved])
         return found
 
     def in_collision(self, side: str, q: Sequence[float] | None = None, margin: float = 0.0,
@@ -489,12 +661,18 @@ class World:
         touching = []
         for finger, pad in zip(arm.finger_links, arm.pad_links):
             bodies = set()
-            for link in (finger, pad):
+            for link in sorted({finger, pad}):
                 for cp in c.getContactPoints(bodyA=self.robot, linkIndexA=link):
                     if cp[2] in self._tag_of_body:
                         bodies.add(cp[2])
             touching.append(bodies)
         return touching[0] & touching[1]
+
+    def set_finger_contacts(self, side: str, body: int, enabled: bool) -> None:
+        """Switch the contact pairs between ``side``'s fingers and ``body`` on or off (grasp code only)."""
+        arm = self._arms[side]
+        for link in sorted(set(arm.finger_links + arm.pad_links)):
+            self.client.setCollisionFilterPair(self.robot, body, link, -1, 1 if enabled else 0)
 
     # ----------------------------------------------------------------- private to perception
     def _tags(self) -> dict[int, int]:

@@ -117,7 +117,7 @@ def test_object_moved_during_the_approach_is_followed() -> None:
         assert outcome.details["retargets"] >= 1
         final, _ = world.oracle.object_pose("Cup")
         np.testing.assert_allclose(final[:2], world.scene.places["serving_area"], atol=0.025)
-        assert team.monitor.violations == 0
+        assert team.monitor.violations == 0 and team.limit_violations == 0, "no sample over a limit, no jump"
 
 
 def test_grasp_needs_the_object_between_the_fingers_and_slips_under_overload() -> None:
