@@ -10,7 +10,8 @@
    world for reference;
 2. TOPP-RA planning time per segment (all segments of those runs);
 3. each executed segment's duration against the TOPP-RA optimum and against
-   a constant-path-speed baseline over the same spline (whole run totals);
+   a constant-path-speed baseline over the same spline (whole run totals), and
+   the optimum on our coarser TOPP-RA grid against toppra's own finer grid;
 4. makespan with one arm at a time (``--robots 1``) and with two arms, on the
    paper scenes and on a variant of table-1 with the sugar moved to the
    right arm's half (where the AND of tea can run on both arms at once).
@@ -66,7 +67,7 @@ def _step_cost(scene) -> float:
 
 def main(argv: list[str]) -> None:
     from htask.recipes.scene import resolve_scene
-    from htask.robot.trajectory import constant_velocity_duration
+    from htask.robot.trajectory import constant_velocity_duration, time_parametrize
 
     quick = "--quick" in argv
     scenes = SCENES[:1] if quick else SCENES
@@ -78,6 +79,7 @@ def main(argv: list[str]) -> None:
     print(f"{'skill':<9}{'scene':<10}{'ok':<4}{'sim s':>7}{'wall s':>8}{'cpu s':>7}{'plan s':>8}{'RTF':>7}"
           f"{'RTF cpu':>9}{'RTF excl. plan':>16}{'violations':>12}")
     seg_times, executed, optimum, baseline = [], 0.0, 0.0, 0.0
+    fine_total, grid_ratio, grids, fine_grids = 0.0, [], [], []
     action_plan, action_real = 0.0, 0.0
     makespans: dict[tuple[str, str], dict[int, float]] = {}
     for scene_name in scenes:
@@ -101,6 +103,11 @@ def main(argv: list[str]) -> None:
                     executed += traj.duration_s
                     optimum += traj.optimal_duration_s
                     baseline += constant_velocity_duration(traj.waypoints)
+                    fine = time_parametrize(traj.waypoints, library_grid=True)
+                    fine_total += fine.optimal_duration_s
+                    grid_ratio.append(traj.optimal_duration_s / fine.optimal_duration_s - 1)
+                    grids.append(traj.gridpoints)
+                    fine_grids.append(fine.gridpoints)
             action_real += sum(f.end_s - f.start_s for f in run.result.finished)
     print()
     if seg_times:
@@ -110,6 +117,10 @@ def main(argv: list[str]) -> None:
     print(f"segment durations, all runs: executed (240 Hz samples) {executed:.2f} s, TOPP-RA optimum "
           f"{optimum:.2f} s (+{(executed / optimum - 1) * 100:.2f} %), constant-speed baseline {baseline:.2f} s "
           f"(TOPP-RA optimum is {(1 - optimum / baseline) * 100:.0f} % shorter)")
+    if grids:
+        print(f"TOPP-RA grid: median {statistics.median(grids):.0f} points per segment (toppra's own grid: "
+              f"{statistics.median(fine_grids):.0f}); optimum on it {(optimum / fine_total - 1) * 100:+.2f} % in total, "
+              f"worst segment {max(grid_ratio) * 100:+.2f} %")
     print(f"whole actions: planned {action_plan:.1f} s, executed {action_real:.1f} s "
           f"(includes lock waits; approach re-targets)")
     print()

@@ -73,6 +73,10 @@ PREGRASP_ABOVE_TOP_M = 0.015
 5 mm below the endpoint, so they are 1 cm clear of the top there)."""
 GRASP_DEPTH_M = 0.03
 """Endpoint this far below the object's top (or half its height, if less)."""
+FINGERTIP_BELOW_ENDPOINT_M = 0.005
+"""The finger blades reach this far below the endpoint."""
+TABLE_CLEARANCE_M = 0.003
+"""A grasp never puts the fingertips lower than this above the table top, whatever perception says."""
 DROP_CLEARANCE_M = 0.005
 POUR_TILT_DEG = (30.0, 60.0, 85.0)
 POUR_HOLD_STEPS = 60
@@ -178,6 +182,21 @@ class ActionPlan:
 # --------------------------------------------------------------------------- geometry
 
 
+def _above_table(ctx: "ArmContext", point: np.ndarray) -> np.ndarray:
+    """``point`` raised, if needed, so that the fingertips stay clear of the table top.
+
+    Why: the grasp height comes from a tag sighting (head camera noise 4 mm
+    per axis); for a flat object (bread is 2.5 cm) a low sighting would drive
+    the fingertips into the table, where they cannot close.
+    """
+    floor = ctx.table_top + FINGERTIP_BELOW_ENDPOINT_M + TABLE_CLEARANCE_M
+    if point[2] >= floor:
+        return point
+    raised = np.array(point, dtype=float)
+    raised[2] = floor
+    return raised
+
+
 def grasp_depth(obj: SceneObject) -> float:
     return min(GRASP_DEPTH_M, obj.height_m / 2)
 
@@ -261,7 +280,7 @@ class Planner:
             raise ObjectNotFound(f"the scene does not describe '{action.obj}' (no tag known)")
         seen = ctx.perceive(obj.tag, "head")
         depth = grasp_depth(obj)
-        grasp_point = seen.top - np.array([0.0, 0.0, depth])
+        grasp_point = _above_table(ctx, seen.top - np.array([0.0, 0.0, depth]))
         hover = grasp_point.copy()
         hover[2] = max(grasp_point[2] + HOVER_M, ctx.clear_z)
         home = ctx.home
@@ -467,7 +486,7 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
         while True:
             if steps % REPERCEIVE_EVERY == 0:
                 seen = ctx.perceive(plan.obj.tag, f"{side}_hand")
-                point = seen.top - np.array([0.0, 0.0, depth])
+                point = _above_table(ctx, seen.top - np.array([0.0, 0.0, depth]))
                 if sightings and np.linalg.norm(point[:2] - np.mean(sightings, axis=0)[:2]) > MOVED_M:
                     sightings = []  # a jump, not noise: the object was moved
                 sightings.append(point)

@@ -20,6 +20,20 @@ Robustness, because IK output is messy:
 * the limits given to TOPP-RA are scaled by ``margin`` (0.95) so that the
   samples *between* its grid points still respect the real limits.
 
+Cost: TOPP-RA's Python loops run once per grid point, so the grid is the
+price of a segment.  ``toppra``'s own proposal (through ``TOPPRA``: intervals
+of at most 0.05 and an error bound of 1e-3) then doubles the grid to at least
+100 points (129 on our paths).
+:func:`gridpoints` keeps the curvature refinement (a grid interval is halved
+while 0.5 * |q''| * ds^2 exceeds :data:`GRID_MAX_ERROR` or it is longer than
+:data:`GRID_MAX_STEP`) without the 100-point floor: about 32 points on the
+paper's segments, whose timed durations come out 0.2 % longer in total (0.9 %
+for the worst segment) than on the library's grid, and no sample over a limit
+(``python -m bench.sim`` reports both; a uniform grid of 40 points broke the
+acceleration limit on wiggly random paths).  The two constraint objects are
+built once per limits and margin: their constructors format every limit
+array into assertion messages (a third of a millisecond per segment).
+
 ``toppra`` imports scipy and matplotlib, so it is imported only when a path is
 actually timed.
 """
@@ -37,6 +51,11 @@ from htask.robot.limits_check import BAXTER_ARM_LIMITS, JointLimits
 CONTROL_RATE_HZ = 240.0
 PARAMETRIZER = "ParametrizeConstAccel"
 DEFAULT_MARGIN = 0.95
+GRID_MAX_ERROR = 3e-4
+"""rad: largest 0.5 * |q''| * ds^2 on a grid interval (``TOPPRA``'s default: 1e-3, plus a 100-point floor)."""
+GRID_MAX_STEP = 0.1
+"""Longest grid interval, in path length (joint-space chord, rad)."""
+_CONSTRAINTS: dict[tuple[int, float], tuple[JointLimits, list]] = {}
 
 
 class TrajectoryFailed(RobotError):
@@ -120,6 +139,16 @@ def _spline(points: np.ndarray, limits: JointLimits, max_refinements: int = 4):
         if len(points) == 2:
             # Two points: a straight line (what "not-a-knot" degenerates to anyway).
             path = ta.SplineInterpolator(ss, points, bc_type="natural")
+        elif len(points) == 3:
+            # Three points: "not-a-knot" is the parabola through them.  The same parabola as a spline
+            # clamped to its end slopes, because scipy solves the 3-point not-a-knot case with a dense
+            # scipy.linalg.solve that costs 0.1-5 ms (BLAS threads) instead of microseconds.
+            f01 = (points[1] - points[0]) / (ss[1] - ss[0])
+            f12 = (points[2] - points[1]) / (ss[2] - ss[1])
+            f012 = (f12 - f01) / (ss[2] - ss[0])
+            start = f01 + f012 * (ss[0] - ss[1])
+            end = f01 + f012 * (2 * ss[2] - ss[0] - ss[1])
+            path = ta.SplineInterpolator(ss, points, bc_type=((1, start), (1, end)))
         else:
             path = ta.SplineInterpolator(ss, points, bc_type="not-a-knot")
         probe = path(np.linspace(0.0, ss[-1], 20 * len(points)))
@@ -129,13 +158,48 @@ def _spline(points: np.ndarray, limits: JointLimits, max_refinements: int = 4):
     raise TrajectoryFailed("the joint path leaves the joint range between its waypoints")
 
 
+def gridpoints(path, max_error: float = GRID_MAX_ERROR, max_step: float = GRID_MAX_STEP) -> np.ndarray:
+    """TOPP-RA grid on ``path``: intervals halved until short and flat enough (vectorised per pass)."""
+    points = np.array([float(path.path_interval[0]), float(path.path_interval[1])])
+    for _ in range(30):
+        step = np.diff(points)
+        mids = points[:-1] + 0.5 * step
+        error = 0.5 * np.abs(np.atleast_2d(path(mids, 2))).max(axis=1) * step * step
+        split = (step > max_step) | (error > max_error)
+        if not split.any():
+            break
+        points = np.sort(np.concatenate([points, mids[split]]))
+    return points
+
+
+def _constraints(limits: JointLimits, margin: float) -> list:
+    """TOPP-RA's velocity and acceleration constraints for ``limits`` scaled by ``margin`` (built once)."""
+    key = (id(limits), margin)
+    cached = _CONSTRAINTS.get(key)
+    if cached is not None and cached[0] is limits:
+        return cached[1]
+    import toppra.constraint as constraint
+
+    vlim = limits.velocity * margin
+    alim = limits.acceleration * margin
+    made = [
+        constraint.JointVelocityConstraint(np.column_stack([-vlim, vlim])),
+        constraint.JointAccelerationConstraint(np.column_stack([-alim, alim])),
+    ]
+    _CONSTRAINTS[key] = (limits, made)
+    return made
+
+
 def time_parametrize(waypoints: np.ndarray | list, limits: JointLimits = BAXTER_ARM_LIMITS, *,
                      rate_hz: float = CONTROL_RATE_HZ, margin: float = DEFAULT_MARGIN,
-                     dedupe_tol: float = 1e-6) -> SampledTrajectory:
+                     dedupe_tol: float = 1e-6, library_grid: bool = False) -> SampledTrajectory:
     """Time a joint path rest-to-rest under ``limits`` and sample it at ``rate_hz``.
 
-    ``waypoints`` is an (N, dof) array.  Raises :class:`TrajectoryFailed` if a
-    waypoint lies outside the joint range or TOPP-RA finds no timing.
+    ``waypoints`` is an (N, dof) array.  The TOPP-RA grid comes from
+    :func:`gridpoints`, or with ``library_grid`` from toppra's own (finer)
+    proposal, the reference the benchmark compares against.  Raises
+    :class:`TrajectoryFailed` if a waypoint lies outside the joint range or
+    TOPP-RA finds no timing.
     """
     started = time.perf_counter()
     pts = dedupe_waypoints(np.asarray(waypoints, dtype=float), dedupe_tol)
@@ -145,18 +209,13 @@ def time_parametrize(waypoints: np.ndarray | list, limits: JointLimits = BAXTER_
     if np.any(pts < limits.lower - 1e-9) or np.any(pts > limits.upper + 1e-9):
         raise TrajectoryFailed("a waypoint lies outside the joint range")
 
-    import toppra as ta
     import toppra.algorithm as algo
-    import toppra.constraint as constraint
 
     path = _spline(pts, limits)
-    vlim = limits.velocity * margin
-    alim = limits.acceleration * margin
-    constraints = [
-        constraint.JointVelocityConstraint(np.column_stack([-vlim, vlim])),
-        constraint.JointAccelerationConstraint(np.column_stack([-alim, alim])),
-    ]
-    instance = algo.TOPPRA(constraints, path, parametrizer=PARAMETRIZER)
+    grid = None if library_grid else gridpoints(path)
+    # The solver named: toppra otherwise probes for optional solver packages on every call.
+    instance = algo.TOPPRA(_constraints(limits, margin), path, gridpoints=grid, solver_wrapper="seidel",
+                           parametrizer=PARAMETRIZER)
     timed = instance.compute_trajectory(0.0, 0.0)
     if timed is None:
         raise TrajectoryFailed("TOPP-RA found no feasible time parametrisation")

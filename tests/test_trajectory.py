@@ -43,6 +43,24 @@ def test_random_paths_respect_limits_and_end_at_rest(seed: int) -> None:
     assert np.max(np.abs(fd - mid)) < 0.02
 
 
+@pytest.mark.parametrize("seed", range(6, 12))
+def test_coarse_grid_stays_within_limits_and_near_the_library_grid(seed: int) -> None:
+    """Our grid (no 100-point floor) on wiggly paths: no sample over a limit, within 2 % of the library grid."""
+    path = random_path(np.random.default_rng(seed), 2 + seed)
+    traj = time_parametrize(path)
+    assert check_samples(traj.q, traj.qd, traj.qdd).total == 0
+    reference = time_parametrize(path, library_grid=True)
+    assert traj.duration_s == pytest.approx(reference.duration_s, rel=0.02)
+
+
+def test_smooth_path_gets_far_fewer_grid_points_than_the_library_floor() -> None:
+    goal = HOME + 0.4
+    traj = time_parametrize([HOME, goal])
+    reference = time_parametrize([HOME, goal], library_grid=True)
+    assert traj.gridpoints < reference.gridpoints / 2
+    assert traj.duration_s == pytest.approx(reference.duration_s, rel=0.01)
+
+
 def test_single_joint_line_is_time_optimal() -> None:
     """One joint moving 1 rad: bang-coast-bang time D/v + v/a under the planning limits."""
     goal = HOME.copy()
