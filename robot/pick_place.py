@@ -421,8 +421,11 @@ def _play(ctx: ArmContext, traj: SampledTrajectory, on_step: Callable[[int], Non
         return
     ctx.monitor.check(traj.q, traj.qd, traj.qdd)
     world, side = ctx.world, ctx.side
-    for i in range(1, len(traj)):
-        world.set_arm_targets(side, traj.q[i], traj.qd[i])
+    # Rows as plain lists once per segment: indexing numpy rows every step costs more than the command.
+    qs, qds = traj.q.tolist(), traj.qd.tolist()
+    command = world.set_arm_targets
+    for i in range(1, len(qs)):
+        command(side, qs[i], qds[i])
         if on_step is not None:
             on_step(i)
         yield
@@ -443,8 +446,9 @@ def _from_here(seg: Segment, q_now: np.ndarray) -> Segment:
 
 
 def _hold(ctx: ArmContext, q: np.ndarray, steps: int) -> Generator[None, None, None]:
+    q_list = np.asarray(q, dtype=float).tolist()
     for _ in range(steps):
-        ctx.world.set_arm_targets(ctx.side, q, np.zeros(7))
+        ctx.world.set_arm_targets(ctx.side, q_list)  # no velocities: at rest
         yield
 
 
@@ -464,7 +468,7 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
         if gate is None:
             return
         while not gate(side, traj):
-            world.set_arm_targets(side, q, np.zeros(7))
+            world.set_arm_targets(side, q)
             yield
 
     try:

@@ -233,8 +233,9 @@ class SimTeam:
             self.world.set_arm_joints(side, ctx.home)
             return
         self.monitor.check(traj.q, traj.qd, traj.qdd)
-        for i in range(1, len(traj)):
-            self.world.set_arm_targets(side, traj.q[i], traj.qd[i])
+        qs, qds = traj.q.tolist(), traj.qd.tolist()
+        for i in range(1, len(qs)):
+            self.world.set_arm_targets(side, qs[i], qds[i])
             self.world.step(1)
 
     def _sides_for(self, action: PickAndPlace) -> list[str]:
@@ -357,11 +358,27 @@ class SimTeam:
         return True
 
     def _watch_arms(self) -> None:
+        """Closest points between the arms' links, exact, but only for link pairs whose bounding boxes
+        (grown by the query distance) overlap: the arms are usually far apart, and 81 exact queries
+        every few steps cost more than the physics."""
         c, robot = self.world.client, self.world.robot
         left, right = self.world.arm("left"), self.world.arm("right")
+        reach = PROXIMITY_MARGIN_M * 4
+        boxes = {link: c.getAABB(robot, link) for link in (*left.link_indices, *right.link_indices)}
+
+        def union(links):
+            return (np.min([boxes[k][0] for k in links], axis=0), np.max([boxes[k][1] for k in links], axis=0))
+
+        (llo, lhi), (rlo, rhi) = union(left.link_indices), union(right.link_indices)
+        if np.any(llo - reach > rhi) or np.any(rlo - reach > lhi):
+            return
         for a in left.link_indices:
+            alo, ahi = boxes[a]
             for b in right.link_indices:
-                for cp in c.getClosestPoints(robot, robot, PROXIMITY_MARGIN_M * 4, linkIndexA=a, linkIndexB=b):
+                blo, bhi = boxes[b]
+                if any(alo[k] - reach > bhi[k] or blo[k] - reach > ahi[k] for k in range(3)):
+                    continue
+                for cp in c.getClosestPoints(robot, robot, reach, linkIndexA=a, linkIndexB=b):
                     self.stats.min_arm_distance_m = min(self.stats.min_arm_distance_m, cp[8])
                     if cp[8] < PROXIMITY_MARGIN_M:
                         self.stats.proximity_events += 1

@@ -307,6 +307,7 @@ class World:
         self._tag_of_body: dict[int, int] = {}
         self._body_of_instance: dict[str, int] = {}
         self._spec_of_body: dict[int, SceneObject] = {}
+        self._tag_offset: dict[int, list[float]] = {}
         for obj in scene.objects:
             self._spawn(obj)
         self.oracle = Oracle(self)
@@ -352,33 +353,43 @@ class World:
         return [obj.position[0], obj.position[1], z], list(quat)
 
     def _spawn(self, obj: SceneObject) -> int:
+        """One rigid body per object, with its tag drawn as a second visual shape on the top face.
+
+        Why a plain rigid body (``useMaximalCoordinates``) and no tag link:
+        a one-link Featherstone multibody costs about half again as much per
+        awake contact as a rigid body; the tag has no collision and no mass of
+        its own, so it only needs to be drawn and located
+        (:meth:`_tag_pose`: the body pose times the fixed top-face offset).
+        """
         c = self.client
         p = self.p
+        tag_half = [TAG_SIZE / 2, TAG_SIZE / 2, TAG_THICKNESS / 2]
         if obj.shape == "box":
             half = [s / 2 for s in obj.size]
             col = c.createCollisionShape(p.GEOM_BOX, halfExtents=half)
-            vis = c.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=list(obj.colour))
+            shape, radius, length = p.GEOM_BOX, 0.0, 0.0
             top = obj.size[2] / 2
         elif obj.shape == "cylinder":
-            radius, height = obj.size
-            col = c.createCollisionShape(p.GEOM_CYLINDER, radius=radius, height=height)
-            vis = c.createVisualShape(p.GEOM_CYLINDER, radius=radius, length=height, rgbaColor=list(obj.colour))
-            top = height / 2
+            radius, length = obj.size
+            half = [0.0, 0.0, 0.0]
+            col = c.createCollisionShape(p.GEOM_CYLINDER, radius=radius, height=length)
+            shape = p.GEOM_CYLINDER
+            top = length / 2
         else:
-            radius = obj.size[0]
+            radius, length, half = obj.size[0], 0.0, [0.0, 0.0, 0.0]
             col = c.createCollisionShape(p.GEOM_SPHERE, radius=radius)
-            vis = c.createVisualShape(p.GEOM_SPHERE, radius=radius, rgbaColor=list(obj.colour))
+            shape = p.GEOM_SPHERE
             top = radius
-        # The visible tag: a thin dark plate on the top face, a massless-looking child link with no collision.
-        tag_vis = c.createVisualShape(p.GEOM_BOX, halfExtents=[TAG_SIZE / 2, TAG_SIZE / 2, TAG_THICKNESS / 2],
-                                      rgbaColor=[0.05, 0.05, 0.05, 1.0])
+        tag_offset = [0.0, 0.0, top + TAG_THICKNESS / 2]
+        vis = c.createVisualShapeArray([shape, p.GEOM_BOX], radii=[radius, 0.0], lengths=[length, 0.0],
+                                       halfExtents=[half, tag_half], visualFramePositions=[[0.0, 0.0, 0.0], tag_offset])
         position, quat = self.object_spawn_pose(obj)
-        body = c.createMultiBody(obj.mass_kg, col, vis, position, quat,
-                                 linkMasses=[1e-4], linkCollisionShapeIndices=[-1], linkVisualShapeIndices=[tag_vis],
-                                 linkPositions=[[0.0, 0.0, top + TAG_THICKNESS / 2]], linkOrientations=[[0, 0, 0, 1]],
-                                 linkInertialFramePositions=[[0, 0, 0]], linkInertialFrameOrientations=[[0, 0, 0, 1]],
-                                 linkParentIndices=[0], linkJointTypes=[p.JOINT_FIXED], linkJointAxis=[[0, 0, 1]])
-        c.changeDynamics(body, -1, lateralFriction=OBJECT_FRICTION, spinningFriction=0.001, rollingFriction=0.0001)
+        body = c.createMultiBody(obj.mass_kg, col, vis, position, quat, useMaximalCoordinates=True)
+        c.changeVisualShape(body, -1, shapeIndex=0, rgbaColor=list(obj.colour))
+        c.changeVisualShape(body, -1, shapeIndex=1, rgbaColor=[0.05, 0.05, 0.05, 1.0])
+        self._tag_offset[body] = tag_offset
+        c.changeDynamics(body, -1, lateralFriction=OBJECT_FRICTION, spinningFriction=0.001, rollingFriction=0.0001,
+                         frictionAnchor=1)
         if self.allow_sleep:
             c.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING)
         self._tag_of_body[body] = obj.tag
@@ -502,7 +513,8 @@ class World:
         """
         arm = self._kinematic[side]
         # Plain floats, not numpy: this runs every control step and numpy's per-call cost is microseconds.
-        q_new = q.tolist() if isinstance(q, np.ndarray) else [float(v) for v in q]
+        # A list is taken as it is (the trajectory players pass rows of ``ndarray.tolist()``).
+        q_new = q.tolist() if isinstance(q, np.ndarray) else q if isinstance(q, list) else [float(v) for v in q]
         for new, old, limit in zip(q_new, arm.last, _JUMP_LIMIT):
             if abs(new - old) > limit:
                 self.command_jumps += 1
@@ -682,16 +694,17 @@ class World:
     def _tag_pose(self, body: int) -> tuple[np.ndarray, float]:
         """World position of a body's tag (top-face centre) and its yaw.  Perception only."""
         c = self.client
-        state = c.getLinkState(body, 0, computeForwardKinematics=True)
-        _, quat = c.getBasePositionAndOrientation(body)
+        position, quat = c.getBasePositionAndOrientation(body)
+        tag, _ = c.multiplyTransforms(position, quat, self._tag_offset[body], [0.0, 0.0, 0.0, 1.0])
         yaw = c.getEulerFromQuaternion(quat)[2]
-        return np.array(state[4]), float(yaw)
+        return np.array(tag), float(yaw)
 
     def remove_object(self, instance: str) -> None:
         """Take an object out of the world (tests of missing objects, dynamic scenes)."""
         body = self._body_of_instance.pop(instance)
         self._tag_of_body.pop(body)
         self._spec_of_body.pop(body)
+        self._tag_offset.pop(body)
         self.client.removeBody(body)
 
     def move_object(self, instance: str, position: Sequence[float], yaw: float = 0.0) -> None:

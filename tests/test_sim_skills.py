@@ -151,3 +151,20 @@ def test_grasp_needs_the_object_between_the_fingers_and_slips_under_overload() -
                 world.client.applyExternalForce(cup, -1, [0.0, 0.0, 400.0], where.tolist(), world.p.WORLD_FRAME)
                 world.step(1)
                 grasp.check_slip(world, held)
+
+
+def test_arm_watch_sees_arms_that_come_close_and_ignores_distant_ones() -> None:
+    from htask.robot import kinematics as kin
+    from htask.robot.sim_team import SimTeam
+    from htask.robot.world import World
+
+    with World(resolve_scene("table-1")) as world:
+        team = SimTeam(world, 2, seed=0)
+        team._watch_arms()
+        assert team.stats.proximity_events == 0 and team.stats.min_arm_distance_m == float("inf")
+        # Both arms swung in front of the torso into each other.
+        world.set_arm_joints("left", [-1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+        world.set_arm_joints("right", [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+        team._watch_arms()
+        assert team.stats.proximity_events > 0 and team.stats.min_arm_distance_m < 0.03
+        world.set_arm_joints("left", kin.NAMED_POSES["untuck"]["left"])
