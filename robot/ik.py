@@ -142,14 +142,8 @@ class ArmIK:
             distance = float(np.linalg.norm(target - self.shoulder))
             raise Unreachable(f"{self.side} arm: target {np.round(position, 3).tolist()} is {distance:.2f} m from the "
                               f"shoulder, beyond the {MAX_REACH_M} m reach")
-        rng = np.random.default_rng(self.seed)
-        seeds = [np.asarray(seed, dtype=float)] if seed is not None else []
-        seeds += [self.rest, np.asarray(kin.NAMED_POSES["neutral"][self.side])]
-        seeds += [rng.uniform(self.lower, self.upper) for _ in range(self.restarts)]
-        if max_attempts is not None:
-            seeds = seeds[:max(1, max_attempts)]
         best_error = np.inf
-        for attempt, start in enumerate(seeds, start=1):
+        for attempt, start in enumerate(self._starts(seed, max_attempts), start=1):
             q, iterations, pos_err, ori_err = self._descend(np.clip(start, self.lower, self.upper), target, rotation)
             if pos_err <= self.position_tolerance_m and ori_err <= self.orientation_tolerance_rad \
                     and self.spec.within_limits(q):
@@ -159,6 +153,20 @@ class ArmIK:
                        f"{np.round(position, 3).tolist()} (best position error {best_error * 1000:.1f} mm)")
 
     # ------------------------------------------------------------------ solver
+    def _starts(self, seed: Sequence[float] | None, max_attempts: int | None):
+        """Start configurations in order, made only when asked for (the first one usually converges;
+        drawing all random restarts up front was a third of the IK time).  Same sequence as eager."""
+        fixed = ([np.asarray(seed, dtype=float)] if seed is not None else []) + \
+            [self.rest, np.asarray(kin.NAMED_POSES["neutral"][self.side])]
+        limit = len(fixed) + self.restarts if max_attempts is None else max(1, max_attempts)
+        for start in fixed[:limit]:
+            yield start
+        rng = None
+        for _ in range(max(0, limit - len(fixed))):
+            if rng is None:
+                rng = np.random.default_rng(self.seed)
+            yield rng.uniform(self.lower, self.upper)
+
     def _errors(self, q: np.ndarray, target: np.ndarray, rotation: np.ndarray | None):
         jac, tip = kin.jacobian(self.side, q)
         e_pos = target - tip[:3, 3]

@@ -296,6 +296,7 @@ class World:
         self.head_camera_link = self._link_index["head_camera"]
         # Kinematic arms: no joint motors on the arm joints (PyBullet gives every joint a velocity motor).
         self._kinematic = {side: _KinematicArm(list(self._arms[side].joint_indices)) for side in kin.SIDES}
+        self._kinematic_arms = tuple(self._kinematic.values())
         if arm_control == "kinematic":
             joints = [i for side in kin.SIDES for i in self._arms[side].joint_indices]
             c.setJointMotorControlArray(self.robot, joints, pybullet.VELOCITY_CONTROL, forces=[0.0] * len(joints))
@@ -446,7 +447,7 @@ class World:
         step_simulation = c.stepSimulation
         if self.arm_control == "kinematic":
             reset, robot = c.resetJointStatesMultiDof, self.robot
-            arms = tuple(self._kinematic.values())
+            arms = self._kinematic_arms
             for _ in range(n):
                 for arm in arms:
                     reset(robot, arm.joints, arm.q, targetVelocities=arm.qd)
