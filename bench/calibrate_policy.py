@@ -62,12 +62,12 @@ def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> di
     scorer = Scorer(memory, measure)
     item_terms = [scorer.item_term(i) for i in items]
     word_terms = [scorer.word_term(w) for w in sample]
-    scorer.preload(item_terms + word_terms)
+    scorer.preload(columns=item_terms)
     rows = []
     for term in word_terms:
         row = scorer.score_terms(term, item_terms)
         rows.append(None if all(v is None for v in row.values()) else row)
-        scorer._profiles.pop(term, None)  # keep memory flat over a large sample
+        scorer._profiles.pop(("row", term), None)  # keep memory flat over a large sample
     uses = {s: tuple(c for c in cats if c in items) for s, cats in skill_uses().items()}
     uses = {s: c for s, c in uses.items() if c}
     null = policy.null_statistics(rows, uses)

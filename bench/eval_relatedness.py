@@ -40,10 +40,10 @@ def relatedness(memory, measure: str, pairs: list[tuple[str, str, float]]) -> di
 
     scorer = Scorer(memory, measure)
     terms = {w: scorer.word_term(w) for a, b, _ in pairs for w in (a, b)}
-    scorer.preload(list(terms.values()))
+    scorer.preload(rows=list({terms[a] for a, _, _ in pairs}), columns=list({terms[b] for _, b, _ in pairs}))
     known, gold_known, all_scores, gold_all = [], [], [], []
     for a, b, gold in pairs:
-        s = scorer.compare(scorer.profile(terms[a]), scorer.profile(terms[b]))
+        s = scorer.compare(scorer.row_profile(terms[a]), scorer.column_profile(terms[b]))
         all_scores.append(0.0 if s is None else s)
         gold_all.append(gold)
         if s is not None:

@@ -49,7 +49,7 @@ def utterance_ms(memory, measure: str) -> list[float]:  # noqa: ANN001
     times = []
     for u in UTTERANCES:
         scorer = Scorer(memory, measure)
-        scorer.preload([scorer.item_term(i) for i in scene.categories])  # the scene is known in advance
+        scorer.preload(columns=[scorer.item_term(i) for i in scene.categories])  # the scene is known in advance
         t = time.perf_counter()
         understand(u, scene, memory, scorer=scorer)
         times.append((time.perf_counter() - t) * 1000)

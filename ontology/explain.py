@@ -361,8 +361,13 @@ def explain(memory: SemanticMemory, understanding: Understanding, item: str | No
     paths: list[Path] = []
     notes: list[str] = []
     seen: set[str] = set()
+    # The deciding word first: the one Algorithm 1 chose over, or - when the
+    # choice came from one walk over the whole remark (ppr) - the word whose
+    # own score for the chosen object is highest.
+    own = {p.word: p.score for p in understanding.pairs if p.item == target and p.score is not None}
     deciding = understanding.choice.word
-    words = sorted(understanding.analysis.words, key=lambda w: w.lemma != deciding)  # the deciding word first
+    words = sorted(understanding.analysis.words,
+                   key=lambda w: (w.lemma != deciding, -own.get(w.lemma, 0.0)))
     for word in words:
         if word.lemma in seen:
             continue

@@ -86,7 +86,7 @@ def understand(
     items = tuple(scene.categories)
     item_terms = [scorer.item_term(i) for i in items]
     word_terms = {t: scorer.word_term(t) for w in analysis.words for t in w.terms}
-    scorer.preload(item_terms + list(word_terms.values()))
+    scorer.preload(rows=list(word_terms.values()), columns=item_terms)
     pairs: list[ScoredPair] = []
     chosen_terms: dict[str, str] = {}
     unknown: list[str] = []

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import os
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -46,7 +46,10 @@ if TYPE_CHECKING:  # pragma: no cover
 
 DAMPING = 0.85
 ITERATIONS = 30
-GRAPH_FORMAT = 2
+# A word's walk norm comes from a local push down to this residual per unit of
+# out-degree (Andersen, Chung & Lang 2006); bench.scoring reports its error.
+PUSH_EPSILON = 3e-5
+GRAPH_FORMAT = 4
 _GLOSS_TOKEN = re.compile(r"[a-z][a-z'-]*[a-z]|[a-z]")
 # Closed-class words of glosses, which WordNet's morphology would otherwise map
 # to unrelated senses ("a" the vitamin, "an" the letter name, "or" gold).
@@ -59,30 +62,62 @@ GLOSS_STOPWORDS = frozenset(
 
 @dataclass
 class WalkGraph:
-    """The row-normalised transition matrix and the node index of a store."""
+    """The walk's one-step matrix over the store's nodes, and the node index.
+
+    ``spread`` is row-stochastic: row ``u`` says where node ``u``'s mass goes
+    in one step.  A forward walk multiplies by its transpose; the *field* of a
+    walk (below) multiplies by ``spread`` itself; the local push reads its rows.
+    """
 
     index: dict[str, int]
-    transition: sp.csr_matrix  # column-stochastic: transition @ x is one step of the walk
+    spread: sp.csr_matrix
+    # word node -> its senses' synset nodes and tag counts, so a word's seeds
+    # need no store lookup: (indptr over nodes, synset indexes, counts).
+    senses: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+    _scratch: Any = field(default=None, repr=False, compare=False)  # push buffers, reused
+    _names: list[str] | None = field(default=None, repr=False, compare=False)
+
+    def word_senses(self, word_iri: str) -> list[tuple[str, int]]:
+        """(synset IRI, tag count) for each WordNet sense of the word node ``word_iri``."""
+        i = self.index.get(word_iri)
+        if i is None or self.senses is None:
+            return []
+        indptr, synsets, counts = self.senses
+        lo, hi = int(indptr[i]), int(indptr[i + 1])
+        if self._names is None:
+            names = [""] * self.size
+            for name, j in self.index.items():
+                names[j] = name
+            self._names = names
+        return [(self._names[j], int(c)) for j, c in zip(synsets[lo:hi].tolist(), counts[lo:hi].tolist())]
 
     @property
     def size(self) -> int:
         return len(self.index)
 
-    def personalized(self, seeds: dict[str, float], damping: float = DAMPING, iterations: int = ITERATIONS) -> np.ndarray | None:
-        """The stationary distribution of a walk that restarts at ``seeds`` (IRI -> weight)."""
+    @property
+    def transition(self) -> Any:
+        """Column-stochastic one-step matrix: ``transition @ x`` is one step of the walk."""
+        return self.spread.T
+
+    def restart_vector(self, seeds: dict[str, float]) -> np.ndarray | None:
+        """``seeds`` (IRI -> weight) as a distribution over the nodes; None when none is known."""
         import numpy as np
 
-        known = {self.index[iri]: w for iri, w in seeds.items() if iri in self.index and w > 0}
-        if not known:
-            return None
         restart = np.zeros(self.size)
-        for i, w in known.items():
-            restart[i] += w
-        restart /= restart.sum()
-        x = restart.copy()
-        for _ in range(iterations):
-            x = (1 - damping) * restart + damping * (self.transition @ x)
-        return x
+        for iri, w in seeds.items():
+            i = self.index.get(iri)
+            if i is not None and w > 0:
+                restart[i] += w
+        total = restart.sum()
+        return restart / total if total > 0 else None
+
+    def personalized(self, seeds: dict[str, float], damping: float = DAMPING, iterations: int = ITERATIONS) -> np.ndarray | None:
+        """The stationary distribution of a walk that restarts at ``seeds`` (IRI -> weight)."""
+        restart = self.restart_vector(seeds)
+        if restart is None:
+            return None
+        return self._iterate(restart, self.transition, damping, iterations)
 
     def personalized_many(self, seeds: list[dict[str, float]], damping: float = DAMPING,
                           iterations: int = ITERATIONS) -> np.ndarray:
@@ -91,17 +126,88 @@ class WalkGraph:
 
         restart = np.zeros((self.size, len(seeds)))
         for col, seed in enumerate(seeds):
-            for iri, w in seed.items():
-                i = self.index.get(iri)
-                if i is not None and w > 0:
-                    restart[i, col] += w
-        totals = restart.sum(axis=0)
-        totals[totals == 0] = 1.0
-        restart /= totals
+            vector = self.restart_vector(seed)
+            if vector is not None:
+                restart[:, col] = vector
+        return self._iterate(restart, self.transition, damping, iterations)
+
+    def fields(self, walks: np.ndarray, damping: float = DAMPING, iterations: int = ITERATIONS) -> np.ndarray:
+        """Lᵀ applied to each column of ``walks``, where L is the walk operator (seeds -> walk).
+
+        The walk is linear in its restart vector, ``walk(s) = L s``, so for an
+        item's walk ``p`` and its field ``f = Lᵀ p`` the dot product of any
+        walk with ``p`` is ``walk(s) · p = s · f``: a word's overlap with an
+        item needs only the word's seed weights, not its walk.  Lᵀ is the same
+        polynomial in ``spread`` (the transpose of the step), so this is the
+        walk's own iteration run on the transposed matrix.
+        """
+        return self._iterate(walks, self.spread, damping, iterations)
+
+    @staticmethod
+    def _iterate(restart: np.ndarray, step: Any, damping: float, iterations: int) -> np.ndarray:
         x = restart.copy()
         for _ in range(iterations):
-            x = (1 - damping) * restart + damping * (self.transition @ x)
+            x = (1 - damping) * restart + damping * (step @ x)
         return x
+
+    def push(self, seeds: dict[str, float], epsilon: float = PUSH_EPSILON,
+             damping: float = DAMPING) -> tuple[np.ndarray, np.ndarray] | None:
+        """An under-estimate of the walk from ``seeds``, as (node indexes, mass), near the seeds only.
+
+        Local push (Andersen, Chung & Lang 2006): each node's residual mass is
+        settled - a (1 - damping) share kept, the rest spread to its
+        neighbours - until no node holds more than ``epsilon`` per out-edge.
+        Far, thinly spread mass stays unsettled, so the result is below the
+        walk everywhere; its norm, which the near mass dominates, is what the
+        scorer takes from it (about 1% low at the default epsilon).
+        """
+        import numpy as np
+
+        known = {self.index[iri]: w for iri, w in seeds.items() if iri in self.index and w > 0}
+        if not known:
+            return None
+        indptr, indices, data = self.spread.indptr, self.spread.indices, self.spread.data
+        if self._scratch is None:
+            self._scratch = (np.zeros(self.size), np.zeros(self.size), {})
+        residual, estimate, thresholds = self._scratch
+        threshold = thresholds.get(epsilon)
+        if threshold is None:
+            threshold = thresholds[epsilon] = epsilon * np.maximum(np.diff(indptr), 1)
+        total = sum(known.values())
+        active = np.fromiter(known.keys(), dtype=np.int64, count=len(known))
+        residual[active] = np.fromiter(known.values(), dtype=np.float64, count=len(known)) / total
+        touched = [active]
+        active = active[residual[active] > threshold[active]]
+        settled = [active]
+        while active.size:
+            mass = residual[active]
+            estimate[active] += (1 - damping) * mass
+            residual[active] = 0.0
+            starts = indptr[active]
+            lengths = indptr[active + 1] - starts
+            count = int(lengths.sum())
+            if count == 0:
+                break
+            ends = np.cumsum(lengths)
+            offsets = np.arange(count) + np.repeat(starts - (ends - lengths), lengths)
+            targets = indices[offsets]
+            np.add.at(residual, targets, data[offsets] * np.repeat(damping * mass, lengths))
+            touched.append(targets)
+            candidates = targets[residual[targets] > threshold[targets]]
+            active = np.unique(candidates) if candidates.size else candidates
+            settled.append(active)
+        nodes = np.unique(np.concatenate(settled))
+        values = estimate[nodes].copy()
+        # Leave the scratch arrays zeroed for the next push.
+        for t in touched:
+            residual[t] = 0.0
+        estimate[nodes] = 0.0
+        return nodes, values
+
+
+_LOADED: dict[Path, WalkGraph] = {}
+"""The graph last loaded in this process, by cache file: a file never changes once written (its name
+carries the store's manifest key), so a process that opens the same store again need not reread it."""
 
 
 def cache_file(memory: SemanticMemory) -> Path:
@@ -116,10 +222,14 @@ def load_graph(memory: SemanticMemory) -> WalkGraph:
     if memory.db is None:
         raise StoreError("the ppr measure needs a local store (a SPARQL endpoint cannot be walked efficiently)")
     path = cache_file(memory)
-    graph = _read(path) if path.exists() else None
+    graph = _LOADED.get(path)
     if graph is None:
-        graph = build_graph(memory)
-        _write(graph, path)
+        graph = _read(path) if path.exists() else None
+        if graph is None:
+            graph = build_graph(memory)
+            _write(graph, path)
+        _LOADED.clear()  # one graph per process at a time: they are large
+        _LOADED[path] = graph
     memory.cache["ppr.graph"] = graph
     return graph
 
@@ -130,11 +240,14 @@ def _read(path: Path) -> WalkGraph | None:
 
     try:
         with np.load(path, allow_pickle=False) as data:
-            names = data["names"].tolist()
+            names = data["names"].tobytes().decode("utf-8").split("\n")
             matrix = sp.csr_matrix((data["data"], data["indices"], data["indptr"]), shape=tuple(data["shape"]))
-    except (OSError, ValueError, KeyError):
+            senses = (data["sense_indptr"], data["sense_synsets"], data["sense_counts"])
+    except (OSError, ValueError, KeyError, UnicodeDecodeError):
         return None
-    return WalkGraph({n: i for i, n in enumerate(names)}, matrix)
+    if len(names) != matrix.shape[0] or len(senses[0]) != len(names) + 1:
+        return None
+    return WalkGraph(dict(zip(names, range(len(names)))), matrix, senses, _names=names)
 
 
 def _write(graph: WalkGraph, path: Path) -> None:
@@ -144,9 +257,13 @@ def _write(graph: WalkGraph, path: Path) -> None:
     names = [""] * graph.size
     for name, i in graph.index.items():
         names[i] = name
-    m = graph.transition
+    m = graph.spread
+    # IRIs as one UTF-8 blob: a fixed-width unicode array would be ~80 MB.
+    blob = np.frombuffer("\n".join(names).encode("utf-8"), dtype=np.uint8)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.npz")
-    np.savez(tmp, names=np.array(names), data=m.data, indices=m.indices, indptr=m.indptr, shape=np.array(m.shape))
+    assert graph.senses is not None
+    np.savez(tmp, names=blob, data=m.data, indices=m.indices, indptr=m.indptr, shape=np.array(m.shape),
+             sense_indptr=graph.senses[0], sense_synsets=graph.senses[1], sense_counts=graph.senses[2])
     os.replace(tmp, path)
 
 
@@ -198,13 +315,16 @@ def build_graph(memory: SemanticMemory) -> WalkGraph:
         return db.quads_for_pattern(None, ox.NamedNode(p), None, None)
 
     sense_synset = {q.subject.value: q.object.value for q in pattern(vocab.P_SYNSET)}
+    sense_count = {q.subject.value: int(q.object.value) for q in pattern(vocab.P_COUNT)}
     known_words: set[str] = set()
+    word_senses: list[tuple[int, int, int]] = []  # (word node, synset node, tag count)
     for q in pattern(vocab.P_WORD):
         s, w = q.subject.value, q.object.value
         if w.startswith(vocab.WORD):
             known_words.add(vocab.word_text(w))
         if s in sense_synset:
             link(w, sense_synset[s])
+            word_senses.append((node(w), node(sense_synset[s]), sense_count.get(s, 0)))
         elif s.startswith(vocab.CN_CONCEPT_EN):
             link(w, s)
     for rel in relations.WORDNET_RELATIONS:
@@ -227,9 +347,14 @@ def build_graph(memory: SemanticMemory) -> WalkGraph:
     adjacency.sum_duplicates()
     out_weight = np.asarray(adjacency.sum(axis=1)).ravel()
     out_weight[out_weight == 0] = 1.0
-    # Column-stochastic transition: column j spreads node j's mass over its neighbours.
-    transition = (sp.diags(1.0 / out_weight) @ adjacency).T.tocsr()
-    return WalkGraph(index, transition)
+    # Row-stochastic: row j spreads node j's mass over its neighbours.
+    spread = (sp.diags(1.0 / out_weight) @ adjacency).tocsr()
+    word_senses.sort()
+    sense_indptr = np.zeros(n + 1, dtype=np.int64)
+    np.add.at(sense_indptr, np.asarray([w for w, _, _ in word_senses], dtype=np.int64) + 1, 1)
+    senses = (np.cumsum(sense_indptr), np.asarray([t for _, t, _ in word_senses], dtype=np.int32),
+              np.asarray([c for _, _, c in word_senses], dtype=np.int32))
+    return WalkGraph(index, spread, senses)
 
 
 def _conceptnet_links(memory: SemanticMemory, link: Any) -> None:

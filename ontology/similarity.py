@@ -38,7 +38,8 @@ if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.store import SemanticMemory
 
 MEASURES = ("jaccard", "weighted-jaccard", "ppr")
-DEFAULT_MEASURE = "jaccard"
+DEFAULT_MEASURE = "ppr"
+MEASURE_HELP = "ppr (default: personalized PageRank), jaccard (the paper's equation 1) or weighted-jaccard."
 
 
 # --------------------------------------------------------------------------- pure measures
@@ -158,28 +159,59 @@ class Scorer:
     def word_term(word: str) -> Term:
         return Term(vocab.normalise_word(word))
 
-    # -- profiles: whatever a measure compares (a set, a weighted set, a walk vector)
+    # -- profiles: whatever a measure compares (a set, a weighted set, a walk)
+    #
+    # The set measures compare the same neighbourhood on both sides.  ``ppr``
+    # keeps different things of a row (word) and a column (item) walk - see
+    # :mod:`htask.ontology.walk_scoring` - so profiles are asked for by role.
 
-    def profile(self, term: Term) -> Any:
-        """The term's neighbourhood (or walk); None when the store does not know it."""
-        if term in self._profiles:
-            return self._profiles[term]
-        if self.measure == "ppr":
-            from htask.ontology import ppr
+    def row_profile(self, term: Term) -> Any:
+        """What a row word contributes; None when the store does not know it."""
+        key = ("row", term)
+        if key not in self._profiles:
+            if self.measure == "ppr":
+                from htask.ontology import ppr, walk_scoring
 
-            graph = ppr.load_graph(self.memory)
-            result = graph.personalized(self._seeds(term))
-        else:
-            result = self._neighbourhood(term)
-        self._profiles[term] = result
-        return result
+                self._profiles[key] = walk_scoring.word_walk(ppr.load_graph(self.memory), self._seeds(term))
+            else:
+                self._profiles[key] = self._neighbourhood(term)
+        return self._profiles[key]
+
+    def column_profile(self, term: Term) -> Any:
+        """What a column item contributes; None when the store does not know it."""
+        if self.measure != "ppr":
+            return self.row_profile(term)
+        key = ("column", term)
+        if key not in self._profiles:
+            self.preload(columns=[term])
+        return self._profiles[key]
 
     def _seeds(self, term: Term) -> dict[str, float]:
+        """Where a term's walk restarts (IRI -> mass, summing to 1).
+
+        An object category restarts at the synset and concept ``objects.ttl``
+        names: the robot knows which sense its object is.  A word's sense is
+        not known, so it restarts at all its synsets, each weighted by how often
+        WordNet's sense-tagged corpora use it, plus one (Laplace smoothing, so
+        an untagged sense keeps a share): "cold" is mostly the temperature, far
+        less often the virus, hardly ever "lacking originality".  When the word
+        is also a ConceptNet concept, that concept gets as much mass as all the
+        synsets together: the two sources are trusted alike.
+        """
+        from htask.ontology import ppr
+
         if term.synsets or term.concepts:
             seeds = {vocab.synset(s): 1.0 for s in term.synsets}
             seeds.update({vocab.concept(c): 1.0 for c in term.concepts})
-            return seeds
-        return {vocab.word(term.text): 1.0, vocab.concept(term.text): 1.0}
+        else:
+            graph = ppr.load_graph(self.memory)  # it carries every word's senses and tag counts
+            seeds = {}
+            for synset, count in graph.word_senses(vocab.word(term.text)):
+                seeds[synset] = seeds.get(synset, 0.0) + count + 1.0
+            if vocab.concept(term.text) in graph.index:
+                seeds[vocab.concept(term.text)] = sum(seeds.values()) or 1.0
+        total = sum(seeds.values())
+        return {iri: w / total for iri, w in seeds.items()} if total else {}
 
     def _neighbourhood(self, term: Term) -> dict[str, float] | None:
         """N(term) as :mod:`htask.ontology.neighbours` defines it; object categories as nouns."""
@@ -191,66 +223,63 @@ class Scorer:
             return None
         return dict(found.weights)
 
-    def compare(self, a: Any, b: Any) -> float | None:
-        if a is None or b is None:
+    def compare(self, row: Any, column: Any) -> float | None:
+        """The measure between a row profile and a column profile; None when either is unknown."""
+        if row is None or column is None:
             return None
         if self.measure == "ppr":
-            return cosine(a, b)
-        if self.measure == "weighted-jaccard":
-            return weighted_jaccard(a, b)
-        return jaccard(set(a), set(b))
+            from htask.ontology import walk_scoring
 
-    def preload(self, terms: Sequence[Term]) -> None:
-        """Compute many profiles at once (the ppr walk runs them as one matrix product)."""
-        todo = [t for t in dict.fromkeys(terms) if t not in self._profiles]
+            return walk_scoring.cosine(row, column)
+        if self.measure == "weighted-jaccard":
+            return weighted_jaccard(row, column)
+        return jaccard(set(row), set(column))
+
+    def preload(self, rows: Sequence[Term] = (), columns: Sequence[Term] = ()) -> None:
+        """Compute many profiles at once (``ppr`` runs the item walks as one matrix product)."""
+        for term in rows:
+            self.row_profile(term)
+        if self.measure != "ppr":
+            for term in columns:
+                self.row_profile(term)
+            return
+        todo = [t for t in dict.fromkeys(columns) if ("column", t) not in self._profiles]
         if not todo:
             return
-        if self.measure != "ppr":
-            for t in todo:
-                self.profile(t)
-            return
-        from htask.ontology import ppr
+        from htask.ontology import ppr, walk_scoring
 
         graph = ppr.load_graph(self.memory)
-        for start in range(0, len(todo), 64):
-            chunk = todo[start:start + 64]
-            seeds = [self._seeds(t) for t in chunk]
-            matrix = graph.personalized_many(seeds)
-            for col, term in enumerate(chunk):
-                known = any(iri in graph.index for iri in seeds[col])
-                self._profiles[term] = matrix[:, col].copy() if known else None
+        walks = walk_scoring.item_walks(self.memory, graph, [self._seeds(t) for t in todo],
+                                        persist=[bool(t.synsets or t.concepts) for t in todo])
+        for term, walk in zip(todo, walks):
+            self._profiles[("column", term)] = walk
 
     def score_context(self, words: Mapping[str, float], items: Sequence[Term]) -> dict[str, float | None]:
         """``ppr`` only: one walk from several words at once (word -> seed weight) against ``items``."""
-        from htask.ontology import ppr
+        from htask.ontology import walk_scoring
 
-        graph = ppr.load_graph(self.memory)
-        seeds: dict[str, float] = {}
-        for text, weight in words.items():
-            for iri in self._seeds(self.word_term(text)):
-                seeds[iri] = seeds.get(iri, 0.0) + weight
-        walk = graph.personalized(seeds)
-        return {item.text: (None if walk is None else self.compare(walk, self.profile(item))) for item in items}
+        walk = walk_scoring.combine([(weight, self.row_profile(self.word_term(text))) for text, weight in words.items()])
+        return {item.text: self.compare(walk, self.column_profile(item)) for item in items}
 
     # -- the table
 
     def score_terms(self, word: Term, items: Sequence[Term]) -> dict[str, float | None]:
-        profile = self.profile(word)
-        return {item.text: self.compare(profile, self.profile(item)) for item in items}
+        profile = self.row_profile(word)
+        return {item.text: self.compare(profile, self.column_profile(item)) for item in items}
 
     def table(self, words: Sequence[str], items: Sequence[str]) -> ScoreTable:
         """Score every word against every item (the paper's Table 1 layout)."""
         item_terms = [self.item_term(i) for i in items]
         word_terms = [self.word_term(w) for w in words]
-        self.preload(item_terms + word_terms)
-        unknown_items = tuple(i for i, t in zip(items, item_terms) if self.profile(t) is None)
+        self.preload(rows=word_terms, columns=item_terms)
+        unknown_items = tuple(i for i, t in zip(items, item_terms) if self.column_profile(t) is None)
         rows = []
         for word, term in zip(words, word_terms):
-            profile = self.profile(term)
+            profile = self.row_profile(term)
             if profile is None:
                 rows.append(ScoreRow(word, {i: None for i in items}, None, unknown=True))
                 continue
-            scores = {col: self.compare(profile, self.profile(t)) for col, t in zip(items, item_terms)}
+            scores = {col: self.compare(profile, self.column_profile(t)) for col, t in zip(items, item_terms)}
             scores = {k: (None if v is None else _clean(v)) for k, v in scores.items()}
             rows.append(ScoreRow(word, scores, best_item(scores)))
         return ScoreTable(self.measure, tuple(items), tuple(rows), unknown_items)

@@ -39,7 +39,7 @@ if TYPE_CHECKING:  # pragma: no cover
     import rdflib
 
 MANIFEST_NAME = "manifest.json"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2  # 2: sense tag counts (hs:count)
 WORDNET_SYNSETS_TOTAL = 117_659  # for the progress bar only
 
 # The paper's figures for its semantic memory, shown next to ours by `htask ontology info`.
@@ -404,10 +404,24 @@ def open_memory(
         from htask.ontology.endpoint import open_endpoint
 
         return open_endpoint(where)
-    if current_build(where) is None:
+    existing = current_build(where)
+    if existing is None:
         if not build_if_missing:
             raise StoreError(f"no semantic memory store at {where} (run `htask ontology build`)")
         if notify is not None:
             notify(f"no semantic memory store at {where}; building it from WordNet (about a minute)...")
         build(where, None, progress=progress)
+    else:
+        manifest = read_manifest(existing)
+        if manifest.get("format") != FORMAT_VERSION:
+            # An older layout lacks what scoring reads (format 2 added sense
+            # counts), so it would score silently worse: rebuild or refuse.
+            if not build_if_missing or "conceptnet" in manifest:
+                raise StoreError(
+                    f"the store at {where} has format {manifest.get('format')}, this htask needs "
+                    f"{FORMAT_VERSION}: rebuild it with `htask ontology build"
+                    f"{' --conceptnet FILE' if 'conceptnet' in manifest else ''}`")
+            if notify is not None:
+                notify(f"the store at {where} has an older format; rebuilding it from WordNet (about a minute)...")
+            build(where, None, progress=progress)
     return open_local(where)

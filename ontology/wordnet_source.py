@@ -179,6 +179,28 @@ def _key(pos: str, offset: int) -> tuple[str, int]:
     return ("a" if pos == "s" else pos, offset)
 
 
+_SS_TYPE_FILE = {"1": "n", "2": "v", "3": "a", "4": "r", "5": "a"}  # sense-key ss_type -> data file
+
+
+def tag_counts(root: Path | None = None) -> dict[tuple[str, str, int], int]:
+    """(lemma, data-file pos, offset) -> how often the sense was tagged in WordNet's corpora.
+
+    Read from ``index.sense`` (``sense_key offset sense_number tag_cnt``), the
+    file WordNet's own tools take sense frequencies from.  Only non-zero
+    counts are kept: most senses were never tagged.
+    """
+    root = root or wordnet_root()
+    counts: dict[tuple[str, str, int], int] = {}
+    with open(root / "index.sense", encoding="utf-8") as fp:
+        for line in fp:
+            parts = line.split()
+            if len(parts) < 4 or parts[3] == "0":
+                continue
+            lemma, _, lex = parts[0].partition("%")
+            counts[(lemma, _SS_TYPE_FILE.get(lex[:1], "?"), int(parts[1]))] = int(parts[3])
+    return counts
+
+
 def iter_ntriples(
     reader: WordNetCorpusReader | None = None,
     counts: WordNetCounts | None = None,
@@ -189,7 +211,7 @@ def iter_ntriples(
     Per synset: type, label (NLTK name), pos, lexname, offset, gloss
     (``skos:definition``), semantic pointers to synsets.  Per lemma: a sense
     node (type, synset, word, rank within the word's senses of that part of
-    speech).  Per new word: type and label.  Lexical pointers (antonym,
+    speech, and its tag count when WordNet has one).  Per new word: type and label.  Lexical pointers (antonym,
     derivation, pertainym, participle, and lexical also-see/verb-group) stay
     between sense nodes, exactly as WordNet states them.  ``known_words``
     (normalised) already have a word node - ConceptNet's - and gains WordNet's.
@@ -205,7 +227,8 @@ def iter_ntriples(
     t = vocab.RDF_TYPE
     c_syn, c_sense, c_word = vocab.SYNSET_CLASS, vocab.SENSE_CLASS, vocab.WORD_CLASS
     label, p_pos, p_lex, p_off, p_def = vocab.RDFS_LABEL, vocab.P_POS, vocab.P_LEXNAME, vocab.P_OFFSET, vocab.SKOS_DEFINITION
-    p_synset, p_word, p_rank = vocab.P_SYNSET, vocab.P_WORD, vocab.P_RANK
+    p_synset, p_word, p_rank, p_count = vocab.P_SYNSET, vocab.P_WORD, vocab.P_RANK, vocab.P_COUNT
+    tagged = tag_counts()
     xsd_int = vocab.XSD_INTEGER
     lit = ntriples.literal
 
@@ -235,6 +258,10 @@ def iter_ntriples(
             order = offsets_by_lemma.get(lname.lower(), {}).get(pos, [])
             if offset in order:
                 lines.append(f"<{sense}> <{p_rank}> \"{order.index(offset) + 1}\"^^<{xsd_int}> .\n")
+                n += 1
+            tag_count = tagged.get((lname.lower(), _key(pos, offset)[0], offset))
+            if tag_count:
+                lines.append(f"<{sense}> <{p_count}> \"{tag_count}\"^^<{xsd_int}> .\n")
                 n += 1
             if norm not in words_seen:
                 words_seen.add(norm)

@@ -28,13 +28,14 @@ from htask.recipes.loader import load_builtin_recipes
 from htask.recipes.stages import node_rows, stages_from_events
 from htask.recipes.tree import NodeKind, TaskNode
 
-STORE_KIND = "wordnet"
-"""The store the experiment runs on: the one ``htask say`` builds by default (WordNet 3.0).
+STORE_KIND = "conceptnet"
+"""The store the experiment runs on: WordNet 3.0 + ConceptNet, as the paper's semantic memory was.
 
-On the WordNet + ConceptNet store the pipeline currently acts on the wrong
-skill for "It is cold outside" (see tests/test_say_none.py's measured misses);
-on WordNet alone it never acts wrongly: where the words give no evidence, the
-robot asks."""
+Skipped when ../shared/conceptnet is absent.  On WordNet alone the calibrated
+policy asks instead of acting for the three feelings ("I am thirsty", "It is
+cold outside", "I am hungry"): WordNet ties them to the right skill (see
+tests/test_say_none.py) but no more strongly than a random word in twenty is
+tied to some skill, so the robot asks."""
 
 SCENES = ("table-1", "table-2", "table-3")
 CORE = {"I am thirsty": "tea", "It is cold outside": "tea", "I am hungry": "sandwich",
@@ -43,11 +44,10 @@ EXTRA = {"I need some food": "sandwich", "I need something to drink": "tea"}
 CASES = [(scene, text, skill) for scene in SCENES for text, skill in CORE.items()]
 CASES += [("table-1", text, skill) for text, skill in EXTRA.items()]
 
-KNOWN_MISSES: set[tuple[str, str]] = {
-    (scene, text) for scene in SCENES for text in ("I am thirsty", "It is cold outside", "I am hungry")
-}
-"""Measured: the paper's Jaccard over WordNet neighbourhoods finds no overlap between these feelings and
-any item, so the robot asks instead of acting.  Strict: a fix fails here until the entry is removed."""
+KNOWN_MISSES: set[tuple[str, str]] = {(scene, "It is cold outside") for scene in SCENES}
+"""Measured: "cold" leads to tea (the right skill), but with ppr's cosine 0.0067, below the 95th percentile
+of random words (0.0086, ontology/data/policy.json), so the robot asks "tea or sandwich?" instead of acting.
+Strict: a fix fails here until the entry is removed."""
 
 DROP_KEYS = {"wall_time_s", "events"}
 """Left out of the JSON golden: wall time is not reproducible; the events are pinned by the text golden's stages."""

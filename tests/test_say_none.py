@@ -22,15 +22,16 @@ PAPER_ROWS = {"hot": "tea", "hungry": "sandwich", "thirst": "tea", "sandwich": "
               "food": "sandwich", "burger": "sandwich", "coffee": "tea", "cold": "tea"}
 
 # Measured misses, kept visible (strict: a fix turns them into failures to update).
-# See docs/similarity-eval.md: both stores tie "cold" closest to meat (WordNet's
-# cold cuts, ConceptNet's cold meat); on WordNet alone the set Jaccard finds no
-# overlap at all for the feelings (hot, hungry, thirst, cold).
+# See docs/similarity-eval.md: the paper's set Jaccard ties "cold" closest to
+# meat on both stores (WordNet's cold cuts, ConceptNet's cold meat), and on
+# WordNet alone finds no overlap at all for the feelings (hot, hungry, thirst,
+# cold); the default ppr measure has no miss on either store.
 KNOWN_MISSES = {
     ("wordnet", "jaccard"): {"hot", "hungry", "thirst", "coffee", "cold",
                              "I am thirsty", "It is cold outside", "I am hungry"},
-    ("wordnet", "ppr"): {"cold", "It is cold outside"},
+    ("wordnet", "ppr"): set(),
     ("conceptnet", "jaccard"): {"cold", "I am thirsty", "It is cold outside"},
-    ("conceptnet", "ppr"): {"cold"},
+    ("conceptnet", "ppr"): set(),
 }
 
 

@@ -49,7 +49,7 @@ def _chain(n: int) -> WalkGraph:
     cols = [i + 1 for i in range(n - 1)] + [i for i in range(n - 1)]
     adj = sp.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
     deg = np.asarray(adj.sum(axis=1)).ravel()
-    return WalkGraph({str(i): i for i in range(n)}, (sp.diags(1 / deg) @ adj).T.tocsr())
+    return WalkGraph({str(i): i for i in range(n)}, (sp.diags(1 / deg) @ adj).tocsr())
 
 
 def test_walk_is_a_distribution_that_decays_with_distance() -> None:
@@ -78,3 +78,80 @@ def test_gloss_words_drop_function_words_and_reduce_forms() -> None:
 
     got = _gloss_words("a beverage made by steeping tea leaves", morphy, {"tea", "leaf", "drink"})
     assert got == {"tea", "leaf"}  # 'a', 'by' dropped; 'made' not a known word here
+
+
+def _random_graph(n: int, p: float, seed: int) -> WalkGraph:
+    """A random undirected weighted graph (a ring keeps it connected) as a walk graph."""
+    rng = np.random.default_rng(seed)
+    upper = np.triu((rng.random((n, n)) < p) * rng.uniform(0.5, 2.0, (n, n)), 1)
+    for i in range(n):
+        upper[i, (i + 1) % n] = upper[(i + 1) % n, i] = 1.0
+    adj = np.maximum(upper, upper.T)
+    spread = sp.csr_matrix(adj / adj.sum(axis=1, keepdims=True))
+    return WalkGraph({str(i): i for i in range(n)}, spread)
+
+
+@given(st.integers(0, 10_000), st.dictionaries(st.integers(0, 39), st.floats(0.1, 5.0), min_size=1, max_size=5))
+def test_an_items_field_gives_the_exact_overlap_with_any_walk(seed: int, word: dict[int, float]) -> None:
+    """walk(s) · p == s · (Lᵀ p): what lets a word be scored from its seeds alone."""
+    g = _random_graph(40, 0.08, seed)
+    item = g.personalized({"7": 1.0, "21": 2.0})
+    field = g.fields(item[:, None])[:, 0]
+    seeds = {str(k): v for k, v in word.items()}
+    walk = g.personalized(seeds)
+    restart = g.restart_vector(seeds)
+    assert walk @ item == pytest.approx(restart @ field, rel=1e-9)
+
+
+@given(st.integers(0, 10_000), st.sampled_from([1e-2, 1e-3, 1e-4]))
+def test_push_under_estimates_the_walk_and_converges_to_its_norm(seed: int, epsilon: float) -> None:
+    g = _random_graph(60, 0.05, seed)
+    seeds = {"3": 1.0, "30": 0.5}
+    exact = g.personalized(seeds, iterations=200)
+    nodes, mass = g.push(seeds, epsilon=epsilon)
+    estimate = np.zeros(g.size)
+    estimate[nodes] = mass
+    assert np.all(estimate <= exact + 1e-12)
+    loose_nodes, loose = g.push(seeds, epsilon=epsilon * 10)
+    assert np.linalg.norm(loose) <= np.linalg.norm(mass) + 1e-12 <= np.linalg.norm(exact) + 1e-12
+    assert np.linalg.norm(g.push(seeds, epsilon=1e-7)[1]) == pytest.approx(np.linalg.norm(exact), rel=1e-3)
+    # The push leaves its scratch buffers clean: a second push gives the same answer.
+    again = g.push(seeds, epsilon=epsilon)
+    assert np.array_equal(again[0], nodes) and np.allclose(again[1], mass)
+
+
+def test_word_walk_cosine_matches_the_full_walks() -> None:
+    from htask.ontology import walk_scoring
+
+    g = _random_graph(80, 0.05, 1)
+    word_seeds, item_seeds = {"2": 3.0, "9": 1.0}, {"40": 1.0}
+    [item] = walk_scoring.item_walks(None, g, [item_seeds], persist=[False])  # type: ignore[arg-type]
+    word = walk_scoring.word_walk(g, word_seeds)
+    exact = cosine(g.personalized(word_seeds), g.personalized(item_seeds))
+    assert walk_scoring.cosine(word, item) == pytest.approx(exact, rel=0.02)  # only the word's norm is pushed
+    both = walk_scoring.combine([(1.0, word), (1.0, walk_scoring.word_walk(g, {"50": 1.0}))])
+    joint = walk_scoring.word_walk(g, {"2": 0.375, "9": 0.125, "50": 0.5})
+    assert np.allclose(both.mass, joint.mass) and set(both.nodes.tolist()) == set(joint.nodes.tolist())
+    assert walk_scoring.cosine(both, item) == pytest.approx(walk_scoring.cosine(joint, item), rel=0.02)
+    assert walk_scoring.word_walk(g, {"nowhere": 1.0}) is None and walk_scoring.cosine(None, item) is None
+
+
+@pytest.mark.slow
+def test_ppr_scores_are_the_cosines_of_full_walks_on_wordnet(wordnet_store) -> None:  # noqa: ANN001
+    """The fast path (item fields, pushed word norm) against plain walks on the real store."""
+    from htask.ontology import ppr
+    from htask.ontology.similarity import Scorer
+    from htask.ontology.store import open_local
+
+    memory = open_local(wordnet_store)
+    scorer = Scorer(memory, "ppr")
+    graph = ppr.load_graph(memory)
+    items = [scorer.item_term(i) for i in ("bread", "cup", "meat", "tea")]
+    item_walks = {t.text: graph.personalized(scorer._seeds(t)) for t in items}
+    for word in ("thirst", "cold"):
+        term = scorer.word_term(word)
+        fast = scorer.score_terms(term, items)
+        walk = graph.personalized(scorer._seeds(term))
+        exact = {name: cosine(walk, p) for name, p in item_walks.items()}
+        assert fast == pytest.approx(exact, rel=0.03)
+        assert max(fast, key=fast.get) == max(exact, key=exact.get)

@@ -108,3 +108,22 @@ def test_locations(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
 def test_cli_build_refuses_a_missing_conceptnet_file(cli, tmp_path: Path) -> None:  # noqa: ANN001
     result = cli("ontology", "build", "--store", tmp_path / "s", "--conceptnet", tmp_path / "nope.csv.gz")
     assert result.code == 1 and "not found" in result.stderr and result.stdout == ""
+
+
+def test_a_store_of_an_older_format_is_refused_or_rebuilt(tmp_path: Path, wordnet_store: Path) -> None:
+    """An older layout lacks what scoring reads: never used silently."""
+    old = tmp_path / "old"
+    build = old / "builds" / "b1"
+    build.mkdir(parents=True)
+    manifest = json.loads((store.current_build(wordnet_store) / store.MANIFEST_NAME).read_text())
+    manifest["format"] = store.FORMAT_VERSION - 1
+    (build / store.MANIFEST_NAME).write_text(json.dumps(manifest))
+    (build / "oxigraph").mkdir()  # refused before the database is opened
+    os.symlink(build, old / "current")
+    with pytest.raises(StoreError, match="has format"):
+        store.open_memory(old, build_if_missing=False)
+    with_conceptnet = dict(manifest, conceptnet={"edges": 1})
+    (build / store.MANIFEST_NAME).write_text(json.dumps(with_conceptnet))
+    with pytest.raises(StoreError, match="--conceptnet FILE"):
+        store.open_memory(old)  # a ConceptNet store cannot be rebuilt without its file
+

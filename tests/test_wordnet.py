@@ -141,6 +141,21 @@ def test_unknown_and_hostile_words_are_unknown_not_errors(wordnet_store: Path) -
     assert neighbourhood(memory, "Ice  Cream").seeds == neighbourhood(memory, "ice_cream").seeds != ()
 
 
+def test_sense_tag_counts_come_from_index_sense(wordnet_store: Path) -> None:
+    """Each sense's hs:count is WordNet's own tag count (index.sense); never-tagged senses have none."""
+    from rdflib import URIRef
+
+    memory = open_local(wordnet_store)
+    counts = wordnet_source.tag_counts()
+    wn = wordnet_source.open_wordnet()
+    for synset, lemma in (("cold.a.01", "cold"), ("cold.n.01", "cold"), ("cup.n.01", "cup"), ("cold.s.05", "cold")):
+        s = wn.synset(synset)
+        expected = counts.get((lemma, "a" if s.pos() == "s" else s.pos(), s.offset()), 0)
+        stored = memory.graph.value(URIRef(vocab.sense(synset, lemma)), URIRef(vocab.P_COUNT))
+        assert (0 if stored is None else int(stored)) == expected
+    assert counts[("cold", "a", wn.synset("cold.a.01").offset())] > counts.get(("cold", "a", wn.synset("cold.s.05").offset()), 0)
+
+
 def test_sparql_access_agrees_with_pattern_access(wordnet_store: Path) -> None:
     """The SPARQL form of the neighbourhood (used for endpoints) gives the same sets, hops and weights."""
     from dataclasses import replace

@@ -17,6 +17,7 @@ import typer
 
 from htask.cli.output import emit_json
 from htask.core.errors import UsageError
+from htask.ontology.similarity import DEFAULT_MEASURE, MEASURE_HELP
 
 PROMPT = "you> "
 ROBOT = "robot> "
@@ -28,7 +29,7 @@ def chat_command(
     robots: int = typer.Option(2, "--robots", min=1, max=2, help="How many robots (Baxter's arms): 1 or 2."),
     confirm: bool = typer.Option(False, "--confirm", help="Ask before starting a skill."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulated perception noise."),
-    measure: str = typer.Option("jaccard", "--measure", help="jaccard (default), weighted-jaccard or ppr."),
+    measure: str = typer.Option(DEFAULT_MEASURE, "--measure", help=MEASURE_HELP),
     store: str | None = typer.Option(None, "--store", help="Store directory or SPARQL endpoint URL."),
     as_json: bool = typer.Option(False, "--json", help="At the end, print the whole conversation as one JSON document."),
 ) -> None:

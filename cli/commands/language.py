@@ -14,6 +14,7 @@ import typer
 
 from htask.cli.output import emit_json, note
 from htask.core.errors import InvalidInput
+from htask.ontology.similarity import DEFAULT_MEASURE, MEASURE_HELP
 
 if TYPE_CHECKING:
     from htask.ontology.similarity import ScoreTable
@@ -105,7 +106,7 @@ def score_command(
     scene: str | None = typer.Option(None, "--scene", help="Scene file or built-in scene name; its item categories are the columns."),
     words: str | None = typer.Option(None, "--words", help="Comma-separated rows (default: the paper's nine words)."),
     items: str | None = typer.Option(None, "--items", help="Comma-separated columns (overrides the scene's)."),
-    measure: str = typer.Option("jaccard", "--measure", help="jaccard (the paper's, default), weighted-jaccard or ppr."),
+    measure: str = typer.Option(DEFAULT_MEASURE, "--measure", help=MEASURE_HELP),
     store: str | None = typer.Option(None, "--store", help="Store directory or SPARQL endpoint URL (default: HTASK_STORE or the cache dir)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:

@@ -14,6 +14,7 @@ from pathlib import Path
 import typer
 
 from htask.core.errors import UsageError
+from htask.ontology.similarity import DEFAULT_MEASURE, MEASURE_HELP
 
 ROBOTS = ("none", "sim")
 
@@ -22,7 +23,7 @@ def say_command(
     text: str = typer.Argument(..., help="What the person said, e.g. \"I am thirsty\"."),
     robot: str = typer.Option("sim", "--robot", help="sim: the simulated Baxter does it (default); none: stop after choosing."),
     scene: str | None = typer.Option(None, "--scene", help="Scene file or built-in scene name (default table-1)."),
-    measure: str = typer.Option("jaccard", "--measure", help="jaccard (default), weighted-jaccard or ppr."),
+    measure: str = typer.Option(DEFAULT_MEASURE, "--measure", help=MEASURE_HELP),
     store: str | None = typer.Option(None, "--store", help="Store directory or SPARQL endpoint URL."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
     robots: int = typer.Option(2, "--robots", min=1, max=2, help="How many robots (Baxter's arms): 1 or 2."),
