@@ -364,24 +364,17 @@ class SimTeam:
         c, robot = self.world.client, self.world.robot
         left, right = self.world.arm("left"), self.world.arm("right")
         reach = PROXIMITY_MARGIN_M * 4
-        boxes = {link: c.getAABB(robot, link) for link in (*left.link_indices, *right.link_indices)}
-
-        def union(links):
-            return (np.min([boxes[k][0] for k in links], axis=0), np.max([boxes[k][1] for k in links], axis=0))
-
-        (llo, lhi), (rlo, rhi) = union(left.link_indices), union(right.link_indices)
-        if np.any(llo - reach > rhi) or np.any(rlo - reach > lhi):
-            return
-        for a in left.link_indices:
-            alo, ahi = boxes[a]
-            for b in right.link_indices:
-                blo, bhi = boxes[b]
-                if any(alo[k] - reach > bhi[k] or blo[k] - reach > ahi[k] for k in range(3)):
-                    continue
-                for cp in c.getClosestPoints(robot, robot, reach, linkIndexA=a, linkIndexB=b):
-                    self.stats.min_arm_distance_m = min(self.stats.min_arm_distance_m, cp[8])
-                    if cp[8] < PROXIMITY_MARGIN_M:
-                        self.stats.proximity_events += 1
+        links_l, links_r = left.link_indices, right.link_indices
+        boxes = np.array([c.getAABB(robot, link) for link in (*links_l, *links_r)])  # (n, 2, 3)
+        lo_l, hi_l = boxes[:len(links_l), 0], boxes[:len(links_l), 1]
+        lo_r, hi_r = boxes[len(links_l):, 0], boxes[len(links_l):, 1]
+        near = np.all((lo_l[:, None] - reach <= hi_r[None]) & (lo_r[None] - reach <= hi_l[:, None]), axis=2)
+        for i, j in zip(*np.nonzero(near)):
+            a, b = links_l[i], links_r[j]
+            for cp in c.getClosestPoints(robot, robot, reach, linkIndexA=a, linkIndexB=b):
+                self.stats.min_arm_distance_m = min(self.stats.min_arm_distance_m, cp[8])
+                if cp[8] < PROXIMITY_MARGIN_M:
+                    self.stats.proximity_events += 1
 
 
 REPLAN_DISTANCE_M = 0.015
