@@ -31,11 +31,11 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from htask.core.errors import StoreError
 from htask.ontology import relations, vocab
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -219,8 +219,6 @@ def load_graph(memory: SemanticMemory) -> WalkGraph:
     cached = memory.cache.get("ppr.graph")
     if cached is not None:
         return cached
-    if memory.db is None:
-        raise StoreError("the ppr measure needs a local store (a SPARQL endpoint cannot be walked efficiently)")
     path = cache_file(memory)
     graph = _LOADED.get(path)
     if graph is None:
@@ -285,13 +283,10 @@ def _gloss_words(text: str, morphy: Any, known_words: set[str]) -> set[str]:
 def build_graph(memory: SemanticMemory) -> WalkGraph:
     """Read the store's senses, pointers, glosses and ConceptNet edges into a walk matrix."""
     import numpy as np
-    import pyoxigraph as ox
     import scipy.sparse as sp
 
     from htask.ontology.wordnet_source import open_wordnet
 
-    db = memory.db
-    assert db is not None
     index: dict[str, int] = {}
     rows: list[int] = []
     cols: list[int] = []
@@ -311,15 +306,14 @@ def build_graph(memory: SemanticMemory) -> WalkGraph:
         cols.extend((ib, ia))
         weights.extend((w, w))
 
-    def pattern(p: str) -> Any:
-        return db.quads_for_pattern(None, ox.NamedNode(p), None, None)
+    def pattern(p: str) -> Iterator[tuple[str, str]]:
+        return _pairs(memory, p)
 
-    sense_synset = {q.subject.value: q.object.value for q in pattern(vocab.P_SYNSET)}
-    sense_count = {q.subject.value: int(q.object.value) for q in pattern(vocab.P_COUNT)}
+    sense_synset = dict(pattern(vocab.P_SYNSET))
+    sense_count = {s: int(c) for s, c in pattern(vocab.P_COUNT)}
     known_words: set[str] = set()
     word_senses: list[tuple[int, int, int]] = []  # (word node, synset node, tag count)
-    for q in pattern(vocab.P_WORD):
-        s, w = q.subject.value, q.object.value
+    for s, w in pattern(vocab.P_WORD):
         if w.startswith(vocab.WORD):
             known_words.add(vocab.word_text(w))
         if s in sense_synset:
@@ -330,15 +324,13 @@ def build_graph(memory: SemanticMemory) -> WalkGraph:
     for rel in relations.WORDNET_RELATIONS:
         if not rel.neighbourhood:
             continue
-        for q in pattern(rel.predicate):
-            a, b = q.subject.value, q.object.value
+        for a, b in pattern(rel.predicate):
             if rel.level == "sense":
                 a, b = sense_synset.get(a, a), sense_synset.get(b, b)
             link(a, b)
     reader = open_wordnet()
-    for q in pattern(vocab.SKOS_DEFINITION):
-        synset_iri = q.subject.value
-        for word in _gloss_words(q.object.value, reader._morphy, known_words):
+    for synset_iri, gloss in pattern(vocab.SKOS_DEFINITION):
+        for word in _gloss_words(gloss, reader._morphy, known_words):
             link(synset_iri, vocab.word(word))
     _conceptnet_links(memory, link)
 
@@ -359,27 +351,44 @@ def build_graph(memory: SemanticMemory) -> WalkGraph:
 
 def _conceptnet_links(memory: SemanticMemory, link: Any) -> None:
     """ConceptNet edges between concepts, with their weights; negated relations never count."""
-    import pyoxigraph as ox
-
-    db = memory.db
-    assert db is not None
     counted = {r.predicate for r in relations.CONCEPTNET_RELATIONS if r.neighbourhood and not r.negated}
-    subjects: dict[str, str] = {}
-    objects: dict[str, str] = {}
-    rel_of: dict[str, str] = {}
+    subjects = dict(_pairs(memory, vocab.P_EDGE_SUBJECT))
+    objects = dict(_pairs(memory, vocab.P_EDGE_OBJECT))
     weight_of: dict[str, float] = {}
-    for p, target in ((vocab.P_EDGE_SUBJECT, subjects), (vocab.P_EDGE_OBJECT, objects), (vocab.P_EDGE_RELATION, rel_of)):
-        for q in db.quads_for_pattern(None, ox.NamedNode(p), None, None):
-            target[q.subject.value] = q.object.value
-    for q in db.quads_for_pattern(None, ox.NamedNode(vocab.P_WEIGHT), None, None):
+    for edge, text in _pairs(memory, vocab.P_WEIGHT):
         try:
-            weight_of[q.subject.value] = float(q.object.value)
+            weight_of[edge] = float(text)
         except ValueError:
             continue
-    for edge, relation in rel_of.items():
+    for edge, relation in _pairs(memory, vocab.P_EDGE_RELATION):
         if relation not in counted:
             continue
         a, b = subjects.get(edge), objects.get(edge)
         w = weight_of.get(edge, 1.0)
         if a and b and w > 0:
             link(a, b, w)
+
+
+def _pairs(memory: SemanticMemory, predicate: str) -> Iterator[tuple[str, str]]:
+    """(subject, object) text of every triple with ``predicate``: Oxigraph patterns, or SPARQL on an endpoint.
+
+    An endpoint is read in pages ordered by subject and object, so the graph
+    built from it is the one built from a local store with the same triples.
+    """
+    if memory.db is not None:
+        import pyoxigraph as ox
+
+        for q in memory.db.quads_for_pattern(None, ox.NamedNode(predicate), None, None):
+            yield q.subject.value, q.object.value
+        return
+    from rdflib import URIRef
+
+    page, offset = 200_000, 0
+    while True:
+        rows = list(memory.query(
+            f"SELECT ?s ?o WHERE {{ ?s ?p ?o }} ORDER BY ?s ?o LIMIT {page} OFFSET {offset}", {"p": URIRef(predicate)}))
+        for row in rows:
+            yield str(row.s), str(row.o)
+        if len(rows) < page:
+            return
+        offset += page

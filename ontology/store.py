@@ -362,8 +362,12 @@ class SemanticMemory:
 
         from htask.ontology.wordnet_source import cache_dir
 
-        text = json.dumps({"sources": self.manifest.get("sources"), "counts": self.manifest.get("counts"),
-                           "format": format_version}, sort_keys=True)
+        key: dict[str, Any] = {"sources": self.manifest.get("sources"), "counts": self.manifest.get("counts"),
+                               "format": format_version}
+        if self.is_endpoint:
+            # An endpoint may serve part of a store under that store's manifest.
+            key["endpoint"] = self.location
+        text = json.dumps(key, sort_keys=True)
         return cache_dir() / folder / f"{stem}-{hashlib.sha256(text.encode()).hexdigest()[:20]}.npz"
 
 

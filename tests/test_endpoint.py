@@ -101,3 +101,31 @@ def test_cli_takes_an_endpoint_url(cli, endpoint) -> None:  # noqa: ANN001
 def test_an_unreachable_endpoint_is_a_store_error(cli) -> None:  # noqa: ANN001
     result = cli("ontology", "info", "--store", f"http://127.0.0.1:{_free_port()}/query")
     assert result.code == 1 and "cannot query the SPARQL endpoint" in result.stderr
+
+
+def test_ppr_over_the_endpoint_equals_ppr_over_a_local_store_of_the_same_triples(
+        endpoint, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:  # noqa: ANN001
+    """The default measure works on ``--store URL``: its walk graph is read through SPARQL."""
+    import pyoxigraph as ox
+    import rdflib
+    from oxrdflib import OxigraphStore
+    from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
+
+    from htask.ontology.similarity import Scorer
+    from htask.ontology.store import SemanticMemory
+
+    local, url = endpoint
+    monkeypatch.setenv("HTASK_CACHE", str(tmp_path / "cache"))  # fresh derived caches for both
+    data = tmp_path / "subset.nt"
+    export_for(local, WORDS, data)
+    db = ox.Store(str(tmp_path / "db"))
+    db.bulk_load(path=str(data), format=ox.RdfFormat.N_TRIPLES)
+    same = SemanticMemory(rdflib.Graph(store=OxigraphStore(store=db), identifier=DATASET_DEFAULT_GRAPH_ID),
+                          str(tmp_path / "db"), local.manifest, db)
+    words, items = ["thirst", "drink"], ["tea", "cup", "sugar"]
+    here = Scorer(same, "ppr").table(words, items).to_json()
+    there = Scorer(open_endpoint(url), "ppr").table(words, items).to_json()
+    assert [r["best"] for r in here["rows"]] == [r["best"] for r in there["rows"]]
+    for a, b in zip(here["rows"], there["rows"]):
+        assert a["scores"] == pytest.approx(b["scores"], rel=1e-6)
+    assert any(v for r in there["rows"] for v in r["scores"].values())
