@@ -26,11 +26,11 @@ of at most 0.05 and an error bound of 1e-3) then doubles the grid to at least
 100 points (129 on our paths).
 :func:`gridpoints` keeps the curvature refinement (a grid interval is halved
 while 0.5 * |q''| * ds^2 exceeds :data:`GRID_MAX_ERROR` or it is longer than
-:data:`GRID_MAX_STEP`) without the 100-point floor: about 32 points on the
-paper's segments, whose timed durations come out 0.2 % longer in total (0.9 %
+:data:`GRID_MAX_STEP`) without the 100-point floor: about 22 points on the
+paper's segments, whose timed durations come out 0.3 % longer in total (1.5 %
 for the worst segment) than on the library's grid, and no sample over a limit
-(``python -m bench.sim`` reports both; a uniform grid of 40 points broke the
-acceleration limit on wiggly random paths).  The two constraint objects are
+on them or on 60 wiggly random paths (``python -m bench.sim`` reports both; a
+uniform grid of 40 points broke the acceleration limit on such paths).  The two constraint objects are
 built once per limits and margin: their constructors format every limit
 array into assertion messages (a third of a millisecond per segment).
 
@@ -51,9 +51,9 @@ from htask.robot.limits_check import BAXTER_ARM_LIMITS, JointLimits
 CONTROL_RATE_HZ = 240.0
 PARAMETRIZER = "ParametrizeConstAccel"
 DEFAULT_MARGIN = 0.95
-GRID_MAX_ERROR = 3e-4
+GRID_MAX_ERROR = 5e-4
 """rad: largest 0.5 * |q''| * ds^2 on a grid interval (``TOPPRA``'s default: 1e-3, plus a 100-point floor)."""
-GRID_MAX_STEP = 0.1
+GRID_MAX_STEP = 0.15
 """Longest grid interval, in path length (joint-space chord, rad)."""
 _CONSTRAINTS: dict[tuple[int, float], tuple[JointLimits, list]] = {}
 

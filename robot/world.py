@@ -297,6 +297,7 @@ class World:
         # Kinematic arms: no joint motors on the arm joints (PyBullet gives every joint a velocity motor).
         self._kinematic = {side: _KinematicArm(list(self._arms[side].joint_indices)) for side in kin.SIDES}
         self._kinematic_arms = tuple(self._kinematic.values())
+        self._kinematic_joints = [j for arm in self._kinematic_arms for j in arm.joints]
         if arm_control == "kinematic":
             joints = [i for side in kin.SIDES for i in self._arms[side].joint_indices]
             c.setJointMotorControlArray(self.robot, joints, pybullet.VELOCITY_CONTROL, forces=[0.0] * len(joints))
@@ -446,12 +447,12 @@ class World:
         n = int(n)
         step_simulation = c.stepSimulation
         if self.arm_control == "kinematic":
-            reset, robot = c.resetJointStatesMultiDof, self.robot
-            arms = self._kinematic_arms
+            # One reset call for both arms: each call recomputes the transforms of the whole multibody.
+            reset, robot, joints = c.resetJointStatesMultiDof, self.robot, self._kinematic_joints
+            left, right = self._kinematic_arms
             for _ in range(n):
-                for arm in arms:
-                    reset(robot, arm.joints, arm.q, targetVelocities=arm.qd)
-                    arm.qd = _ZERO_RATES
+                reset(robot, joints, left.q + right.q, targetVelocities=left.qd + right.qd)
+                left.qd = right.qd = _ZERO_RATES
                 step_simulation()
         elif self.gravity_compensation:
             get_states, apply_force = c.getLinkStates, c.applyExternalForce
