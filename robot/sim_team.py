@@ -254,7 +254,12 @@ class SimTeam:
         """Perceived positions the plan depends on (object, destination object)."""
         ctx = self.contexts["left"]
         out: list[float] = []
-        for name in (action.obj, action.destination):
+        # The destination as the planner sees it: a support this team stacked something on is found
+        # through what covers it (its own tag is hidden; a NaN here would defeat the cache every time).
+        destination = action.destination
+        while destination in self.stacks and self.stacks[destination] != action.obj:
+            destination = self.stacks[destination]
+        for name in (action.obj, destination):
             obj = ctx.knowledge.get(name)
             if obj is None:
                 continue
