@@ -76,6 +76,7 @@ class WalkGraph:
     senses: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
     _scratch: Any = field(default=None, repr=False, compare=False)  # push buffers, reused
     _names: list[str] | None = field(default=None, repr=False, compare=False)
+    _batch: dict[str, Any] | None = field(default=None, repr=False, compare=False)
 
     def word_senses(self, word_iri: str) -> list[tuple[str, int]]:
         """(synset IRI, tag count) for each WordNet sense of the word node ``word_iri``."""
@@ -121,15 +122,15 @@ class WalkGraph:
 
     def personalized_many(self, seeds: list[dict[str, float]], damping: float = DAMPING,
                           iterations: int = ITERATIONS) -> np.ndarray:
-        """Many walks at once (one column each); a seed set with no known node gives a zero column."""
+        """Many walks at once (one column each, single precision); a seed set with no known node gives a zero column."""
         import numpy as np
 
-        restart = np.zeros((self.size, len(seeds)))
+        restart = np.zeros((self.size, len(seeds)), dtype=np.float32)
         for col, seed in enumerate(seeds):
             vector = self.restart_vector(seed)
             if vector is not None:
                 restart[:, col] = vector
-        return self._iterate(restart, self.transition, damping, iterations)
+        return self._iterate(restart, self._single("forward"), damping, iterations)
 
     def fields(self, walks: np.ndarray, damping: float = DAMPING, iterations: int = ITERATIONS) -> np.ndarray:
         """Lᵀ applied to each column of ``walks``, where L is the walk operator (seeds -> walk).
@@ -141,7 +142,19 @@ class WalkGraph:
         polynomial in ``spread`` (the transpose of the step), so this is the
         walk's own iteration run on the transposed matrix.
         """
-        return self._iterate(walks, self.spread, damping, iterations)
+        return self._iterate(walks.astype("float32", copy=False), self._single("backward"), damping, iterations)
+
+    def _single(self, direction: str) -> Any:
+        """Single-precision CSR copies for batched walks: a sparse-dense product over many columns
+        is memory-bound, and halving the bytes nearly halves its time (1e-7 relative error)."""
+        import numpy as np
+
+        if self._batch is None:
+            self._batch = {}
+        if direction not in self._batch:
+            matrix = self.transition.tocsr() if direction == "forward" else self.spread
+            self._batch[direction] = matrix.astype(np.float32)
+        return self._batch[direction]
 
     @staticmethod
     def _iterate(restart: np.ndarray, step: Any, damping: float, iterations: int) -> np.ndarray:

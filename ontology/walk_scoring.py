@@ -33,7 +33,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.ppr import WalkGraph
     from htask.ontology.store import SemanticMemory
 
-ITEM_CACHE_FORMAT = 1
+ITEM_CACHE_FORMAT = 2
 
 
 @dataclass(frozen=True)

@@ -100,7 +100,7 @@ def test_an_items_field_gives_the_exact_overlap_with_any_walk(seed: int, word: d
     seeds = {str(k): v for k, v in word.items()}
     walk = g.personalized(seeds)
     restart = g.restart_vector(seeds)
-    assert walk @ item == pytest.approx(restart @ field, rel=1e-9)
+    assert walk @ item == pytest.approx(restart @ field, rel=1e-5)  # fields are single precision
 
 
 @given(st.integers(0, 10_000), st.sampled_from([1e-2, 1e-3, 1e-4]))
