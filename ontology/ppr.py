@@ -181,8 +181,15 @@ class WalkGraph:
             return None
         indptr, indices, data = self.spread.indptr, self.spread.indices, self.spread.data
         if self._scratch is None:
-            self._scratch = (np.zeros(self.size), np.zeros(self.size), {})
-        residual, estimate, thresholds = self._scratch
+            self._scratch = (np.zeros(self.size), np.zeros(self.size), {}, np.zeros(self.size, dtype=np.int64))
+        residual, estimate, thresholds, slot = self._scratch
+
+        def distinct(nodes: np.ndarray) -> np.ndarray:
+            # Each node once, without hashing: the last position that claims a node's slot keeps it.
+            positions = np.arange(nodes.size)
+            slot[nodes] = positions
+            return nodes[slot[nodes] == positions]
+
         threshold = thresholds.get(epsilon)
         if threshold is None:
             threshold = thresholds[epsilon] = epsilon * np.maximum(np.diff(indptr), 1)
@@ -192,28 +199,28 @@ class WalkGraph:
         touched = [active]
         active = active[residual[active] > threshold[active]]
         settled = [active]
+        keep = 1 - damping
         while active.size:
             mass = residual[active]
-            estimate[active] += (1 - damping) * mass
             residual[active] = 0.0
+            estimate[active] += keep * mass
             starts = indptr[active]
             lengths = indptr[active + 1] - starts
-            count = int(lengths.sum())
+            ends = np.cumsum(lengths)
+            count = int(ends[-1])
             if count == 0:
                 break
-            ends = np.cumsum(lengths)
-            offsets = np.arange(count) + np.repeat(starts - (ends - lengths), lengths)
+            offsets = np.arange(count) + np.repeat(starts - ends + lengths, lengths)
             targets = indices[offsets]
             np.add.at(residual, targets, data[offsets] * np.repeat(damping * mass, lengths))
             touched.append(targets)
             candidates = targets[residual[targets] > threshold[targets]]
-            active = np.unique(candidates) if candidates.size else candidates
+            active = distinct(candidates) if candidates.size > 1 else candidates
             settled.append(active)
-        nodes = np.unique(np.concatenate(settled))
-        values = estimate[nodes].copy()
+        nodes = np.sort(distinct(np.concatenate(settled)))
+        values = estimate[nodes]
         # Leave the scratch arrays zeroed for the next push.
-        for t in touched:
-            residual[t] = 0.0
+        residual[np.concatenate(touched)] = 0.0
         estimate[nodes] = 0.0
         return nodes, values
 
