@@ -4,9 +4,9 @@ Run from the repository root: ``python -m bench.robot_core [--repeat N]``.
 
 Why: the pick-and-place real-time factor is bounded by these; a regression in
 one shows here before it shows in a full tea run.  The physics step is timed
-with the arms holding still and the objects resting (they may sleep), with and
-without gravity compensation; the real-time factor of stepping alone is
-1 / (240 * step time).
+with the arms holding still and the objects resting (they may sleep): with
+kinematic arms (the default), and with motorised arms with and without gravity
+compensation; the real-time factor of stepping alone is 1 / (240 * step time).
 """
 
 from __future__ import annotations
@@ -39,13 +39,16 @@ def main(argv: list[str]) -> None:
 
     scene = resolve_scene("table-1")
     build = _time(lambda: World(scene).close(), args.repeat)
+    steps = 480
+    dynamic = World(scene, arm_control="dynamic")
+    dynamic.settle(480)
+    with_comp = _time(lambda: dynamic.step(steps), args.repeat) / steps
+    dynamic.gravity_compensation = False
+    without_comp = _time(lambda: dynamic.step(steps), args.repeat) / steps
+    dynamic.close()
     world = World(scene)
     world.settle(480)
-    steps = 480
-    with_comp = _time(lambda: world.step(steps), args.repeat) / steps
-    world.gravity_compensation = False
-    without_comp = _time(lambda: world.step(steps), args.repeat) / steps
-    world.gravity_compensation = True
+    kinematic = _time(lambda: world.step(steps), args.repeat) / steps
 
     rng = np.random.default_rng(0)
     targets = [(rng.uniform(0.45, 0.70), rng.uniform(-0.2, 0.2), rng.uniform(0.80, 1.0), rng.uniform(-3, 3))
@@ -60,9 +63,10 @@ def main(argv: list[str]) -> None:
 
     rows = [
         ("world build (table-1)", build * 1000, "ms"),
-        ("physics step, gravity compensation on", with_comp * 1000, "ms"),
-        ("physics step, gravity compensation off", without_comp * 1000, "ms"),
-        ("stepping real-time factor (comp. on)", 1.0 / (240 * with_comp), "x"),
+        ("physics step, kinematic arms (default)", kinematic * 1000, "ms"),
+        ("stepping real-time factor (kinematic)", 1.0 / (240 * kinematic), "x"),
+        ("physics step, motorised arms, gravity compensation on", with_comp * 1000, "ms"),
+        ("physics step, motorised arms, gravity compensation off", without_comp * 1000, "ms"),
         ("IK solve_top_down (both yaws)", ik_time * 1000, "ms"),
         ("arm_collisions, one arm, margin 2 cm", collision * 1000, "ms"),
         ("perception.detect, all 3 cameras", detect * 1000, "ms"),
