@@ -52,12 +52,13 @@ class WordWalk:
     mass: np.ndarray
     near_nodes: np.ndarray
     near_mass: np.ndarray
+    norm: float  # |near_mass|: the walk's norm, as the push estimates it
 
-    @property
-    def norm(self) -> float:
-        import numpy as np
 
-        return float(np.linalg.norm(self.near_mass))
+def _word(nodes: np.ndarray, mass: np.ndarray, near_nodes: np.ndarray, near_mass: np.ndarray) -> WordWalk:
+    import numpy as np
+
+    return WordWalk(nodes, mass, near_nodes, near_mass, float(np.linalg.norm(near_mass)))
 
 
 def word_walk(graph: WalkGraph, seeds: dict[str, float]) -> WordWalk | None:
@@ -70,7 +71,7 @@ def word_walk(graph: WalkGraph, seeds: dict[str, float]) -> WordWalk | None:
         return None
     nodes = np.fromiter(known.keys(), dtype=np.int64, count=len(known))
     mass = np.fromiter(known.values(), dtype=np.float64, count=len(known))
-    return WordWalk(nodes, mass / mass.sum(), *pushed)
+    return _word(nodes, mass / mass.sum(), *pushed)
 
 
 def combine(walks: list[tuple[float, WordWalk]]) -> WordWalk | None:
@@ -88,7 +89,7 @@ def combine(walks: list[tuple[float, WordWalk]]) -> WordWalk | None:
 
     seeds = merge([(walk.nodes, walk.mass * (w / total)) for w, walk in walks])
     near = merge([(walk.near_nodes, walk.near_mass * (w / total)) for w, walk in walks])
-    return WordWalk(seeds[0], seeds[1], near[0], near[1])
+    return _word(seeds[0], seeds[1], near[0], near[1])
 
 
 def cosine(word: WordWalk | None, item: ItemWalk | None) -> float | None:
