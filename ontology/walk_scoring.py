@@ -25,6 +25,7 @@ import hashlib
 import json
 import os
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -109,6 +110,8 @@ def item_walks(memory: SemanticMemory, graph: WalkGraph, seeds: list[dict[str, f
     under the cache directory (keyed by the store's manifest and the seeds);
     other words given as ``--items`` are computed per process.
     """
+    import numpy as np
+
     out: list[ItemWalk | None] = [None] * len(seeds)
     todo: list[int] = []
     for i, seed in enumerate(seeds):
@@ -124,8 +127,6 @@ def item_walks(memory: SemanticMemory, graph: WalkGraph, seeds: list[dict[str, f
         walks = graph.personalized_many([seeds[i] for i in chunk])
         fields = graph.fields(walks)
         for col, i in enumerate(chunk):
-            import numpy as np
-
             item = ItemWalk(fields[:, col].astype(np.float32), float(np.linalg.norm(walks[:, col])))
             out[i] = item
             if persist[i]:
@@ -133,7 +134,7 @@ def item_walks(memory: SemanticMemory, graph: WalkGraph, seeds: list[dict[str, f
     return out
 
 
-def _path(memory: SemanticMemory, seeds: dict[str, float]):  # noqa: ANN202 - a Path
+def _path(memory: SemanticMemory, seeds: dict[str, float]) -> Path:
     from htask.ontology.ppr import GRAPH_FORMAT
 
     text = json.dumps({"seeds": sorted(seeds.items()), "graph": GRAPH_FORMAT}, sort_keys=True)
@@ -141,7 +142,7 @@ def _path(memory: SemanticMemory, seeds: dict[str, float]):  # noqa: ANN202 - a 
     return memory.derived_cache_file("ppr", f"item-{digest}", ITEM_CACHE_FORMAT)
 
 
-def _read(path) -> ItemWalk | None:  # noqa: ANN001
+def _read(path: Path) -> ItemWalk | None:
     import numpy as np
 
     if not path.exists():
@@ -153,7 +154,7 @@ def _read(path) -> ItemWalk | None:  # noqa: ANN001
         return None
 
 
-def _write(item: ItemWalk, path) -> None:  # noqa: ANN001
+def _write(item: ItemWalk, path: Path) -> None:
     import numpy as np
 
     path.parent.mkdir(parents=True, exist_ok=True)
