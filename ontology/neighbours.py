@@ -31,7 +31,7 @@ and ``/c/en/cup``, so an intersection can come from either source.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, NamedTuple
+from typing import TYPE_CHECKING, Any
 
 from htask.ontology import relations, vocab
 
@@ -52,14 +52,6 @@ class NeighbourhoodSpec:
 
 
 DEFAULT_SPEC = NeighbourhoodSpec()
-
-
-class Sense(NamedTuple):
-    """One WordNet sense of a word: its synset, rank (1 = first listed) and tag count."""
-
-    synset: str
-    rank: int
-    count: int  # times the sense was tagged in WordNet's sense-tagged corpora (0 if never)
 
 
 @dataclass(frozen=True)
@@ -178,7 +170,7 @@ def _relation_key(predicate: str) -> str:
 class _Access:
     """The few lookups a neighbourhood needs, answered by pyoxigraph patterns or by SPARQL."""
 
-    def senses(self, word_iri: str) -> list[Sense]:
+    def senses(self, word_iri: str) -> list[tuple[str, int]]:  # (synset IRI, rank)
         raise NotImplementedError
 
     def has_concept(self, concept_iri: str) -> bool:
@@ -206,7 +198,6 @@ class _LocalAccess(_Access):
         self.memory = memory
         n = ox.NamedNode
         self.p_word, self.p_synset, self.p_rank = n(vocab.P_WORD), n(vocab.P_SYNSET), n(vocab.P_RANK)
-        self.p_count = n(vocab.P_COUNT)
         self.p_subj, self.p_obj = n(vocab.P_EDGE_SUBJECT), n(vocab.P_EDGE_OBJECT)
         self.p_rel, self.p_weight = n(vocab.P_EDGE_RELATION), n(vocab.P_WEIGHT)
         self.rdf_type = n(vocab.RDF_TYPE)
@@ -214,7 +205,7 @@ class _LocalAccess(_Access):
     def _objects(self, s: Any, p: Any) -> list[Any]:
         return [q.object for q in self.db.quads_for_pattern(s, p, None, None)]
 
-    def senses(self, word_iri: str) -> list[Sense]:
+    def senses(self, word_iri: str) -> list[tuple[str, int]]:
         out = []
         for q in self.db.quads_for_pattern(None, self.p_word, self.ox.NamedNode(word_iri), None):
             sense = q.subject
@@ -222,10 +213,8 @@ class _LocalAccess(_Access):
                 continue
             synsets = self._objects(sense, self.p_synset)
             ranks = self._objects(sense, self.p_rank)
-            counts = self._objects(sense, self.p_count)
             if synsets:
-                out.append(Sense(synsets[0].value, int(ranks[0].value) if ranks else 10**6,
-                                 int(counts[0].value) if counts else 0))
+                out.append((synsets[0].value, int(ranks[0].value) if ranks else 10**6))
         return out
 
     def has_concept(self, concept_iri: str) -> bool:
@@ -296,12 +285,11 @@ class _SparqlAccess(_Access):
     def senses(self, word_iri: str) -> list[tuple[str, int]]:
         from rdflib import URIRef
 
-        q = f"""SELECT ?w ?sense ?synset ?rank ?tags WHERE {{
+        q = f"""SELECT ?w ?sense ?synset ?rank WHERE {{
             ?sense <{vocab.P_WORD}> ?w ; <{vocab.P_SYNSET}> ?synset .
-            OPTIONAL {{ ?sense <{vocab.P_RANK}> ?rank }} OPTIONAL {{ ?sense <{vocab.P_COUNT}> ?tags }} }}"""
+            OPTIONAL {{ ?sense <{vocab.P_RANK}> ?rank }} }}"""
         rows = self.memory.query(q, {"w": URIRef(word_iri)})
-        return [Sense(str(r.synset), int(r.rank) if r.rank is not None else 10**6,
-                      int(r.tags) if r.tags is not None else 0) for r in rows]
+        return [(str(r.synset), int(r.rank) if r.rank is not None else 10**6) for r in rows]
 
     def has_concept(self, concept_iri: str) -> bool:
         from rdflib import URIRef
@@ -375,7 +363,7 @@ def neighbourhood(
 def _compute(access: _Access, norm: str, pos: str | None, spec: NeighbourhoodSpec) -> Neighbourhood:
     seeds: list[str] = []
     if norm:
-        for synset, rank, _count in sorted(access.senses(vocab.word(norm))):
+        for synset, rank in sorted(access.senses(vocab.word(norm))):
             if pos is not None and _synset_pos(synset) != pos:
                 continue
             if spec.senses is not None and rank > spec.senses:
