@@ -210,30 +210,26 @@ class _Graph:
         synset_level, sense_level = _predicate_rows()
         node = self.ox.NamedNode(synset)
         steps: list[Step] = []
-        for q in self.db.quads_for_pattern(node, None, None, None):
-            row = synset_level.get(q.predicate.value)
+        for predicate, other, forward in self._links(node):
+            row = synset_level.get(predicate)
             if row is not None:
-                steps.append(self._step(synset, q.object.value, row, True))
-        for q in self.db.quads_for_pattern(None, None, node, None):
-            row = synset_level.get(q.predicate.value)
-            if row is not None:
-                steps.append(self._step(synset, q.subject.value, row, False))
+                steps.append(self._step(synset, other.value, row, forward))
         for sq in self.db.quads_for_pattern(None, self.p_synset, node, None):
             sense = sq.subject
             mine = f"{_sense_lemma(sense.value)} ({vocab.synset_name(synset)})"
-            for q in self.db.quads_for_pattern(sense, None, None, None):
-                row = sense_level.get(q.predicate.value)
-                target = self._synset_of(q.object) if row is not None else None
+            for predicate, other, forward in self._links(sense):
+                row = sense_level.get(predicate)
+                target = self._synset_of(other) if row is not None else None
                 if row is not None and target is not None:
-                    theirs = f"{_sense_lemma(q.object.value)} ({vocab.synset_name(target)})"
-                    steps.append(self._step(synset, target, row, True, (mine, theirs)))
-            for q in self.db.quads_for_pattern(None, None, sense, None):
-                row = sense_level.get(q.predicate.value)
-                source = self._synset_of(q.subject) if row is not None else None
-                if row is not None and source is not None:
-                    theirs = f"{_sense_lemma(q.subject.value)} ({vocab.synset_name(source)})"
-                    steps.append(self._step(synset, source, row, False, (mine, theirs)))
+                    theirs = f"{_sense_lemma(other.value)} ({vocab.synset_name(target)})"
+                    steps.append(self._step(synset, target, row, forward, (mine, theirs)))
         return steps
+
+    def _links(self, node: Any) -> list[tuple[str, Any, bool]]:
+        """(predicate IRI, the other end, whether ``node`` is the subject) for every triple touching ``node``."""
+        out = [(q.predicate.value, q.object, True) for q in self.db.quads_for_pattern(node, None, None, None)]
+        out += [(q.predicate.value, q.subject, False) for q in self.db.quads_for_pattern(None, None, node, None)]
+        return out
 
     def _concept_steps(self, concept: str) -> list[Step]:
         node = self.ox.NamedNode(concept)
