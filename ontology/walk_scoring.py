@@ -66,10 +66,10 @@ def word_walk(graph: WalkGraph, seeds: dict[str, float]) -> WordWalk | None:
     """The word side of the cosine; None when no seed is in the graph."""
     import numpy as np
 
-    known = {graph.index[iri]: w for iri, w in seeds.items() if iri in graph.index and w > 0}
-    pushed = graph.push(seeds)
-    if not known or pushed is None:
+    pushed = graph.push(seeds)  # None exactly when no seed is in the graph
+    if pushed is None:
         return None
+    known = {graph.index[iri]: w for iri, w in seeds.items() if iri in graph.index and w > 0}
     nodes = np.fromiter(known.keys(), dtype=np.int64, count=len(known))
     mass = np.fromiter(known.values(), dtype=np.float64, count=len(known))
     return _word(nodes, mass / mass.sum(), *pushed)
