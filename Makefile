@@ -36,7 +36,7 @@ $(VENV)/.installed: pyproject.toml $(VENV)/.system-deps
 
 # Regenerate every golden output (tests/golden/); review the diff before committing.
 golden: setup
-	HTASK_REGENERATE_GOLDEN=1 $(BIN)/python -m pytest -q -m "not bench" tests
+	HTASK_REGENERATE_GOLDEN=1 $(BIN)/python -m pytest -q tests
 
 bench: setup
 	$(BIN)/python -m bench

@@ -13,6 +13,13 @@ so :mod:`htask.ontology.policy` sets
   ratios (among those relating to at least one skill; unset with fewer than
   ``MIN_RATIO_SAMPLES`` of them).
 
+For ``ppr`` the strength check is on the *lift* instead
+(:mod:`htask.ontology.background`): the same random lemmas, as remarks, are
+scored against ``NULL_OBJECTS`` random objects (nouns made as ``objects.ttl``
+makes objects, a different seed from the background's), and ``min_lift`` per
+table size ``k`` is the 95th percentile of the best lift on random tables of
+``k`` of those objects (:func:`htask.ontology.policy.lift_thresholds`).
+
 With ``--write`` the numbers and their provenance (sample size, seed,
 population, the store's manifest sources and counts, the items, the null
 quantiles, the run time) go into ``ontology/data/policy.json``, replacing the
@@ -35,6 +42,10 @@ PAPER_STATEMENTS = (
     "I am hungry", "I want to make a sandwich", "I need some food",
 )
 QUANTILES = (5, 25, 50, 75, 90, 95, 99)
+NULL_OBJECTS = 256
+NULL_OBJECT_SEED = 1216
+TABLE_SIZES = tuple(range(1, 25))
+TABLE_DRAWS = 20
 
 
 def population(exclude: set[str]) -> list[str]:
@@ -48,6 +59,31 @@ def population(exclude: set[str]) -> list[str]:
             if name.isalpha() and name.islower() and len(name) >= 3 and name not in exclude:
                 names.add(name)
     return sorted(names)
+
+
+def lift_null(memory: Any, scorer: Any, word_terms: list[Any]) -> Any:
+    """Lifts of random remarks (rows) against random objects (columns), as :meth:`Scorer.lifts` computes them."""
+    import numpy as np
+
+    from htask.ontology import background, ppr, walk_scoring
+
+    graph = ppr.load_graph(memory)
+    yardstick = scorer.background()
+    objects = background.random_objects(graph, NULL_OBJECTS, NULL_OBJECT_SEED)
+    walks = [w for w in walk_scoring.item_walks(memory, graph, [s for _, s in objects], persist=[False] * len(objects))
+             if w is not None and w.norm > 0]
+    fields = np.stack([w.field for w in walks], axis=1)
+    norms = np.array([w.norm for w in walks])
+    bases = np.array([yardstick.item_baseline(w) for w in walks])
+    rows = []
+    for term in word_terms:
+        walk = scorer.row_profile(term)
+        scorer._profiles.pop(("row", term), None)
+        if walk is None or walk.norm == 0:
+            continue
+        cosines = (walk.mass @ fields[walk.nodes, :]) / (walk.norm * norms)
+        rows.append(cosines * yardstick.grand / (yardstick.word_baseline(walk) * bases))
+    return np.array(rows), len(walks)
 
 
 def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> dict[str, Any]:
@@ -72,16 +108,33 @@ def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> di
     uses = {s: c for s, c in uses.items() if c}
     null = policy.null_statistics(rows, uses)
     min_score, max_ratio = policy.thresholds_from_null(null)
+    rule = {
+        "min_score": f"{policy.MIN_SCORE_PERCENTILE:g}th percentile of the random lemmas' best skill scores",
+        "max_ratio": f"{policy.MARGIN_PERCENTILE:g}th percentile of their second-skill/best-skill ratios "
+                     "(lemmas relating to at least one skill)",
+    }
+    lift_entry: dict[str, Any] = {}
+    if measure == "ppr":
+        lifts, objects = lift_null(memory, scorer, word_terms)
+        min_lift = policy.lift_thresholds(lifts, TABLE_SIZES, TABLE_DRAWS, seed)
+        rule["min_lift"] = (f"{policy.MIN_SCORE_PERCENTILE:g}th percentile of the best lift of a random lemma on a "
+                            f"table of k random objects ({TABLE_DRAWS} tables per lemma and k)")
+        import numpy as np
+
+        lift_entry = {
+            "min_lift": {str(k): round(v, 4) for k, v in min_lift.items()},
+            "lift_null": {"remarks": int(lifts.shape[0]), "objects": objects, "object_seed": NULL_OBJECT_SEED,
+                          "pair_quantiles": {str(q): round(float(np.percentile(lifts, q)), 4) for q in QUANTILES}},
+        }
+        min_score = None  # the lift replaces the raw score's check (htask.ontology.policy)
+        rule.pop("min_score")
     return {
         "measure": measure,
         "store": policy.store_key(memory.manifest),
-        "min_score": round(min_score, 6),
+        "min_score": None if min_score is None else round(min_score, 6),
         "max_ratio": None if max_ratio is None else round(max_ratio, 6),
-        "rule": {
-            "min_score": f"{policy.MIN_SCORE_PERCENTILE:g}th percentile of the random lemmas' best skill scores",
-            "max_ratio": f"{policy.MARGIN_PERCENTILE:g}th percentile of their second-skill/best-skill ratios "
-                         "(lemmas relating to at least one skill)",
-        },
+        **lift_entry,
+        "rule": rule,
         "sample": {
             "size": len(sample), "seed": seed, "population_size": len(words),
             "population": "WordNet 3.0 lemmas (n, v, a), alphabetic, lower case, >= 3 letters, not an item name",
@@ -109,6 +162,7 @@ def write(entry: dict[str, Any], path: Path) -> None:
     doc: dict[str, Any] = {"format": POLICY_FORMAT, "calibrations": []}
     if path.exists():
         doc = json.loads(path.read_text(encoding="utf-8"))
+    doc["format"] = POLICY_FORMAT  # format 2 adds min_lift; format-1 entries read the same
     doc["description"] = ("Thresholds of htask.ontology.policy, set from a null distribution of random WordNet "
                           "lemmas by `python -m bench.calibrate_policy --write`; do not edit by hand.")
     keep = [e for e in doc.get("calibrations", [])
@@ -120,13 +174,14 @@ def write(entry: dict[str, Any], path: Path) -> None:
 def main(argv: list[str]) -> None:
     from htask.ontology.pipeline import understand
     from htask.ontology.policy import Thresholds, decide, policy_path
+    from htask.ontology.similarity import DEFAULT_MEASURE
     from htask.ontology.store import open_memory
     from htask.recipes.loader import load_builtin_recipes
     from htask.recipes.scene import resolve_scene
 
     parser = argparse.ArgumentParser(prog="python -m bench.calibrate_policy", description=__doc__.split("\n")[0])
     parser.add_argument("--store", default=None)
-    parser.add_argument("--measure", default="jaccard")
+    parser.add_argument("--measure", default=DEFAULT_MEASURE)
     parser.add_argument("--scene", default="table-1")
     parser.add_argument("--size", type=int, default=1000)
     parser.add_argument("--seed", type=int, default=20240601)
@@ -141,15 +196,17 @@ def main(argv: list[str]) -> None:
     if args.write:
         write(entry, policy_path())
         print(f"wrote {policy_path()}")
-    thresholds = Thresholds(entry["min_score"], entry["max_ratio"], entry["measure"], entry["store"], entry)
+    lifts = {int(k): v for k, v in entry.get("min_lift", {}).items()} or None
+    thresholds = Thresholds(entry["min_score"], entry["max_ratio"], entry["measure"], entry["store"], entry, lifts)
     recipes = load_builtin_recipes()
-    print(f"{'statement':<28} {'proposed':<9} {'decision':<16} {'best':>8} {'ratio':>6}")
+    print(f"{'statement':<28} {'proposed':<9} {'decision':<16} {'best':>8} {'lift':>6} {'ratio':>6}")
     for text in PAPER_STATEMENTS:
         u = understand(text, scene, memory, measure=args.measure)
         d = decide(u, scene, recipes, thresholds)
         best = d.skill_scores.get(d.proposed or "", 0.0)
         ratio = "-" if d.ratio is None else f"{d.ratio:.2f}"
-        print(f"{text:<28} {str(d.proposed):<9} {d.kind:<16} {best:>8.4f} {ratio:>6}")
+        lift = "-" if d.lift is None else f"{d.lift:.2f}"
+        print(f"{text:<28} {str(d.proposed):<9} {d.kind:<16} {best:>8.4f} {lift:>6} {ratio:>6}")
 
 
 if __name__ == "__main__":

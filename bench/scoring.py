@@ -49,7 +49,10 @@ def utterance_ms(memory, measure: str) -> list[float]:  # noqa: ANN001
     times = []
     for u in UTTERANCES:
         scorer = Scorer(memory, measure)
-        scorer.preload(columns=[scorer.item_term(i) for i in scene.categories])  # the scene is known in advance
+        columns = [scorer.item_term(i) for i in scene.categories]
+        scorer.preload(columns=columns)  # the scene is known in advance: its item walks...
+        if measure == "ppr":
+            scorer.item_baselines(columns)  # ...and their margins of the policy's lift
         t = time.perf_counter()
         understand(u, scene, memory, scorer=scorer)
         times.append((time.perf_counter() - t) * 1000)

@@ -309,6 +309,8 @@ def understanding_lines(turn: Turn) -> list[str]:
     scores = ", ".join(f"{s} {v:.4f}" for s, v in sorted(d.skill_scores.items(), key=lambda kv: (-kv[1], kv[0])))
     if scores:
         lines.append(f"Best score per skill: {scores}" + (f" (runner-up ratio {d.ratio:.2f})" if d.ratio is not None else ""))
+    if d.lift is not None and d.min_lift is not None:
+        lines.append(f"Lift of {d.proposed}: {d.lift:.2f} times chance (acts from {d.min_lift:.2f})")
     if d.skill is not None:
         lines.append(f"Decision: act - skill {d.skill}")
     else:

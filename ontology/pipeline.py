@@ -6,7 +6,7 @@ the chosen skill to the robot.  Nothing here prints.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from htask.ontology.analysis import Analysis, analyze
@@ -33,6 +33,7 @@ class Understanding:
     terms: dict[str, str]  # content word lemma -> the term that scored it
     choice: Choice
     unknown_words: tuple[str, ...]
+    lifts: dict[str, float | None] = field(default_factory=dict)  # ppr: item -> lift of the utterance walk
 
     @property
     def skill(self) -> str | None:
@@ -58,6 +59,7 @@ class Understanding:
             "terms": self.terms,
             "unknown_words": list(self.unknown_words),
             "reason": self.choice.reason,
+            "lifts": {item: None if v is None else round(v, 4) for item, v in self.lifts.items()},
         }
 
 
@@ -111,6 +113,7 @@ def understand(
             chosen_terms[word.lemma] = best_term
         pairs.extend(ScoredPair(word.lemma, item, best_row[item]) for item in items)
     choice_pairs = pairs
+    lifts: dict[str, float | None] = {}
     if scorer.measure == "ppr" and chosen_terms:
         # A walk can start from the whole remark at once (UKB's context
         # personalisation): each content word's terms share one word's mass, so
@@ -119,8 +122,12 @@ def understand(
         for word in analysis.words:
             for text in word.terms:
                 seeds[text] = seeds.get(text, 0.0) + 1.0 / (len(word.terms) * len(analysis.words))
-        row = scorer.score_context(seeds, item_terms)
+        walk = scorer.context_walk(seeds)
+        row = {term.text: scorer.compare(walk, scorer.column_profile(term)) for term in item_terms}
         choice_pairs = [ScoredPair(CONTEXT_WORD, name, row[term.text]) for name, term in zip(items, item_terms)]
         pairs.extend(choice_pairs)
+        # How much more related than chance: what the policy weighs (htask.ontology.background).
+        by_term = scorer.lifts(walk, item_terms)
+        lifts = {name: by_term[term.text] for name, term in zip(items, item_terms)}
     choice = choose(choice_pairs, uses if uses is not None else skill_uses())
-    return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, choice, tuple(unknown))
+    return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, choice, tuple(unknown), lifts)

@@ -4,8 +4,11 @@ Algorithm 1 always names a skill when any object scores above zero.  A robot
 that acts on every faint overlap would make tea for "I bought a new bicycle".
 So the choice passes three checks before anything moves:
 
-1. **Strong enough.**  The chosen skill's best score (the score of the pair
-   Algorithm 1 chose) must reach ``min_score``.
+1. **Strong enough.**  With ``ppr``: the *lift* of the chosen skill's best
+   object - its cosine with the remark over what chance pairing predicts
+   (:mod:`htask.ontology.background`) - must reach ``min_lift`` for the number
+   of candidate objects on the table.  With the set measures: the chosen
+   skill's best score must reach ``min_score``.
 2. **Clear enough.**  The best score of any *other* skill, divided by the
    chosen skill's, must not exceed ``max_ratio``: when two skills are nearly
    as well supported, the robot asks instead of guessing.
@@ -17,21 +20,35 @@ When check 1 or 2 fails the robot asks a question naming the candidate skills,
 and the decision's ``skill`` is None.
 
 **Where the thresholds come from.**  Not from the test sentences.  They are
-percentiles of a *null distribution*: a fixed, seeded sample of random WordNet
-lemmas (nouns, verbs and adjectives; single words) scored against the scene's
-items with the same scorer.  ``min_score`` is the ``MIN_SCORE_PERCENTILE``-th
-percentile of the random lemmas' best scores (a random word beats it only 5%
-of the time); ``max_ratio`` is the ``MARGIN_PERCENTILE``-th percentile of the
-second-skill/best-skill ratio among random lemmas that relate to at least one
-skill: the robot asks when the runner-up comes at least that close, a tie
-so tight that only one random word in twenty that touches the skills comes
-closer.  (With fewer than ``MIN_RATIO_SAMPLES`` such lemmas the margin is not
-set and that check is off.)  ``python -m bench.calibrate_policy``
-computes them and writes ``ontology/data/policy.json`` with its provenance
-(sample size, seed, the store's manifest, the items); this module only reads
-that file.  A calibration is chosen by measure and by the store's sources
-(WordNet only, or WordNet + ConceptNet); when none matches, the checks 1 and 2
-are off and the decision says so in ``notes``.
+percentiles of *null distributions*, made by ``python -m bench.calibrate_policy``
+from a fixed, seeded sample of random WordNet lemmas (nouns, verbs and
+adjectives; single words):
+
+* ``min_lift`` (``ppr``): the lemmas, as remarks, against random objects
+  (nouns made into objects as ``objects.ttl`` makes them).  For a table of
+  ``k`` candidates, it is the ``MIN_SCORE_PERCENTILE``-th percentile of the
+  best lift on random tables of ``k`` such objects: an unrelated remark
+  reaches it one time in twenty.  Why not raw scores against the scene's own
+  items: random lemmas are mostly rare words with narrow walks, while people
+  speak in common words whose walks overlap a little with everything, so a
+  raw-score bar set from them let most everyday sentences through; and some
+  random lemmas really are about food and drink, which lifts a null over the
+  scene's items into the range of genuine requests.  The lift divides out the
+  remark's breadth and the object's centrality, and independent draws of
+  remark and object keep the null unrelated.
+* ``min_score`` (set measures): the ``MIN_SCORE_PERCENTILE``-th percentile of
+  the lemmas' best scores against the scene's items.
+* ``max_ratio``: the ``MARGIN_PERCENTILE``-th percentile of the
+  second-skill/best-skill ratio among the lemmas that relate to at least one
+  skill: the robot asks when the runner-up comes at least that close.  (With
+  fewer than ``MIN_RATIO_SAMPLES`` such lemmas the margin is not set and that
+  check is off.)
+
+The calibration is written to ``ontology/data/policy.json`` with its
+provenance (sample sizes, seeds, the store's manifest, the items); this module
+only reads that file.  A calibration is chosen by measure and by the store's
+sources (WordNet only, or WordNet + ConceptNet); when none matches, checks 1
+and 2 are off and the decision says so in ``notes``.
 """
 
 from __future__ import annotations
@@ -47,12 +64,11 @@ from typing import TYPE_CHECKING, Any
 from htask.core.errors import InvalidInput
 
 if TYPE_CHECKING:  # pragma: no cover
-    from htask.ontology.choice import ScoredPair
     from htask.ontology.pipeline import Understanding
     from htask.recipes.scene import Scene
     from htask.recipes.tree import SkillTree, TaskNode
 
-POLICY_FORMAT = 1
+POLICY_FORMAT = 2
 MIN_SCORE_PERCENTILE = 95.0
 MARGIN_PERCENTILE = 95.0
 MIN_RATIO_SAMPLES = 20
@@ -67,17 +83,31 @@ MISSING = "missing_objects"
 
 @dataclass(frozen=True)
 class Thresholds:
-    """One calibration's numbers; ``None`` thresholds mean "no check" (uncalibrated)."""
+    """One calibration's numbers; ``None`` thresholds mean "no check" (uncalibrated).
+
+    ``min_lift`` (``ppr``) maps a number of candidate objects on the table to
+    the lift that random remarks reach one time in twenty with that many
+    objects to pick the best of; it replaces ``min_score`` when present.
+    """
 
     min_score: float | None
     max_ratio: float | None
     measure: str
     store: str
     provenance: dict[str, Any] = field(default_factory=dict)
+    min_lift: Mapping[int, float] | None = None
 
     @property
     def calibrated(self) -> bool:
-        return self.min_score is not None
+        return self.min_score is not None or bool(self.min_lift)
+
+    def min_lift_for(self, objects: int) -> float | None:
+        """The lift threshold for a table with ``objects`` candidates (clamped to the calibrated range)."""
+        if not self.min_lift:
+            return None
+        sizes = sorted(self.min_lift)
+        size = min(max(objects, sizes[0]), sizes[-1])
+        return self.min_lift[max(k for k in sizes if k <= size)]
 
 
 @dataclass(frozen=True)
@@ -93,6 +123,8 @@ class Decision:
     missing: tuple[tuple[str, str], ...] = ()  # (instance, category) the proposed skill lacks
     reason: str = ""
     notes: tuple[str, ...] = ()
+    lift: float | None = None  # ppr: the proposed skill's best lift
+    min_lift: float | None = None  # ppr: the threshold it was held to
 
     @property
     def act(self) -> bool:
@@ -113,6 +145,8 @@ class Decision:
             "missing": [{"instance": i, "category": c} for i, c in self.missing],
             "reason": self.reason,
             "notes": list(self.notes),
+            "lift": None if self.lift is None else round(self.lift, 4),
+            "min_lift": None if self.min_lift is None else round(self.min_lift, 4),
         }
 
 
@@ -149,8 +183,10 @@ def load_thresholds(measure: str, manifest: Mapping[str, Any] | None, path: Path
     doc = _read(str(source))
     for entry in doc["calibrations"]:
         if entry.get("measure") == measure and entry.get("store") == key:
-            ratio = entry.get("max_ratio")
-            return Thresholds(float(entry["min_score"]), None if ratio is None else float(ratio), measure, key, entry)
+            score, ratio, lifts = entry.get("min_score"), entry.get("max_ratio"), entry.get("min_lift")
+            return Thresholds(None if score is None else float(score), None if ratio is None else float(ratio),
+                              measure, key, entry,
+                              None if lifts is None else {int(k): float(v) for k, v in lifts.items()})
     return Thresholds(None, None, measure, key,
                       {"note": f"no calibration for measure '{measure}' on a {key} store in {source.name}"})
 
@@ -215,6 +251,38 @@ def null_statistics(rows: Sequence[Mapping[str, float | None] | None], uses: Map
         if r is not None:
             ratios.append(r)
     return NullSample(tuple(best), tuple(ratios), unknown)
+
+
+def skill_lifts(lifts: Mapping[str, float | None], uses: Mapping[str, Sequence[str]]) -> dict[str, float]:
+    """Each skill's best lift over the items it uses that have one."""
+    return skill_bests(lifts, uses)
+
+
+def lift_thresholds(null_lifts: Any, sizes: Sequence[int], draws: int, seed: int) -> dict[int, float]:
+    """``min_lift`` per table size from a null matrix (rows: random remarks, columns: random objects).
+
+    For each size ``k`` every remark is shown ``draws`` random tables of ``k``
+    distinct objects; the best lift on each table is one null observation, and
+    the threshold is their ``MIN_SCORE_PERCENTILE``-th percentile.  Remarks
+    and objects are drawn independently, so nearly every pair is unrelated:
+    unlike a null over the scene's own items, it is not contaminated by the
+    random words that happen to be about food and drink.  A larger table
+    never gets a lower bar than a smaller one (a running maximum over ``k``
+    removes the sampling noise that could say otherwise).
+    """
+    import numpy as np
+
+    lifts = np.asarray(null_lifts, dtype=float)
+    rng = np.random.default_rng(seed)
+    rows = np.repeat(lifts, draws, axis=0)
+    out: dict[int, float] = {}
+    for k in sizes:
+        if not 1 <= k <= lifts.shape[1]:
+            continue
+        picks = np.argpartition(rng.random(rows.shape), k - 1, axis=1)[:, :k]
+        best = np.take_along_axis(rows, picks, axis=1).max(axis=1)
+        out[k] = max(float(np.percentile(best, MIN_SCORE_PERCENTILE)), max(out.values(), default=0.0))
+    return out
 
 
 def thresholds_from_null(sample: NullSample) -> tuple[float, float | None]:
@@ -294,22 +362,33 @@ def decide(
                         reason=understanding.choice.reason or "no skill was chosen", notes=notes)
     top = bests.get(proposed, understanding.choice.score or 0.0)
     ratio = ratio_of(bests, proposed)
-    if thresholds.min_score is not None and top < thresholds.min_score:
+    lifts = dict(getattr(understanding, "lifts", None) or {})
+    candidates = [i for i in lifts if lifts[i] is not None and any(i in c for c in uses.values())]
+    lift = skill_lifts(lifts, uses).get(proposed) if candidates else None
+    bar = thresholds.min_lift_for(len(candidates)) if candidates else None
+    if bar is not None and (lift is None or lift < bar):
+        return Decision(ASK_LOW, None, proposed, tuple(positive), bests, ratio, lift=lift, min_lift=bar,
+                        reason=f"the remark is {lift or 0:.2f} times as related to the {proposed} skill's objects "
+                               f"as chance predicts; random remarks reach {bar:.2f} one time in "
+                               f"{100 / (100 - MIN_SCORE_PERCENTILE):.0f} with {len(candidates)} objects to choose from",
+                        notes=notes)
+    if bar is None and thresholds.min_score is not None and top < thresholds.min_score:
         return Decision(ASK_LOW, None, proposed, tuple(positive), bests, ratio,
                         reason=f"the best score {top:.4f} is below the minimum {thresholds.min_score:.4f} "
                                f"(the {MIN_SCORE_PERCENTILE:g}th percentile of random words)", notes=notes)
     if thresholds.max_ratio is not None and ratio is not None and ratio >= thresholds.max_ratio:
         close = [proposed] + [s for s in positive if s != proposed and bests.get(s, 0.0) >= thresholds.max_ratio * top]
-        return Decision(ASK_CLOSE, None, proposed, tuple(dict.fromkeys(close)), bests, ratio,
+        return Decision(ASK_CLOSE, None, proposed, tuple(dict.fromkeys(close)), bests, ratio, lift=lift, min_lift=bar,
                         reason=f"the runner-up skill scores {ratio:.2f} of the best, at or above the limit "
                                f"{thresholds.max_ratio:.2f}", notes=notes)
     missing = missing_instances(recipes[proposed], scene)
     if missing:
         names = ", ".join(f"{i} ({c})" for i, c in missing)
         return Decision(MISSING, None, proposed, (), bests, ratio, tuple(missing),
-                        reason=f"the scene has no {names} for the {proposed} skill", notes=notes)
+                        reason=f"the scene has no {names} for the {proposed} skill", notes=notes,
+                        lift=lift, min_lift=bar)
     return Decision(ACT, proposed, proposed, (proposed,), bests, ratio,
-                    reason=understanding.choice.reason, notes=notes)
+                    reason=understanding.choice.reason, notes=notes, lift=lift, min_lift=bar)
 
 
 def decide_skill(skill: str, scene: Scene, recipes: Mapping[str, SkillTree]) -> Decision:

@@ -120,6 +120,10 @@ class WalkGraph:
             return None
         return self._iterate(restart, self.transition, damping, iterations)
 
+    def walk_from(self, restart: np.ndarray, damping: float = DAMPING, iterations: int = ITERATIONS) -> np.ndarray:
+        """The walk from a restart vector taken as given, not normalised: the walk is linear in it."""
+        return self._iterate(restart, self.transition, damping, iterations)
+
     def personalized_many(self, seeds: list[dict[str, float]], damping: float = DAMPING,
                           iterations: int = ITERATIONS) -> np.ndarray:
         """Many walks at once (one column each, single precision); a seed set with no known node gives a zero column."""

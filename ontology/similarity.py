@@ -142,7 +142,8 @@ class Scorer:
             raise UsageError(f"unknown measure '{measure}'; choose one of {', '.join(MEASURES)}")
         self.memory = memory
         self.measure = measure
-        self._profiles: dict[Term, Any] = {}
+        self._profiles: dict[tuple[str, Term], Any] = {}
+        self._background: Any = None
 
     # -- terms
 
@@ -172,7 +173,7 @@ class Scorer:
             if self.measure == "ppr":
                 from htask.ontology import ppr, walk_scoring
 
-                self._profiles[key] = walk_scoring.word_walk(ppr.load_graph(self.memory), self._seeds(term))
+                self._profiles[key] = walk_scoring.word_walk(ppr.load_graph(self.memory), self.seeds(term))
             else:
                 self._profiles[key] = self._neighbourhood(term)
         return self._profiles[key]
@@ -186,7 +187,7 @@ class Scorer:
             self.preload(columns=[term])
         return self._profiles[key]
 
-    def _seeds(self, term: Term) -> dict[str, float]:
+    def seeds(self, term: Term) -> dict[str, float]:
         """Where a term's walk restarts (IRI -> mass, summing to 1).
 
         An object category restarts at the synset and concept ``objects.ttl``
@@ -249,17 +250,64 @@ class Scorer:
         from htask.ontology import ppr, walk_scoring
 
         graph = ppr.load_graph(self.memory)
-        walks = walk_scoring.item_walks(self.memory, graph, [self._seeds(t) for t in todo],
+        walks = walk_scoring.item_walks(self.memory, graph, [self.seeds(t) for t in todo],
                                         persist=[bool(t.synsets or t.concepts) for t in todo])
         for term, walk in zip(todo, walks):
             self._profiles[("column", term)] = walk
 
-    def score_context(self, words: Mapping[str, float], items: Sequence[Term]) -> dict[str, float | None]:
-        """``ppr`` only: one walk from several words at once (word -> seed weight) against ``items``."""
+    def context_walk(self, words: Mapping[str, float]) -> Any:
+        """``ppr`` only: the walk from several words at once (word -> seed weight); None when none is known."""
         from htask.ontology import walk_scoring
 
-        walk = walk_scoring.combine([(weight, self.row_profile(self.word_term(text))) for text, weight in words.items()])
+        return walk_scoring.combine([(weight, self.row_profile(self.word_term(text))) for text, weight in words.items()])
+
+    def score_context(self, words: Mapping[str, float], items: Sequence[Term]) -> dict[str, float | None]:
+        """``ppr`` only: one walk from several words at once (word -> seed weight) against ``items``."""
+        walk = self.context_walk(words)
         return {item.text: self.compare(walk, self.column_profile(item)) for item in items}
+
+    def lifts(self, row: Any, items: Sequence[Term]) -> dict[str, float | None]:
+        """``ppr`` only: each item's cosine with ``row`` over what chance pairing predicts.
+
+        See :mod:`htask.ontology.background`: 1 is an unrelated pair; the
+        policy compares the chosen object's lift with random remarks'.
+        """
+        if self.measure != "ppr":
+            raise UsageError(f"lifts need the ppr measure, not {self.measure}")
+        if row is None:
+            return {item.text: None for item in items}
+        background = self.background()
+        word_base = background.word_baseline(row)
+        bases = self.item_baselines(items)
+        return {item.text: None if bases[item.text] is None else
+                background.lift(self.compare(row, self.column_profile(item)), word_base, bases[item.text])  # type: ignore[arg-type]
+                for item in items}
+
+    def item_baselines(self, items: Sequence[Term]) -> dict[str, float | None]:
+        """``ppr`` only: each item's mean cosine with a random word, the item's margin of the lift (kept).
+
+        Work per scene, not per remark: a session computes it once per item,
+        as it computes the item walks once.
+        """
+        background = self.background()
+        out: dict[str, float | None] = {}
+        for item in items:
+            key = ("baseline", item)
+            if key not in self._profiles:
+                column = self.column_profile(item)
+                self._profiles[key] = None if column is None else background.item_baseline(column)
+            out[item.text] = self._profiles[key]
+        return out
+
+    def background(self) -> Any:
+        """``ppr`` only: the store's :class:`~htask.ontology.background.Background` (cached on disk)."""
+        if self._background is None:
+            from htask.ontology import background, ppr
+
+            graph = ppr.load_graph(self.memory)
+            self._background = background.load_background(self.memory, graph,
+                                                          lambda word: self.seeds(self.word_term(word)))
+        return self._background
 
     # -- the table
 

@@ -128,7 +128,7 @@ def test_store_key():
 
 def test_load_thresholds_picks_measure_and_store(tmp_path):
     path = tmp_path / "policy.json"
-    path.write_text(json.dumps({"format": 1, "calibrations": [
+    path.write_text(json.dumps({"format": policy.POLICY_FORMAT, "calibrations": [
         {"measure": "jaccard", "store": "wordnet", "min_score": 0.01, "max_ratio": 0.9},
         {"measure": "jaccard", "store": "wordnet+conceptnet", "min_score": 0.02, "max_ratio": None},
     ]}))
@@ -149,7 +149,71 @@ def test_committed_policy_file_has_provenance():
     for entry in doc["calibrations"]:
         assert entry["sample"]["size"] >= 500 and isinstance(entry["sample"]["seed"], int)
         assert entry["store_manifest"]["sources"] and entry["scene"]["items"]
+        if entry["measure"] == "ppr":
+            # the lift replaces the raw score; a bigger table never gets a lower bar
+            assert entry["min_score"] is None
+            bars = [entry["min_lift"][str(k)] for k in sorted(map(int, entry["min_lift"]))]
+            assert bars == sorted(bars) and bars[0] > 1.0
+            assert entry["lift_null"]["remarks"] >= 500 and entry["lift_null"]["objects"] >= 100
+            continue
         # the stored thresholds are the documented percentiles of the stored null quantiles
         assert entry["min_score"] == pytest.approx(entry["null_quantiles"]["best"]["95"], abs=1e-6)
         if entry["max_ratio"] is not None:
             assert entry["max_ratio"] == pytest.approx(entry["null_quantiles"]["ratio"]["95"], abs=1e-6)
+
+
+# --------------------------------------------------------------------------- the lift check (ppr)
+
+LIFT_THRESHOLDS = policy.Thresholds(None, 0.8, "ppr", "wordnet", {}, {1: 2.0, 4: 3.0, 8: 4.0})
+
+
+def lifted(rows: dict[str, dict[str, float | None]], lifts: dict[str, float | None]):
+    u = understanding(rows)
+    return SimpleNamespace(pairs=u.pairs, choice=u.choice, lifts=lifts)
+
+
+def test_min_lift_for_clamps_and_steps():
+    t = LIFT_THRESHOLDS
+    assert [t.min_lift_for(k) for k in (0, 1, 3, 4, 7, 8, 30)] == [2.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0]
+    assert policy.Thresholds(0.1, None, "jaccard", "wordnet").min_lift_for(5) is None
+
+
+def test_low_lift_asks_whatever_the_raw_score(table1):
+    # A broad remark: a high raw cosine with tea, but no more than with any object (lift 1.1).
+    u = lifted({"(utterance)": {"tea": 0.09, "bread": 0.02}},
+               {"tea": 1.1, "bread": 0.9, "cup": 1.0, "sugar": 1.0, "meat": 1.0, "cheese": 1.0, "lettuce": 1.0,
+                "teapot": 3.0})
+    d = policy.decide(u, table1, RECIPES, LIFT_THRESHOLDS)
+    assert d.kind == policy.ASK_LOW and d.skill is None and d.proposed == "tea"
+    # seven candidates (the teapot belongs to no skill): the 4-object bar applies
+    assert d.lift == pytest.approx(1.1) and d.min_lift == 3.0
+    assert "1.10 times" in d.reason and "7 objects" in d.reason
+
+
+def test_high_lift_acts_even_with_a_small_raw_score(table1):
+    u = lifted({"(utterance)": {"tea": 0.004, "bread": 0.001}},
+               {"tea": 5.0, "bread": 1.0, "cup": 2.0, "sugar": 1.2})
+    d = policy.decide(u, table1, RECIPES, LIFT_THRESHOLDS)
+    assert d.act and d.skill == "tea" and d.lift == 5.0 and d.min_lift == 3.0
+    assert d.to_json()["lift"] == 5.0 and d.to_json()["min_lift"] == 3.0
+
+
+def test_lift_thresholds_match_the_maximum_of_uniforms():
+    # Independent U(0,1) lifts: the best of k has CDF x**k, so its 95th percentile is 0.95**(1/k).
+    import numpy as np
+
+    null = np.random.default_rng(3).random((400, 60))
+    bars = policy.lift_thresholds(null, (1, 2, 5, 10), draws=50, seed=1)
+    for k, bar in bars.items():
+        assert bar == pytest.approx(0.95 ** (1 / k), abs=0.006)
+    assert list(bars) == [1, 2, 5, 10] and list(bars.values()) == sorted(bars.values())
+    assert 61 not in policy.lift_thresholds(null, (61,), draws=1, seed=1)  # more objects than the null has
+
+
+def test_load_thresholds_reads_min_lift(tmp_path):
+    path = tmp_path / "policy.json"
+    path.write_text(json.dumps({"format": policy.POLICY_FORMAT, "calibrations": [
+        {"measure": "ppr", "store": "wordnet", "min_score": None, "max_ratio": 0.9, "min_lift": {"1": 2.0, "7": 4.5}},
+    ]}))
+    t = policy.load_thresholds("ppr", {"sources": [{"kind": "wordnet"}]}, path)
+    assert t.calibrated and t.min_score is None and t.min_lift == {1: 2.0, 7: 4.5} and t.min_lift_for(9) == 4.5

@@ -34,8 +34,8 @@ STORE_KIND = "conceptnet"
 Skipped when ../shared/conceptnet is absent.  On WordNet alone the calibrated
 policy asks instead of acting for the three feelings ("I am thirsty", "It is
 cold outside", "I am hungry"): WordNet ties them to the right skill (see
-tests/test_say_none.py) but no more strongly than a random word in twenty is
-tied to some skill, so the robot asks."""
+tests/test_say_none.py), but their lifts (1.5-3.0) are ones that unrelated
+remarks reach more than one time in twenty, so the robot asks."""
 
 SCENES = ("table-1", "table-2", "table-3")
 CORE = {"I am thirsty": "tea", "It is cold outside": "tea", "I am hungry": "sandwich",
@@ -45,9 +45,9 @@ CASES = [(scene, text, skill) for scene in SCENES for text, skill in CORE.items(
 CASES += [("table-1", text, skill) for text, skill in EXTRA.items()]
 
 KNOWN_MISSES: set[tuple[str, str]] = {(scene, "It is cold outside") for scene in SCENES}
-"""Measured: "cold" leads to tea (the right skill), but with ppr's cosine 0.0067, below the 95th percentile
-of random words (0.0086, ontology/data/policy.json), so the robot asks "tea or sandwich?" instead of acting.
-Strict: a fix fails here until the entry is removed."""
+"""Measured: "cold" leads to tea (the right skill), but its lift on table-1 is 2.18, below the 4.12 that
+unrelated remarks reach one time in twenty on a table of seven objects (ontology/data/policy.json), so the
+robot asks "tea or sandwich?" instead of acting.  Strict: a fix fails here until the entry is removed."""
 
 DROP_KEYS = {"wall_time_s", "events"}
 """Left out of the JSON golden: wall time is not reproducible; the events are pinned by the text golden's stages."""

@@ -147,11 +147,38 @@ def test_ppr_scores_are_the_cosines_of_full_walks_on_wordnet(wordnet_store) -> N
     scorer = Scorer(memory, "ppr")
     graph = ppr.load_graph(memory)
     items = [scorer.item_term(i) for i in ("bread", "cup", "meat", "tea")]
-    item_walks = {t.text: graph.personalized(scorer._seeds(t)) for t in items}
+    item_walks = {t.text: graph.personalized(scorer.seeds(t)) for t in items}
     for word in ("thirst", "cold"):
         term = scorer.word_term(word)
         fast = scorer.score_terms(term, items)
-        walk = graph.personalized(scorer._seeds(term))
+        walk = graph.personalized(scorer.seeds(term))
         exact = {name: cosine(walk, p) for name, p in item_walks.items()}
         assert fast == pytest.approx(exact, rel=0.03)
         assert max(fast, key=fast.get) == max(exact, key=exact.get)
+
+
+def test_background_margins_are_the_mean_cosines_of_their_samples() -> None:
+    """The lift's margins need no walk per sample: they equal the averages they stand for (linearity)."""
+    from htask.ontology import background, walk_scoring
+
+    g = _random_graph(90, 0.05, 4)
+    objects = [{str(n): 1.0} for n in (3, 17, 30, 44, 61)] + [{"70": 0.5, "71": 0.5}]
+    words = [{str(n): 1.0} for n in (5, 12, 50)] + [{"80": 2.0, "81": 1.0}]
+    bg = background.margins(g, objects, words)
+    assert (bg.objects, bg.words) == (6, 4)
+    object_walks = walk_scoring.item_walks(None, g, objects, persist=[False] * len(objects))  # type: ignore[arg-type]
+    word_walks = [walk_scoring.word_walk(g, w) for w in words]
+    probe = walk_scoring.word_walk(g, {"9": 1.0, "33": 1.0})
+    # a remark's margin: its mean cosine with the objects (the objects' norms are pushed there, exact here)
+    mean_cos = np.mean([walk_scoring.cosine(probe, o) * o.norm / walk_scoring.word_walk(g, s).norm
+                        for o, s in zip(object_walks, objects)])
+    assert bg.word_baseline(probe) == pytest.approx(mean_cos, rel=1e-4)
+    # an object's margin: its mean cosine with the words
+    item = object_walks[0]
+    assert bg.item_baseline(item) == pytest.approx(np.mean([walk_scoring.cosine(w, item) for w in word_walks]), rel=1e-4)
+    # the grand mean is the words' mean margin
+    assert bg.grand == pytest.approx(np.mean([bg.word_baseline(w) for w in word_walks]), rel=1e-4)
+    # a pair exactly as related as its margins predict has lift 1
+    assert bg.lift(bg.word_baseline(probe) * bg.item_baseline(item) / bg.grand,
+                   bg.word_baseline(probe), bg.item_baseline(item)) == pytest.approx(1.0)
+    assert bg.lift(None, 1.0, 1.0) is None and bg.lift(0.1, 0.0, 1.0) is None
