@@ -1,7 +1,8 @@
 """Knowing when not to act: a skill is started only when the evidence for it is clear.
 
 Algorithm 1 always names a skill when any object scores above zero.  A robot
-that acts on every faint overlap would make tea for "I bought a new bicycle".
+that acts on every faint overlap would make tea for "The car backed up and
+hit the tree".
 So the choice passes three checks before anything moves:
 
 1. **Strong enough.**  With ``ppr``: the *lift* of the chosen skill's best
