@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from htask.cli.options import check_choice
 from htask.core.errors import UsageError
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -380,8 +381,7 @@ def run_say(
     from htask.ontology.analysis import clean_utterance
     from htask.recipes.scene import resolve_scene
 
-    if robot not in ROBOTS:
-        raise UsageError(f"unknown robot '{robot}'; choose one of {', '.join(ROBOTS)}")
+    check_choice("robot", robot, ROBOTS)
     if robot == "none" and (gui or record is not None):
         raise UsageError("--gui and --record need --robot sim")
     clean_utterance(text)  # a bad utterance fails before the store is opened

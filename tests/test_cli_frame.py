@@ -24,3 +24,27 @@ def test_console_script_help_runs():
     done = subprocess.run([sys.executable, "-m", "htask.cli.main", "--help"], capture_output=True, text=True)
     assert done.returncode == 0
     assert "Usage" in done.stdout
+
+
+def test_shared_options_are_defined_once():
+    """--store, --measure and --scene read the same everywhere (htask.cli.options)."""
+    import typer
+
+    from htask.cli import options
+    from htask.cli.app import app
+
+    root = typer.main.get_command(app)
+
+    def params(*path: str) -> dict:
+        command = root
+        for name in path:
+            command = command.commands[name]  # type: ignore[attr-defined]
+        return {p.opts[0]: p for p in command.params if p.opts}
+
+    for path in (("say",), ("chat",), ("score",), ("ontology", "info"), ("ontology", "build")):
+        store = params(*path)["--store"]
+        assert store.envvar == "HTASK_STORE" and store.help == options.STORE_HELP, path
+        assert "--json" in params(*path), path
+    for path in (("say",), ("chat",), ("score",)):
+        measure = params(*path)["--measure"]
+        assert measure.default == options.DEFAULT_MEASURE and measure.help == options.MEASURE_HELP, path

@@ -12,9 +12,9 @@ from typing import TYPE_CHECKING
 
 import typer
 
+from htask.cli.options import check_measure, json_option, measure_option, scene_option, store_option
 from htask.cli.output import emit_json, note
 from htask.core.errors import InvalidInput
-from htask.ontology.similarity import DEFAULT_MEASURE, MEASURE_HELP
 
 if TYPE_CHECKING:
     from htask.ontology.similarity import ScoreTable
@@ -83,7 +83,7 @@ def render_table(table: "ScoreTable") -> None:
 
 def analyze_command(
     text: str = typer.Argument(..., help="The utterance, e.g. \"I am thirsty\"."),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+    as_json: bool = json_option(),
 ) -> None:
     """Tokens, part-of-speech tags, content words and lemmas of an utterance."""
     from htask.ontology.analysis import analyze
@@ -103,20 +103,17 @@ def analyze_command(
 
 
 def score_command(
-    scene: str | None = typer.Option(None, "--scene", help="Scene file or built-in scene name; its item categories are the columns."),
+    scene: str | None = scene_option("Scene file or built-in scene name; its item categories are the columns."),
     words: str | None = typer.Option(None, "--words", help="Comma-separated rows (default: the paper's nine words)."),
     items: str | None = typer.Option(None, "--items", help="Comma-separated columns (overrides the scene's)."),
-    measure: str = typer.Option(DEFAULT_MEASURE, "--measure", help=MEASURE_HELP),
-    store: str | None = typer.Option(None, "--store", help="Store directory or SPARQL endpoint URL (default: HTASK_STORE or the cache dir)."),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+    measure: str = measure_option(),
+    store: str | None = store_option(),
+    as_json: bool = json_option(),
 ) -> None:
     """The paper's similarity table: words x scene items, best item of each row marked."""
-    from htask.ontology.similarity import MEASURES, Scorer
+    from htask.ontology.similarity import Scorer
 
-    if measure not in MEASURES:
-        from htask.core.errors import UsageError
-
-        raise UsageError(f"unknown measure '{measure}'; choose one of {', '.join(MEASURES)}")
+    check_measure(measure)
     rows = split_list(words, "--words") or list(DEFAULT_WORDS)
     columns = split_list(items, "--items")
     if columns is None:

@@ -12,6 +12,7 @@ from typing import Any
 
 import typer
 
+from htask.cli.options import json_option, store_option
 from htask.cli.output import emit_json, note, stdout
 from htask.core.errors import InvalidInput, UsageError
 
@@ -21,11 +22,6 @@ ontology_app = typer.Typer(
     no_args_is_help=True,
 )
 
-STORE_HELP = "Store directory or SPARQL endpoint URL (default: $HTASK_STORE, else the user cache dir)."
-
-
-def _store_option() -> Any:
-    return typer.Option(None, "--store", envvar="HTASK_STORE", help=STORE_HELP)
 
 
 class _ProgressBar:
@@ -83,8 +79,8 @@ def build_command(
     conceptnet: Path | None = typer.Option(
         None, "--conceptnet", help="A ConceptNet 5 assertions file (.csv or .gz) to add to WordNet."
     ),
-    store: str | None = _store_option(),
-    json_out: bool = typer.Option(False, "--json", help="Print the new store's manifest as JSON."),
+    store: str | None = store_option(),
+    json_out: bool = json_option("Print the new store's manifest as JSON."),
 ) -> None:
     """Build the store from WordNet 3.0 (and a ConceptNet file); the old store stays until the new one is complete."""
     from htask.ontology import store as store_mod
@@ -124,8 +120,8 @@ def info_document(manifest: dict[str, Any], location: str) -> dict[str, Any]:
 
 @ontology_app.command("info")
 def info_command(
-    store: str | None = _store_option(),
-    json_out: bool = typer.Option(False, "--json", help="Print one JSON document."),
+    store: str | None = store_option(),
+    json_out: bool = json_option(),
 ) -> None:
     """Counts of synsets, lemmas, concepts and relations by type, next to the paper's figures."""
     memory = _open(store)
@@ -149,8 +145,8 @@ def info_command(
 @ontology_app.command("query")
 def query_command(
     sparql: str = typer.Argument(..., help="A SPARQL SELECT, ASK, CONSTRUCT or DESCRIBE query (read-only)."),
-    store: str | None = _store_option(),
-    json_out: bool = typer.Option(False, "--json", help="Print the results as one JSON document."),
+    store: str | None = store_option(),
+    json_out: bool = json_option("Print the results as one JSON document."),
     limit: int = typer.Option(1000, "--limit", min=0, help="Print at most this many rows (0: all)."),
 ) -> None:
     """Run a read-only SPARQL query against the store."""
@@ -176,8 +172,8 @@ def query_command(
 def neighbours_command(
     word: str = typer.Argument(..., help="The word whose neighbourhood to list."),
     pos: str | None = typer.Option(None, "--pos", help="Only senses of this part of speech: n, v, a, r."),
-    store: str | None = _store_option(),
-    json_out: bool = typer.Option(False, "--json", help="Print one JSON document."),
+    store: str | None = store_option(),
+    json_out: bool = json_option(),
 ) -> None:
     """List N(WORD), the neighbourhood the similarity scores compare (docs/semantic-memory.md)."""
     from htask.ontology.neighbours import POS_CODES, neighbourhood

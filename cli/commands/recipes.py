@@ -15,6 +15,7 @@ from typing import Any
 
 import typer
 
+from htask.cli.options import json_option
 from htask.cli.output import emit_json, note
 from htask.core.errors import InvalidInput
 
@@ -47,7 +48,7 @@ def _check_files(files: list[Path]) -> list[tuple[str, list[Any]]]:
 
 def validate_recipe(
     files: list[Path] = typer.Argument(..., help="Recipe files to check.", show_default=False),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON document instead of problem lines."),
+    as_json: bool = json_option("Print one JSON document instead of problem lines."),
 ) -> None:
     """Check recipe files completely: one [bold]path:line:col: error: message[/] line per problem."""
     reports = _check_files(files)
@@ -89,7 +90,7 @@ def schema(
 def tree(
     recipe: str = typer.Argument(..., help="A built-in skill id (tea) or a recipe file path."),
     fmt: TreeFormat = typer.Option(TreeFormat.text, "--format", "-f", help="How to draw the tree."),
-    as_json: bool = typer.Option(False, "--json", help="Same as --format json."),
+    as_json: bool = json_option("Same as --format json."),
 ) -> None:
     """Show a recipe's task tree: text, the paper's infix notation, Graphviz dot, Mermaid, or JSON."""
     from htask.recipes.loader import find_recipe

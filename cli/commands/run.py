@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 
 import typer
 
+from htask.cli.options import json_option
 from htask.cli.output import emit_json, note
 from htask.core.errors import TaskFailed, UsageError
 
@@ -130,7 +131,7 @@ def run(
     fail: list[str] = typer.Option(
         [], "--fail", help="Dry run only: this object instance or node id fails (repeatable), to see fallback."
     ),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON document: skill, success, actions, events."),
+    as_json: bool = json_option("Print one JSON document: skill, success, actions, events."),
     scene: str | None = typer.Option(None, "--scene", help="Scene file (or built-in name) to run in PyBullet."),
     seed: int | None = typer.Option(None, "--seed", help="Random scene from this seed (without --scene); perception noise seed."),
     gui: bool = typer.Option(False, "--gui", help="Show the PyBullet window."),

@@ -13,33 +13,27 @@ from pathlib import Path
 
 import typer
 
-from htask.core.errors import UsageError
-from htask.ontology.similarity import DEFAULT_MEASURE, MEASURE_HELP
-
-ROBOTS = ("none", "sim")
+from htask.cli.options import (check_measure, json_option, measure_option, robot_option,
+                               robots_option, scene_option, seed_option, store_option)
 
 
 def say_command(
     text: str = typer.Argument(..., help="What the person said, e.g. \"I am thirsty\"."),
-    robot: str = typer.Option("sim", "--robot", help="sim: the simulated Baxter does it (default); none: stop after choosing."),
-    scene: str | None = typer.Option(None, "--scene", help="Scene file or built-in scene name (default table-1)."),
-    measure: str = typer.Option(DEFAULT_MEASURE, "--measure", help=MEASURE_HELP),
-    store: str | None = typer.Option(None, "--store", help="Store directory or SPARQL endpoint URL."),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
-    robots: int = typer.Option(2, "--robots", min=1, max=2, help="How many robots (Baxter's arms): 1 or 2."),
+    robot: str = robot_option(),
+    scene: str | None = scene_option(),
+    measure: str = measure_option(),
+    store: str | None = store_option(),
+    as_json: bool = json_option(),
+    robots: int = robots_option(),
     gui: bool = typer.Option(False, "--gui", help="Show the PyBullet window."),
     record: Path | None = typer.Option(None, "--record", help="Write an animated GIF of the run (fixed camera)."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the simulated perception noise."),
+    seed: int = seed_option(),
     explain: bool = typer.Option(False, "--explain", help="Show the semantic paths linking the words to the chosen object."),
 ) -> None:
     """Understand a remark and act on it: content words, scores, the skill chosen, the reply, the robot's run."""
     from htask.cli.interaction import run_say
-    from htask.ontology.similarity import MEASURES
 
-    if robot not in ROBOTS:
-        raise UsageError(f"unknown robot '{robot}'; choose one of {', '.join(ROBOTS)}")
-    if measure not in MEASURES:
-        raise UsageError(f"unknown measure '{measure}'; choose one of {', '.join(MEASURES)}")
+    check_measure(measure)  # the robot is checked by run_say, which the library calls too
     run_say(text, scene=scene, robot=robot, robots=robots, gui=gui, record=record, seed=seed, explain=explain,
             measure=measure, store=store, as_json=as_json)
 
