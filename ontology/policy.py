@@ -254,11 +254,6 @@ def null_statistics(rows: Sequence[Mapping[str, float | None] | None], uses: Map
     return NullSample(tuple(best), tuple(ratios), unknown)
 
 
-def skill_lifts(lifts: Mapping[str, float | None], uses: Mapping[str, Sequence[str]]) -> dict[str, float]:
-    """Each skill's best lift over the items it uses that have one."""
-    return skill_bests(lifts, uses)
-
-
 def lift_thresholds(null_lifts: Any, sizes: Sequence[int], draws: int, seed: int) -> dict[int, float]:
     """``min_lift`` per table size from a null matrix (rows: random remarks, columns: random objects).
 
@@ -363,9 +358,10 @@ def decide(
                         reason=understanding.choice.reason or "no skill was chosen", notes=notes)
     top = bests.get(proposed, understanding.choice.score or 0.0)
     ratio = ratio_of(bests, proposed)
-    lifts = dict(getattr(understanding, "lifts", None) or {})
+    # ppr: the lift of the proposed skill's best object, held to the bar for this many candidates.
+    lifts = understanding.lifts
     candidates = [i for i in lifts if lifts[i] is not None and any(i in c for c in uses.values())]
-    lift = skill_lifts(lifts, uses).get(proposed) if candidates else None
+    lift = skill_bests(lifts, uses).get(proposed) if candidates else None
     bar = thresholds.min_lift_for(len(candidates)) if candidates else None
     if bar is not None and (lift is None or lift < bar):
         return Decision(ASK_LOW, None, proposed, tuple(positive), bests, ratio, lift=lift, min_lift=bar,

@@ -18,9 +18,9 @@ USES = {s: tuple(t.categories) for s, t in RECIPES.items()}
 
 
 def understanding(rows: dict[str, dict[str, float | None]]):
-    """The two things decide() reads from an Understanding: the pairs and Algorithm 1's choice."""
+    """What decide() reads from an Understanding: the pairs, Algorithm 1's choice, the lifts (none: a set measure)."""
     pairs = [ScoredPair(word, item, score) for word, row in rows.items() for item, score in row.items()]
-    return SimpleNamespace(pairs=tuple(pairs), choice=choose(pairs, USES))
+    return SimpleNamespace(pairs=tuple(pairs), choice=choose(pairs, USES), lifts={})
 
 
 THRESHOLDS = policy.Thresholds(min_score=0.01, max_ratio=0.8, measure="jaccard", store="wordnet")
