@@ -59,6 +59,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.walk_scoring import ItemWalk, WordWalk
 
 BACKGROUND_FORMAT = 1
+"""Bump when the samples or the way a word is seeded (:meth:`Scorer.seeds`) change: cached backgrounds are then stale."""
 OBJECT_SAMPLE = 2000
 WORD_SAMPLE = 1000
 OBJECT_SEED = 1214
