@@ -46,8 +46,8 @@ CASES += [("table-1", text, skill) for text, skill in EXTRA.items()]
 
 KNOWN_MISSES: set[tuple[str, str]] = {(scene, "It is cold outside") for scene in SCENES}
 """Measured: "cold" leads to tea (the right skill), but its lift on table-1 is 2.18, below the 4.12 that
-unrelated remarks reach one time in twenty on a table of seven objects (ontology/data/policy.json), so the
-robot asks "tea or sandwich?" instead of acting.  Strict: a fix fails here until the entry is removed."""
+unrelated remarks reach one time in twenty on a table of seven objects (ontology/data/policy.json; one in
+five reaches 2.18), so the robot asks "tea or sandwich?" instead of acting.  Strict: a fix fails here until the entry is removed."""
 
 DROP_KEYS = {"wall_time_s", "events"}
 """Left out of the JSON golden: wall time is not reproducible; the events are pinned by the text golden's stages."""
