@@ -360,6 +360,22 @@ def turn_lines(turn: Turn, recipes: Mapping[str, SkillTree]) -> list[str]:
 # --------------------------------------------------------------------------- `htask say`
 
 
+def weak_memory_hint(turn: Turn, store_kind: str) -> str | None:
+    """A note when the robot asks for want of evidence and the store has no ConceptNet to give it more.
+
+    WordNet alone ties everyday needs ("hungry") to the table's objects
+    only weakly (docs/similarity-eval.md); ConceptNet's common sense is what
+    the paper's memory had.
+    """
+    from htask.ontology.policy import ASK_LOW
+
+    decision = turn.decision
+    if decision is None or decision.kind != ASK_LOW or "conceptnet" in store_kind:
+        return None
+    return ("note: this semantic memory is WordNet only, which ties everyday needs to objects weakly; "
+            "ConceptNet knows more (htask ontology fetch-conceptnet, then htask ontology build --conceptnet FILE)")
+
+
 def run_say(
     text: str,
     *,
@@ -391,6 +407,9 @@ def run_say(
     if robot == "sim":
         note(f"the simulated Baxter ({'GUI' if gui else 'DIRECT'}) acts in scene {the_scene.name} if a skill is chosen")
     turn = assistant.say(text, explain=explain)
+    hint = weak_memory_hint(turn, assistant.thresholds.store)
+    if hint:
+        note(hint)
     if record is not None and turn.execution is not None:
         note(f"wrote the run's animation to {record}")
     if as_json:

@@ -157,6 +157,7 @@ def check_case(say, scene: str, text: str, skill: str) -> tuple[int, str, dict]:
         if doc.get("skill") == skill:
             pytest.fail(f"{text!r} on {scene} now makes {skill}: remove it from KNOWN_MISSES")
         assert doc.get("skill") is None, f"{text!r} on {scene} acted on the wrong skill {doc.get('skill')!r}"
+        assert "ontology build --conceptnet" not in err  # the store has ConceptNet: no hint to add it
         pytest.xfail(f"known miss: {text!r} on {scene} ({doc['decision']['kind']})")
     assert doc.get("skill") == skill, f"{text!r} on {scene}: chose {doc.get('skill')!r} ({doc.get('decision')})\n{err}"
     assert code == 0, err
