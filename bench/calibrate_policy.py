@@ -78,7 +78,7 @@ def lift_null(memory: Any, scorer: Any, word_terms: list[Any]) -> Any:
     rows = []
     for term in word_terms:
         walk = scorer.row_profile(term)
-        scorer._profiles.pop(("row", term), None)
+        scorer.forget_row(term)
         if walk is None or walk.norm == 0:
             continue
         cosines = (walk.mass @ fields[walk.nodes, :]) / (walk.norm * norms)
@@ -103,7 +103,7 @@ def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> di
     for term in word_terms:
         row = scorer.score_terms(term, item_terms)
         rows.append(None if all(v is None for v in row.values()) else row)
-        scorer._profiles.pop(("row", term), None)  # keep memory flat over a large sample
+        scorer.forget_row(term)
     uses = {s: tuple(c for c in cats if c in items) for s, cats in skill_uses().items()}
     uses = {s: c for s, c in uses.items() if c}
     null = policy.null_statistics(rows, uses)
@@ -191,8 +191,8 @@ def main(argv: list[str]) -> None:
     memory = open_memory(args.store, build_if_missing=False)
     scene = resolve_scene(args.scene)
     entry = calibrate(memory, scene, args.measure, args.size, args.seed)
-    print(json.dumps({k: entry[k] for k in ("measure", "store", "min_score", "max_ratio", "sample",
-                                            "null_quantiles", "seconds")}, indent=2))
+    print(json.dumps({k: entry[k] for k in ("measure", "store", "min_score", "max_ratio", "min_lift", "sample",
+                                            "null_quantiles", "seconds") if k in entry}, indent=2))
     if args.write:
         write(entry, policy_path())
         print(f"wrote {policy_path()}")

@@ -178,6 +178,10 @@ class Scorer:
                 self._profiles[key] = self._neighbourhood(term)
         return self._profiles[key]
 
+    def forget_row(self, term: Term) -> None:
+        """Drop a row word's kept profile: a caller scoring thousands of words once each keeps memory flat."""
+        self._profiles.pop(("row", term), None)
+
     def column_profile(self, term: Term) -> Any:
         """What a column item contributes; None when the store does not know it."""
         if self.measure != "ppr":
