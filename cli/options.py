@@ -3,20 +3,24 @@
 ``htask say``, ``chat``, ``score`` and the ``ontology`` commands take the same
 ``--store``, ``--measure``, ``--scene`` and ``--json``; defining each here
 keeps their names, defaults, environment variable and help text the same
-everywhere, and ``check_choice`` gives every command the same one-line error
-for a value outside a fixed set.  Each factory returns a fresh
+everywhere.  ``check_choice`` (from :mod:`htask.core.errors`) and
+``check_measure`` (from :mod:`htask.ontology.similarity`, which the scorer
+uses too) are re-exported so that a command checks a value before opening a
+store, with the same one-line error as the library.  Each factory returns a fresh
 ``typer.Option`` (typer reads it as a parameter default).
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import Any
 
 import typer
 
-from htask.core.errors import UsageError
-from htask.ontology.similarity import DEFAULT_MEASURE, MEASURE_HELP, MEASURES
+from htask.core.errors import check_choice
+from htask.ontology.similarity import DEFAULT_MEASURE, MEASURE_HELP, check_measure
+
+__all__ = ["check_choice", "check_measure", "json_option", "measure_option", "robot_option", "robots_option",
+           "scene_option", "seed_option", "store_option", "DEFAULT_MEASURE", "MEASURE_HELP", "STORE_HELP"]
 
 STORE_HELP = "Store directory or SPARQL endpoint URL (default: $HTASK_STORE, else the user cache dir)."
 SCENE_HELP = "Scene file or built-in scene name (default table-1)."
@@ -49,13 +53,3 @@ def robots_option() -> Any:
 
 def seed_option() -> Any:
     return typer.Option(0, "--seed", help="Seed of the simulated perception noise.")
-
-
-def check_choice(option: str, value: str, choices: Sequence[str]) -> None:
-    """One line for a value outside ``choices``: ``unknown measure 'x'; choose one of ...``."""
-    if value not in choices:
-        raise UsageError(f"unknown {option} '{value}'; choose one of {', '.join(choices)}")
-
-
-def check_measure(measure: str) -> None:
-    check_choice("measure", measure, MEASURES)

@@ -6,6 +6,7 @@ messages, so that a user error never shows a traceback (``--debug`` shows it).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from enum import IntEnum
 
 
@@ -40,6 +41,12 @@ class UsageError(HtaskError):
     """The command line is wrong (unknown option value, missing argument)."""
 
     exit_code = ExitCode.USAGE
+
+
+def check_choice(option: str, value: str, choices: Sequence[str]) -> None:
+    """One line for a value outside ``choices``: ``unknown measure 'x'; choose one of ...``."""
+    if value not in choices:
+        raise UsageError(f"unknown {option} '{value}'; choose one of {', '.join(choices)}")
 
 
 class StoreError(HtaskError):

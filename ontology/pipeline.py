@@ -123,11 +123,11 @@ def understand(
             for text in word.terms:
                 seeds[text] = seeds.get(text, 0.0) + 1.0 / (len(word.terms) * len(analysis.words))
         walk = scorer.context_walk(seeds)
-        row = {term.text: scorer.compare(walk, scorer.column_profile(term)) for term in item_terms}
+        row = scorer.scores(walk, item_terms)
         choice_pairs = [ScoredPair(CONTEXT_WORD, name, row[term.text]) for name, term in zip(items, item_terms)]
         pairs.extend(choice_pairs)
         # How much more related than chance: what the policy weighs (htask.ontology.background).
-        by_term = scorer.lifts(walk, item_terms)
+        by_term = scorer.lifts(walk, item_terms, cosines=row)
         lifts = {name: by_term[term.text] for name, term in zip(items, item_terms)}
     choice = choose(choice_pairs, uses if uses is not None else skill_uses())
     return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, choice, tuple(unknown), lifts)

@@ -116,9 +116,7 @@ class WalkGraph:
     def personalized(self, seeds: dict[str, float], damping: float = DAMPING, iterations: int = ITERATIONS) -> np.ndarray | None:
         """The stationary distribution of a walk that restarts at ``seeds`` (IRI -> weight)."""
         restart = self.restart_vector(seeds)
-        if restart is None:
-            return None
-        return self._iterate(restart, self.transition, damping, iterations)
+        return None if restart is None else self.walk_from(restart, damping, iterations)
 
     def walk_from(self, restart: np.ndarray, damping: float = DAMPING, iterations: int = ITERATIONS) -> np.ndarray:
         """The walk from a restart vector taken as given, not normalised: the walk is linear in it."""

@@ -31,7 +31,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
-from htask.core.errors import UsageError
+from htask.core.errors import UsageError, check_choice
 from htask.ontology import vocab
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -40,6 +40,11 @@ if TYPE_CHECKING:  # pragma: no cover
 MEASURES = ("jaccard", "weighted-jaccard", "ppr")
 DEFAULT_MEASURE = "ppr"
 MEASURE_HELP = "ppr (default: personalized PageRank), jaccard (the paper's equation 1) or weighted-jaccard."
+
+
+def check_measure(measure: str) -> None:
+    """The one-line error for a measure that is not one of :data:`MEASURES`."""
+    check_choice("measure", measure, MEASURES)
 
 
 # --------------------------------------------------------------------------- pure measures
@@ -138,8 +143,7 @@ class Scorer:
     """
 
     def __init__(self, memory: SemanticMemory, measure: str = DEFAULT_MEASURE) -> None:
-        if measure not in MEASURES:
-            raise UsageError(f"unknown measure '{measure}'; choose one of {', '.join(MEASURES)}")
+        check_measure(measure)
         self.memory = memory
         self.measure = measure
         self._profiles: dict[tuple[str, Term], Any] = {}
@@ -265,26 +269,29 @@ class Scorer:
 
         return walk_scoring.combine([(weight, self.row_profile(self.word_term(text))) for text, weight in words.items()])
 
-    def score_context(self, words: Mapping[str, float], items: Sequence[Term]) -> dict[str, float | None]:
-        """``ppr`` only: one walk from several words at once (word -> seed weight) against ``items``."""
-        walk = self.context_walk(words)
-        return {item.text: self.compare(walk, self.column_profile(item)) for item in items}
+    def scores(self, row: Any, items: Sequence[Term]) -> dict[str, float | None]:
+        """The measure between one row profile (a word's, or a whole remark's walk) and each item."""
+        return {item.text: self.compare(row, self.column_profile(item)) for item in items}
 
-    def lifts(self, row: Any, items: Sequence[Term]) -> dict[str, float | None]:
+    def lifts(self, row: Any, items: Sequence[Term],
+              cosines: Mapping[str, float | None] | None = None) -> dict[str, float | None]:
         """``ppr`` only: each item's cosine with ``row`` over what chance pairing predicts.
 
         See :mod:`htask.ontology.background`: 1 is an unrelated pair; the
         policy compares the chosen object's lift with random remarks'.
+        ``cosines`` (item text -> cosine) are :meth:`scores` of ``row`` when
+        the caller has them already.
         """
         if self.measure != "ppr":
             raise UsageError(f"lifts need the ppr measure, not {self.measure}")
         if row is None:
             return {item.text: None for item in items}
+        cosines = self.scores(row, items) if cosines is None else cosines
         background = self.background()
         word_base = background.word_baseline(row)
         bases = self.item_baselines(items)
         return {item.text: None if bases[item.text] is None else
-                background.lift(self.compare(row, self.column_profile(item)), word_base, bases[item.text])  # type: ignore[arg-type]
+                background.lift(cosines[item.text], word_base, bases[item.text])  # type: ignore[arg-type]
                 for item in items}
 
     def item_baselines(self, items: Sequence[Term]) -> dict[str, float | None]:
@@ -316,8 +323,7 @@ class Scorer:
     # -- the table
 
     def score_terms(self, word: Term, items: Sequence[Term]) -> dict[str, float | None]:
-        profile = self.row_profile(word)
-        return {item.text: self.compare(profile, self.column_profile(item)) for item in items}
+        return self.scores(self.row_profile(word), items)
 
     def table(self, words: Sequence[str], items: Sequence[str]) -> ScoreTable:
         """Score every word against every item (the paper's Table 1 layout)."""
