@@ -109,7 +109,7 @@ def lemma_population(graph: WalkGraph) -> list[str]:
         text = vocab.word_text(iri)
         if len(text) < 3 or not text.isalpha() or not text.islower():
             continue
-        if any(_pos(synset) in CONTENT_POS for synset, _ in graph.word_senses(iri)):
+        if any(vocab.synset_parts(synset)[1] in CONTENT_POS for synset, _ in graph.word_senses(iri)):
             names.append(text)
     return sorted(names)
 
@@ -124,13 +124,16 @@ def random_objects(graph: WalkGraph, size: int, seed: int) -> list[tuple[str, di
     """A seeded sample of nouns made into objects: (noun, restart seeds), as ``objects.ttl`` makes them."""
     with_concepts = any(iri.startswith(vocab.CN_CONCEPT_EN) for iri in graph.index)
     rng = random.Random(seed)
-    nouns = [w for w in lemma_population(graph)
-             if any(_pos(s) == "n" for s, _ in graph.word_senses(vocab.word(w)))]
+    noun_senses: dict[str, list[tuple[str, int]]] = {}  # noun -> its noun senses (synset, tag count)
+    for word in lemma_population(graph):
+        senses = [(s, c) for s, c in graph.word_senses(vocab.word(word)) if vocab.synset_parts(s)[1] == "n"]
+        if senses:
+            noun_senses[word] = senses
+    nouns = list(noun_senses)
     rng.shuffle(nouns)
     out: list[tuple[str, dict[str, float]]] = []
     for noun in nouns:
-        senses = [(s, c) for s, c in graph.word_senses(vocab.word(noun)) if _pos(s) == "n"]
-        synset = min(senses, key=lambda sc: (-sc[1], _sense_number(sc[0])))[0]
+        synset = min(noun_senses[noun], key=lambda sc: (-sc[1], vocab.synset_parts(sc[0])[2]))[0]
         seeds = {synset: 1.0}
         if with_concepts:
             if vocab.concept(noun) not in graph.index:
@@ -140,16 +143,6 @@ def random_objects(graph: WalkGraph, size: int, seed: int) -> list[tuple[str, di
         if len(out) == size:
             break
     return out
-
-
-def _pos(synset_iri: str) -> str:
-    parts = vocab.synset_name(synset_iri).rsplit(".", 2)
-    return parts[1] if len(parts) == 3 else ""
-
-
-def _sense_number(synset_iri: str) -> int:
-    parts = vocab.synset_name(synset_iri).rsplit(".", 2)
-    return int(parts[2]) if len(parts) == 3 and parts[2].isdigit() else 0
 
 
 # --------------------------------------------------------------------------- computing and caching

@@ -112,7 +112,7 @@ class Explanation:
 def _head(iri: str) -> str:
     kind = vocab.kind_of(iri)
     if kind == "synset":
-        return vocab.synset_name(iri).rsplit(".", 2)[0].replace("_", " ")
+        return vocab.synset_parts(iri)[0].replace("_", " ")
     if kind == "concept":
         return vocab.concept_text(iri).replace("_", " ")
     if kind == "word":

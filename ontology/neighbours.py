@@ -98,7 +98,7 @@ class Neighbourhood:
 
 
 def _synset_pos(iri: str) -> str:
-    return POS_CODES.get(vocab.synset_name(iri).rsplit(".", 2)[-2], "?")
+    return POS_CODES.get(vocab.synset_parts(iri)[1], "?")
 
 
 _SYNSET_PREDICATES = frozenset(

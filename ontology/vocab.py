@@ -105,6 +105,12 @@ def synset_name(iri: str) -> str:
     return unquote(iri[len(WN) :])
 
 
+def synset_parts(iri: str) -> tuple[str, str, int]:
+    """(lemma, part-of-speech letter, sense number) of a synset IRI: ``cup.n.01`` -> ("cup", "n", 1)."""
+    lemma, pos, number = synset_name(iri).rsplit(".", 2)
+    return lemma, pos, int(number)
+
+
 def sense(synset_name_: str, lemma_name: str) -> str:
     """IRI of one lemma of one synset (a WordNet sense), e.g. ``cup.n.01.cup``."""
     return WN_SENSE + _local(f"{synset_name_}.{lemma_name}")
