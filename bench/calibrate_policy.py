@@ -37,10 +37,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-PAPER_STATEMENTS = (
-    "I am thirsty", "It is cold outside", "I need something to drink",
-    "I am hungry", "I want to make a sandwich", "I need some food",
-)
+from bench.eval_relatedness import STATEMENTS
+
 QUANTILES = (5, 25, 50, 75, 90, 95, 99)
 NULL_OBJECTS = 256
 NULL_OBJECT_SEED = 1216
@@ -81,9 +79,10 @@ def lift_null(memory: Any, scorer: Any, word_terms: list[Any]) -> Any:
         scorer.forget_row(term)
         if walk is None or walk.norm == 0:
             continue
-        cosines = (walk.mass @ fields[walk.nodes, :]) / (walk.norm * norms)
-        rows.append(cosines * yardstick.grand / (yardstick.word_baseline(walk) * bases))
-    return np.array(rows), len(walks)
+        cosines = (walk.mass @ fields[walk.nodes, :]) / (walk.norm * norms)  # walk_scoring.cosine, per column
+        word_base = yardstick.word_baseline(walk)
+        rows.append([yardstick.lift(float(c), word_base, float(b)) for c, b in zip(cosines, bases)])
+    return np.array(rows, dtype=float), len(walks)
 
 
 def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> dict[str, Any]:
@@ -173,7 +172,7 @@ def write(entry: dict[str, Any], path: Path) -> None:
 
 def main(argv: list[str]) -> None:
     from htask.ontology.pipeline import understand
-    from htask.ontology.policy import Thresholds, decide, policy_path
+    from htask.ontology.policy import decide, policy_path, thresholds_of
     from htask.ontology.similarity import DEFAULT_MEASURE
     from htask.ontology.store import open_memory
     from htask.recipes.loader import load_builtin_recipes
@@ -196,11 +195,10 @@ def main(argv: list[str]) -> None:
     if args.write:
         write(entry, policy_path())
         print(f"wrote {policy_path()}")
-    lifts = {int(k): v for k, v in entry.get("min_lift", {}).items()} or None
-    thresholds = Thresholds(entry["min_score"], entry["max_ratio"], entry["measure"], entry["store"], entry, lifts)
+    thresholds = thresholds_of(entry)
     recipes = load_builtin_recipes()
     print(f"{'statement':<28} {'proposed':<9} {'decision':<16} {'best':>8} {'lift':>6} {'ratio':>6}")
-    for text in PAPER_STATEMENTS:
+    for text in STATEMENTS:
         u = understand(text, scene, memory, measure=args.measure)
         d = decide(u, scene, recipes, thresholds)
         best = d.skill_scores.get(d.proposed or "", 0.0)

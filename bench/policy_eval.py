@@ -24,10 +24,7 @@ import time
 from dataclasses import replace
 from typing import Any
 
-PAPER_STATEMENTS = {
-    "I am thirsty": "tea", "It is cold outside": "tea", "I need something to drink": "tea",
-    "I am hungry": "sandwich", "I want to make a sandwich": "sandwich", "I need some food": "sandwich",
-}
+from bench.eval_relatedness import STATEMENTS
 
 
 def example_sentences(size: int, seed: int) -> list[str]:
@@ -68,7 +65,7 @@ def evaluate(memory: Any, scene: Any, sentences: list[str]) -> dict[str, Any]:
                 acted[name].append(f"{text} -> {d.skill}")
     seconds = time.perf_counter() - started
     statements: dict[str, dict[str, str | None]] = {name: {} for name in rules}
-    for text in PAPER_STATEMENTS:
+    for text in STATEMENTS:
         u = understand(text, scene, memory, scorer=scorer, uses=uses)
         for name, thresholds in rules.items():
             statements[name][text] = decide(u, scene, recipes, thresholds).skill
@@ -76,7 +73,7 @@ def evaluate(memory: Any, scene: Any, sentences: list[str]) -> dict[str, Any]:
         "store": lift.store, "scene": scene.name, "remarks": len(sentences),
         "act_rate": {name: round(len(acted[name]) / max(len(sentences), 1), 4) for name in rules},
         "kinds": kinds,
-        "statements_acting_right": {name: sum(1 for t, s in PAPER_STATEMENTS.items() if statements[name][t] == s)
+        "statements_acting_right": {name: sum(1 for t, s in STATEMENTS.items() if statements[name][t] == s)
                                     for name in rules},
         "statements": statements,
         "acted": acted,

@@ -14,8 +14,7 @@ from __future__ import annotations
 import argparse
 import time
 
-STATEMENTS = ("I am thirsty", "It is cold outside", "I need something to drink",
-              "I am hungry", "I want to make a sandwich", "I need some food")
+from bench.eval_relatedness import STATEMENTS
 
 
 def main(argv: list[str]) -> None:

@@ -16,9 +16,9 @@ import sys
 import time
 from pathlib import Path
 
+from bench.eval_relatedness import STATEMENTS
+
 ITEMS = ["bread", "cheese", "cup", "lettuce", "meat", "sugar", "tea", "teapot"]
-UTTERANCES = ["I am thirsty", "It is cold outside", "I need something to drink",
-              "I am hungry", "I want to make a sandwich", "I need some food"]
 EVAL = Path(__file__).resolve().parents[1].parent / "shared" / "eval" / "ws353-relatedness.txt"
 
 
@@ -47,7 +47,7 @@ def utterance_ms(memory, measure: str) -> list[float]:  # noqa: ANN001
     scene = resolve_scene("table-1")
     understand("warm up", scene, memory, measure=measure)  # loads NLTK, tagger, WordNet reader
     times = []
-    for u in UTTERANCES:
+    for u in STATEMENTS:
         scorer = Scorer(memory, measure)
         columns = [scorer.item_term(i) for i in scene.categories]
         scorer.preload(columns=columns)  # the scene is known in advance: its item walks...

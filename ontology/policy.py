@@ -175,6 +175,14 @@ def _read(path: str) -> dict[str, Any]:
     return doc
 
 
+def thresholds_of(entry: Mapping[str, Any]) -> Thresholds:
+    """One calibration entry of ``policy.json`` (as ``bench.calibrate_policy`` writes it) as thresholds."""
+    score, ratio, lifts = entry.get("min_score"), entry.get("max_ratio"), entry.get("min_lift")
+    return Thresholds(None if score is None else float(score), None if ratio is None else float(ratio),
+                      str(entry["measure"]), str(entry["store"]), dict(entry),
+                      None if lifts is None else {int(k): float(v) for k, v in lifts.items()})
+
+
 def load_thresholds(measure: str, manifest: Mapping[str, Any] | None, path: Path | None = None) -> Thresholds:
     """The calibration for this measure and store; uncalibrated thresholds when there is none."""
     source = path or policy_path()
@@ -184,10 +192,7 @@ def load_thresholds(measure: str, manifest: Mapping[str, Any] | None, path: Path
     doc = _read(str(source))
     for entry in doc["calibrations"]:
         if entry.get("measure") == measure and entry.get("store") == key:
-            score, ratio, lifts = entry.get("min_score"), entry.get("max_ratio"), entry.get("min_lift")
-            return Thresholds(None if score is None else float(score), None if ratio is None else float(ratio),
-                              measure, key, entry,
-                              None if lifts is None else {int(k): float(v) for k, v in lifts.items()})
+            return thresholds_of(entry)
     return Thresholds(None, None, measure, key,
                       {"note": f"no calibration for measure '{measure}' on a {key} store in {source.name}"})
 
