@@ -116,40 +116,28 @@ _JUMP_LIMIT = tuple((BAXTER_ARM_LIMITS.velocity * TIME_STEP + 0.5 * BAXTER_ARM_L
 
 
 @contextlib.contextmanager
-def _stdout_to_stderr():
-    """Point file descriptor 1 at stderr for a moment (C-level prints cannot be captured otherwise)."""
+def _redirect_stdout(to: str):
+    """Point file descriptor 1 at stderr (``to="stderr"``) or nowhere (``"null"``) for a moment.
+
+    C-level prints cannot be captured otherwise: PyBullet's start-up line goes
+    to stderr, so ``--json`` stdout stays clean; the URDF merge log is dropped.
+    """
     sys.stdout.flush()
     try:
         saved = os.dup(1)
     except OSError:  # no real fd 1 (embedded use)
         yield
         return
+    target = 2 if to == "stderr" else os.open(os.devnull, os.O_WRONLY)
     try:
-        os.dup2(2, 1)
+        os.dup2(target, 1)
         yield
     finally:
         sys.stdout.flush()
         os.dup2(saved, 1)
         os.close(saved)
-
-
-@contextlib.contextmanager
-def _quiet_stdout():
-    """Discard what C code prints on file descriptor 1 for a moment (URDF merge log)."""
-    sys.stdout.flush()
-    try:
-        saved = os.dup(1)
-        null = os.open(os.devnull, os.O_WRONLY)
-    except OSError:
-        yield
-        return
-    try:
-        os.dup2(null, 1)
-        yield
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-        os.close(null)
+        if target != 2:
+            os.close(target)
 
 
 @dataclass(frozen=True)
@@ -239,7 +227,7 @@ class World:
         from htask.robot.bullet import BoundClient
 
         self.p = pybullet
-        with _stdout_to_stderr():  # PyBullet's C code prints "argv[0]=" on fd 1; keep --json stdout clean
+        with _redirect_stdout("stderr"):  # PyBullet's C code prints "argv[0]=" on fd 1; keep --json stdout clean
             self.client = BoundClient(pybullet.GUI if gui else pybullet.DIRECT)
         self.scene = scene
         self.seed = seed
@@ -260,7 +248,7 @@ class World:
         self.ground = self._make_ground()
         self.table = self._make_table()
         self.base_position = np.array([0.0, 0.0, BASE_HEIGHT_M])
-        with _quiet_stdout():  # the merge prints one line per merged link on fd 1
+        with _redirect_stdout("null"):  # the merge prints one line per merged link on fd 1
             self.robot = c.loadURDF(str(URDF_PATH), self.base_position.tolist(), [0, 0, 0, 1], useFixedBase=True,
                                     flags=pybullet.URDF_USE_INERTIA_FROM_FILE | pybullet.URDF_MERGE_FIXED_LINKS)
         self._joint_index: dict[str, int] = {}

@@ -23,7 +23,6 @@ ontology_app = typer.Typer(
 )
 
 
-
 class _ProgressBar:
     """A rich progress bar on stderr, one task per build phase."""
 
