@@ -11,6 +11,7 @@ format); only a complete, verified file is renamed to ``<output>``.
 from __future__ import annotations
 
 import hashlib
+import http.client
 import os
 import re
 import urllib.error
@@ -47,7 +48,8 @@ def _hash_file(path: Path, digest: "hashlib._Hash") -> None:
             digest.update(block)
 
 
-def _recorded_sum(output: Path) -> str | None:
+def recorded_sum(output: Path) -> str | None:
+    """The sha256 a finished download recorded beside ``output`` (None: no finished download)."""
     record = output.with_name(output.name + ".sha256")
     try:
         return record.read_text(encoding="utf-8").split()[0]
@@ -62,13 +64,19 @@ def fetch(
     expected_sha256: str | None = None,
     progress: Callable[[str, float, float | None], None] | None = None,
     timeout: float = 60.0,
+    opener: urllib.request.OpenerDirector | None = None,
+    phase: str = "download",
 ) -> FetchResult:
-    """Download ``url`` to ``output`` (resuming a ``.part`` file); StoreError on any failure."""
+    """Download ``url`` to ``output`` (resuming a ``.part`` file); StoreError on any failure.
+
+    ``opener`` carries a proxy and CA bundle (pip's, for the package index);
+    without one, urllib's defaults apply (the ``*_proxy`` variables).
+    """
     output = Path(output) if output is not None else default_output(url)
     output.parent.mkdir(parents=True, exist_ok=True)
     expected = expected_sha256.lower() if expected_sha256 else None
     if output.exists():
-        recorded = _recorded_sum(output)
+        recorded = recorded_sum(output)
         if recorded and (expected is None or recorded == expected):
             return FetchResult(output, recorded, output.stat().st_size, output.stat().st_size)
     part = output.with_name(output.name + ".part")
@@ -79,14 +87,14 @@ def fetch(
     digest = hashlib.sha256()
     resumed_from = 0
     try:
-        response = urllib.request.urlopen(request, timeout=timeout)
+        response = (opener or urllib.request.build_opener()).open(request, timeout=timeout)
     except urllib.error.HTTPError as exc:
         if exc.code == 416 and have:  # the part file already holds everything
             response = None
         else:
             raise StoreError(f"download of {url} failed: HTTP {exc.code} {exc.reason}") from exc
-    except (urllib.error.URLError, OSError) as exc:
-        raise StoreError(f"download of {url} failed: {exc}") from exc
+    except (urllib.error.URLError, OSError, http.client.HTTPException) as exc:
+        raise StoreError(f"download of {url} failed: {getattr(exc, 'reason', exc)}") from exc
     if response is None:
         _hash_file(part, digest)
         resumed_from = have
@@ -114,8 +122,8 @@ def fetch(
                         digest.update(block)
                         done += len(block)
                         if progress is not None:
-                            progress("download", done, total)
-            except OSError as exc:
+                            progress(phase, done, total)
+            except (OSError, http.client.HTTPException) as exc:
                 raise StoreError(f"download of {url} interrupted at {done:,} bytes ({exc}); run again to resume") from exc
             if total is not None and done != total:
                 raise StoreError(f"download of {url} stopped at {done:,} of {total:,} bytes; run again to resume")

@@ -16,7 +16,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 SHARED_CONCEPTNET = REPO.parent / "shared" / "conceptnet" / "conceptnet4-en.csv.gz"
-BUILDER_MODULES = ("vocab", "relations", "wordnet_source", "conceptnet_source", "store", "ntriples")
+BUILDER_MODULES = ("vocab", "relations", "wordnet_source", "conceptnet_source", "conceptnet4", "store", "ntriples")
 
 
 def _key(extra: list[str]) -> str:
@@ -49,9 +49,24 @@ def wordnet_store(request: pytest.FixtureRequest) -> Path:
     return _built(request, "wordnet", None)
 
 
+def conceptnet4_file() -> Path | None:
+    """ConceptNet 4 as every install gets it: fetched from the package index (cached), else ../shared's copy.
+
+    None only when neither the index nor ../shared can be reached.
+    """
+    from htask.core.errors import StoreError
+    from htask.ontology import conceptnet4
+
+    try:
+        return conceptnet4.ensure().path
+    except StoreError:
+        return SHARED_CONCEPTNET if SHARED_CONCEPTNET.exists() else None
+
+
 @pytest.fixture(scope="session")
 def conceptnet_store(request: pytest.FixtureRequest) -> Path:
-    """WordNet + ../shared/conceptnet/conceptnet4-en.csv.gz; skipped when that file is absent."""
-    if not SHARED_CONCEPTNET.exists():
-        pytest.skip("../shared/conceptnet/conceptnet4-en.csv.gz is not available")
-    return _built(request, "conceptnet", SHARED_CONCEPTNET)
+    """WordNet + ConceptNet 4 (the default store's sources); skipped only without network and ../shared."""
+    path = conceptnet4_file()
+    if path is None:
+        pytest.skip("ConceptNet 4 is not available: the package index cannot be reached and ../shared is absent")
+    return _built(request, "conceptnet", path)

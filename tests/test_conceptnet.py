@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import shared_path
+from conftest import REPO
 from htask.core.errors import StoreError
 from htask.ontology import relations, vocab
 from htask.ontology.conceptnet_source import ConceptNetReader
@@ -22,8 +22,32 @@ def _english_rows(path: Path) -> list[list[str]]:
     return [r for r in rows if r[2].startswith("/c/en/") and r[3].startswith("/c/en/")]
 
 
-def test_official_sample_keeps_english_only() -> None:
-    path = shared_path("conceptnet", "conceptnet5-sample-assertions.csv")
+# Lines in the official 5.7 layout, written here: sense suffixes, several languages, rich JSON.
+OFFICIAL_LAYOUT = [
+    '/a/[/r/Antonym/,/c/en/quiz/n/wikt/en_1/,/c/en/answer/]\t/r/Antonym\t/c/en/quiz/n/wikt/en_1\t/c/en/answer'
+    '\t{"dataset": "/d/wiktionary/en", "license": "cc:by-sa/4.0", "sources": [{"contributor": '
+    '"/s/resource/wiktionary/en"}], "weight": 1.0}',
+    '/a/[/r/AtLocation/,/c/en/oats/,/c/en/farm/n/]\t/r/AtLocation\t/c/en/oats\t/c/en/farm/n\t{"dataset": '
+    '"/d/conceptnet/4/en", "license": "cc:by/4.0", "surfaceText": "You find [[oats]] on [[a farm]]", "weight": 2.0}',
+    '/a/[/r/IsA/,/c/fr/chat/,/c/en/cat/]\t/r/IsA\t/c/fr/chat\t/c/en/cat\t{"dataset": "/d/wiktionary/fr", "weight": 1.0}',
+    '/a/[/r/Synonym/,/c/ja/猫/,/c/ja/ねこ/]\t/r/Synonym\t/c/ja/猫\t/c/ja/ねこ\t{"dataset": "/d/jmdict", "weight": 1.0}',
+    '/a/[/r/RelatedTo/,/c/en/tea/n/wn/food/,/c/en/leaf/]\t/r/RelatedTo\t/c/en/tea/n/wn/food\t/c/en/leaf'
+    '\t{"dataset": "/d/wordnet/3.1", "weight": 0.5}',
+]
+
+
+def _official_samples() -> list[Path | None]:
+    """The lines above (None), and ../shared's sample of the real dump where it is present."""
+    real = REPO.parent / "shared" / "conceptnet" / "conceptnet5-sample-assertions.csv"
+    return [None] + ([real] if real.exists() else [])
+
+
+@pytest.mark.parametrize("sample", _official_samples(), ids=lambda p: "written-here" if p is None else "shared")
+def test_official_layout_keeps_english_only(sample: Path | None, tmp_path: Path) -> None:
+    path = sample
+    if path is None:
+        path = tmp_path / "official.csv"
+        path.write_text("\n".join(OFFICIAL_LAYOUT) + "\n", encoding="utf-8")
     reader = ConceptNetReader(path)
     kept = list(reader.assertions())
     english = _english_rows(path)

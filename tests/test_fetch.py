@@ -96,12 +96,12 @@ def test_checksum_mismatch_is_an_error(server: str, tmp_path: Path) -> None:
 
 def test_cli_fetch(cli, server: str, tmp_path: Path) -> None:  # noqa: ANN001
     out = tmp_path / "cli.csv.gz"
-    result = cli("ontology", "fetch-conceptnet", "--url", server, "--output", out, "--sha256", SHA)
+    result = cli("ontology", "fetch-conceptnet", "--source", "conceptnet5", "--url", server, "--output", out, "--sha256", SHA)
     assert result.code == 0, result.stderr
     assert SHA in result.stdout and out.read_bytes() == PAYLOAD
     # A second run finds the verified file and downloads nothing.
     before = len(_Handler.ranges_seen)
-    result = cli("ontology", "fetch-conceptnet", "--url", server, "--output", out, "--sha256", SHA)
+    result = cli("ontology", "fetch-conceptnet", "--source", "conceptnet5", "--url", server, "--output", out, "--sha256", SHA)
     assert result.code == 0 and len(_Handler.ranges_seen) == before
 
 

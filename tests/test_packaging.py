@@ -26,14 +26,17 @@ def _declared() -> tuple[set[str], dict[str, str]]:
 
 
 def _on_disk() -> set[str]:
+    """Code packages (folders with ``__init__.py``) and data folders (files, no Python) under the roots."""
     found = set()
     for root in ROOTS:
-        for init in (REPO / root).rglob("__init__.py"):
-            rel = init.parent.relative_to(REPO / root)
+        for folder in [REPO / root, *(p for p in (REPO / root).rglob("*") if p.is_dir())]:
+            rel = folder.relative_to(REPO / root)
             parts = [] if str(rel) == "." else list(rel.parts)
             if "__pycache__" in parts:
                 continue
-            found.add(".".join(["htask", root, *parts]))
+            files = [p for p in folder.iterdir() if p.is_file()]
+            if (folder / "__init__.py").exists() or files:
+                found.add(".".join(["htask", root, *parts]))
     return found
 
 
@@ -64,10 +67,19 @@ def test_wheel_from_clean_clone_installs_and_runs(tmp_path: Path):
     clone = tmp_path / "clone"
     subprocess.run(["git", "clone", "-q", str(REPO), str(clone)], check=True)
     dist = tmp_path / "dist"
-    subprocess.run([sys.executable, "-m", "build", "--wheel", "--outdir", str(dist), str(clone)],
-                   check=True, capture_output=True)
+    built = subprocess.run([sys.executable, "-m", "build", "--wheel", "--outdir", str(dist), str(clone)],
+                           check=True, capture_output=True, text=True)
+    # A quiet install: no setuptools warning about data folders or the licence field.
+    assert "absent from the `packages` configuration" not in built.stdout + built.stderr
+    assert "project.license` as a TOML table is deprecated" not in built.stdout + built.stderr
     wheels = list(dist.glob("htask-*.whl"))
     assert len(wheels) == 1
+    import zipfile
+
+    names = zipfile.ZipFile(wheels[0]).namelist()
+    assert "htask/ontology/data/objects.ttl" in names and "htask/robot/urdf/baxter.urdf" in names
+    # The semantic memory is built on each machine, never shipped.
+    assert not [n for n in names if n.endswith((".npz", ".csv.gz", ".sst")) or "oxigraph" in n]
     env_dir = tmp_path / "venv"
     venv.EnvBuilder(with_pip=True).create(env_dir)
     python = env_dir / "bin" / "python"

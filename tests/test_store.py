@@ -68,7 +68,7 @@ def test_interrupted_build_of_a_missing_store(tmp_path: Path) -> None:
 
     with pytest.raises(KeyboardInterrupt):
         store.open_memory(tmp_path / "fresh", notify=notes.append, progress=interrupt)
-    assert len(notes) == 1 and "building it from WordNet" in notes[0]
+    assert notes and "building it from WordNet and ConceptNet 4" in notes[0]
     assert store.current_build(tmp_path / "fresh") is None
     assert not list((tmp_path / "fresh" / "builds").iterdir())
     with pytest.raises(StoreError, match="htask ontology build"):

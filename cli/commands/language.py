@@ -39,10 +39,12 @@ def split_list(text: str | None, option: str) -> list[str] | None:
 
 
 def open_store(location: str | None):  # noqa: ANN201 - SemanticMemory, imported lazily
-    """Open the store for a command, building a WordNet-only one first if none exists (said on stderr)."""
+    """Open the store for a command, building the default one first if none exists (progress on stderr)."""
+    from htask.cli.progress import ProgressBar
     from htask.ontology.store import open_memory
 
-    return open_memory(location, notify=note)
+    with ProgressBar() as bar:
+        return open_memory(location, notify=note, progress=bar)
 
 
 def format_table(table: "ScoreTable", rich: bool = True) -> list[str]:
