@@ -31,7 +31,7 @@ from htask.recipes.tree import NodeKind, TaskNode
 STORE_KIND = "conceptnet"
 """The store the experiment runs on: WordNet 3.0 + ConceptNet, as the paper's semantic memory was.
 
-Skipped when ../shared/conceptnet is absent.  On WordNet alone the calibrated
+Its ConceptNet 4 comes from the package index, as on every install.  On WordNet alone the calibrated
 policy asks instead of acting for the three feelings ("I am thirsty", "It is
 cold outside", "I am hungry"): WordNet ties them to the right skill (see
 tests/test_say_none.py), but their lifts (1.5-3.0) are ones that unrelated
