@@ -436,7 +436,9 @@ def open_memory(
 ) -> SemanticMemory:
     """Open the store a command should use, building the default one first if it is missing.
 
-    The default store is WordNet + ConceptNet 4 (:func:`build_default`).
+    The default store is WordNet + ConceptNet 4 (:func:`build_default`), and
+    only the default location (``HTASK_STORE``, else the user cache) is built
+    on demand; an explicit ``location`` must already hold a store.
     ``notify`` receives the one-line messages saying a build or fetch is
     starting (the CLI sends them to stderr); an endpoint URL is opened as a
     SPARQL store.
@@ -450,6 +452,11 @@ def open_memory(
     if existing is None:
         if not build_if_missing:
             raise StoreError(f"no semantic memory store at {where} (run `htask ontology build`)")
+        if location is not None and str(location) != "":
+            # Only the default location is built on demand: a mistyped --store must
+            # not become a 300 MB store wherever it points.
+            raise StoreError(f"no semantic memory store at {where}: build one there with "
+                             f"`htask ontology build --store {where}`, or leave out --store for the default")
         if notify is not None:
             notify(f"no semantic memory store at {where}; building it from WordNet and ConceptNet 4 "
                    "(about two minutes, once)...")

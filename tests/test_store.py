@@ -59,20 +59,33 @@ def test_failed_build_leaves_the_previous_store(tmp_path: Path, wordnet_store: P
     assert _answers(location) == before and before
 
 
-def test_interrupted_build_of_a_missing_store(tmp_path: Path) -> None:
+def test_interrupted_build_of_a_missing_store(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     notes: list[str] = []
 
     def interrupt(phase: str, done: float, total: float | None) -> None:
         if done >= 5000:
             raise KeyboardInterrupt
 
+    monkeypatch.setenv("HTASK_STORE", str(tmp_path / "fresh"))  # the default location is built on demand
     with pytest.raises(KeyboardInterrupt):
-        store.open_memory(tmp_path / "fresh", notify=notes.append, progress=interrupt)
+        store.open_memory(None, notify=notes.append, progress=interrupt)
     assert notes and "building it from WordNet and ConceptNet 4" in notes[0]
     assert store.current_build(tmp_path / "fresh") is None
     assert not list((tmp_path / "fresh" / "builds").iterdir())
     with pytest.raises(StoreError, match="htask ontology build"):
         store.open_memory(tmp_path / "fresh", build_if_missing=False)
+
+
+def test_an_explicit_location_is_never_built_on_demand(cli, tmp_path: Path) -> None:  # noqa: ANN001
+    typo = tmp_path / "typo"
+    with pytest.raises(StoreError, match="htask ontology build --store"):
+        store.open_memory(typo)
+    assert not typo.exists()
+    for command in (["ontology", "info"], ["score"], ["ontology", "query", "ASK { ?s ?p ?o }"]):
+        result = cli(*command, "--store", typo)
+        assert result.code == 1 and "Traceback" not in result.stderr, command
+        assert result.stderr.strip().splitlines()[-1].startswith("htask: error: no semantic memory store at")
+    assert not typo.exists()
 
 
 def test_many_processes_read_one_store(wordnet_store: Path) -> None:
