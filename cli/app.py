@@ -26,7 +26,8 @@ app = typer.Typer(
     name="htask",
     help="Work out what a person wants from a vague remark, and have a simulated Baxter do it.",
     no_args_is_help=True,
-    add_completion=False,
+    add_completion=True,  # --install-completion / --show-completion for bash, zsh, fish
+    context_settings={"help_option_names": ["-h", "--help"]},
     pretty_exceptions_enable=False,
     rich_markup_mode="rich",
 )

@@ -16,6 +16,7 @@ import typer
 from htask.cli.options import json_option, store_option
 from htask.cli.output import emit_json, note, stdout
 from htask.cli.progress import ProgressBar
+from htask.ontology.exchange import ExportFormat
 from htask.core.errors import InvalidInput, UsageError
 
 ontology_app = typer.Typer(
@@ -222,6 +223,60 @@ def fetch_command(
     else:
         stdout.print(f"{doc['path']}  sha256 {doc['sha256']}  ({doc['size']:,} bytes)", markup=False)
     stdout.print(f"next: htask ontology build --conceptnet {doc['path']}", markup=False)
+
+
+def _local_build(store: str | None) -> Path:
+    """The complete build a local store's ``current`` names (the default store is built first if missing)."""
+    from htask.ontology import store as store_mod
+
+    where = _local_store(store)
+    if store is None:
+        _open(store)  # builds the default store on first use, with progress
+    build = store_mod.current_build(where)
+    if build is None:
+        raise InvalidInput(f"no semantic memory store at {where} (run `htask ontology build --store {where}`)")
+    return build
+
+
+@ontology_app.command("export")
+def export_command(
+    form: ExportFormat = typer.Option(ExportFormat.turtle, "--format", help="The RDF serialisation."),
+    output: Path | None = typer.Option(None, "--output", "-o", help="File to write (default: stdout)."),
+    store: str | None = store_option(),
+) -> None:
+    """Write the whole store as Turtle or N-Triples (through Oxigraph's serialisers)."""
+    import sys
+
+    from htask.ontology.exchange import export
+
+    build = _local_build(store)
+    if output is None:
+        sys.stdout.flush()
+        export(build, form, sys.stdout.buffer)
+        sys.stdout.buffer.flush()
+        return
+    note(f"exporting {build} as {form.value} to {output}")
+    export(build, form, output)
+
+
+@ontology_app.command("serve")
+def serve_command(
+    bind: str = typer.Option("127.0.0.1:7878", "--bind", help="HOST:PORT to listen on (loopback by default)."),
+    store: str | None = store_option(),
+) -> None:
+    """Serve the store as a read-only SPARQL 1.1 endpoint (Oxigraph's server) until interrupted.
+
+    Other commands then read it with ``--store http://HOST:PORT/query``.
+    """
+    import subprocess
+
+    from htask.ontology.exchange import serve_command as command_line
+
+    argv = command_line(_local_build(store), bind)
+    note(f"serving {_local_store(store)} read-only at http://{bind}/query (Ctrl-C stops)")
+    code = subprocess.call(argv)
+    if code != 0:
+        raise InvalidInput(f"the oxigraph server exited with status {code} (is {bind} already in use?)")
 
 
 def register(app: typer.Typer) -> None:
