@@ -56,3 +56,28 @@ class ProgressBar:
         if total is not None and done >= total and phase not in self._finished:
             self._finished.add(phase)
             note(f"{phase}: done")
+
+
+class StageNotes:
+    """Reports long computations (``htask.core.progress``) as one line at their start and end, on stderr."""
+
+    def __init__(self) -> None:
+        self._started: dict[str, float] = {}
+
+    def __call__(self, phase: str, done: float, total: float | None) -> None:
+        import time
+
+        from htask.cli.output import note
+
+        if phase not in self._started:
+            self._started[phase] = time.monotonic()
+            note(f"{phase}: computing...")
+        elif total is not None and done >= total:
+            note(f"{phase}: done in {time.monotonic() - self._started.pop(phase):.1f} s")
+
+
+def show_stages() -> None:
+    """Route every long computation's progress to stderr for the rest of this command."""
+    from htask.core import progress
+
+    progress.install(StageNotes())

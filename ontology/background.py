@@ -49,6 +49,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from htask.core import progress
 from htask.ontology import vocab
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -191,7 +192,8 @@ def load_background(memory: SemanticMemory, graph: WalkGraph,
     if found is None:
         found = _read(path)
         if found is None or found.object_field.shape[0] != graph.size:
-            found = compute_background(graph, seeds_of)
+            with progress.stage("chance background (once per store)"):
+                found = compute_background(graph, seeds_of)
             _write(found, path)
         _LOADED[path] = found
     return found

@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from htask.core import progress
 from htask.ontology import relations, vocab
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -246,7 +247,8 @@ def load_graph(memory: SemanticMemory) -> WalkGraph:
     if graph is None:
         graph = _read(path) if path.exists() else None
         if graph is None:
-            graph = build_graph(memory)
+            with progress.stage("walk graph (once per store)"):
+                graph = build_graph(memory)
             _write(graph, path)
         _LOADED.clear()  # one graph per process at a time: they are large
         _LOADED[path] = graph

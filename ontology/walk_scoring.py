@@ -28,6 +28,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from htask.core import progress
+
 if TYPE_CHECKING:  # pragma: no cover
     import numpy as np
 
@@ -123,6 +125,8 @@ def item_walks(memory: SemanticMemory, graph: WalkGraph, seeds: list[dict[str, f
         else:
             todo.append(i)
     for start in range(0, len(todo), 32):
+        if persist and len(todo) > 8:  # a handful is quick; a new store's objects take seconds
+            progress.report("object fields (once per store)", start, len(todo))
         chunk = todo[start:start + 32]
         walks = graph.personalized_many([seeds[i] for i in chunk])
         fields = graph.fields(walks)
@@ -131,6 +135,8 @@ def item_walks(memory: SemanticMemory, graph: WalkGraph, seeds: list[dict[str, f
             out[i] = item
             if persist[i]:
                 _write(item, _path(memory, seeds[i]))
+    if persist and len(todo) > 8:
+        progress.report("object fields (once per store)", len(todo), len(todo))
     return out
 
 

@@ -40,9 +40,10 @@ def split_list(text: str | None, option: str) -> list[str] | None:
 
 def open_store(location: str | None):  # noqa: ANN201 - SemanticMemory, imported lazily
     """Open the store for a command, building the default one first if none exists (progress on stderr)."""
-    from htask.cli.progress import ProgressBar
+    from htask.cli.progress import ProgressBar, show_stages
     from htask.ontology.store import open_memory
 
+    show_stages()  # the walk graph and background of a new store take seconds: say so
     with ProgressBar() as bar:
         return open_memory(location, notify=note, progress=bar)
 
