@@ -6,14 +6,17 @@ can raise :class:`htask.core.errors.HtaskError` subclasses freely.
 
 from __future__ import annotations
 
+import signal
 import sys
 import traceback
+from typing import Any
 
 import typer
 
 from htask.cli.app import GlobalOptions, load_commands
-from htask.cli.output import error_line
-from htask.core.errors import ExitCode, HtaskError, InvalidInput
+from htask.cli.output import GuardedStdout, StdoutGone, drop_stdout, error_line
+from htask.core.errors import ExitCode, HtaskError, InvalidInput, OutputError
+from htask.core.reading import clean_text
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -23,22 +26,86 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def run(argv: list[str]) -> int:
-    """Run htask and return the exit code instead of exiting (used by tests)."""
+    """Run htask and return the exit code instead of exiting (used by tests).
+
+    Standard output is guarded for the whole command (see
+    :class:`htask.cli.output.GuardedStdout`): a closed stdout is refused before
+    anything runs, a full one ends with one error line, a reader that went
+    away (EPIPE) ends quietly with 0.
+    """
     GlobalOptions.debug = "--debug" in argv
+    if sys.stdout is None:
+        error_line("standard output is closed; redirect it to a file or /dev/null")
+        return int(ExitCode.FAILED)
+    real = sys.stdout
+    guarded = GuardedStdout(real)
+    sys.stdout = guarded  # type: ignore[assignment]
+    previous = _catch_interrupt()
+    try:
+        code = _run_guarded(argv)
+        if _Interrupt.seen and code == ExitCode.INTERRUPTED:
+            # typer turns KeyboardInterrupt into a silent exit 130; say why.
+            error_line("interrupted")
+        try:
+            guarded.flush()
+        except StdoutGone:
+            drop_stdout(real)
+        except OutputError as exc:
+            drop_stdout(real)
+            error_line(str(exc))
+            return int(exc.exit_code)
+        return code
+    finally:
+        sys.stdout = real
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
+
+
+class _Interrupt:
+    """Whether Ctrl-C arrived during this run (typer hides it behind a bare exit code 130)."""
+
+    seen = False
+
+    @classmethod
+    def handler(cls, signum: int, frame: object) -> None:
+        cls.seen = True
+        raise KeyboardInterrupt
+
+
+def _catch_interrupt() -> Any:
+    """Install :meth:`_Interrupt.handler` for SIGINT unless SIGINT is ignored; return the old handler."""
+    _Interrupt.seen = False
+    try:
+        current = signal.getsignal(signal.SIGINT)
+        if current is signal.SIG_IGN:
+            return None
+        signal.signal(signal.SIGINT, _Interrupt.handler)
+        return current
+    except ValueError:  # not the main thread
+        return None
+
+
+def _run_guarded(argv: list[str]) -> int:
     app = load_commands()
     try:
         result = app(args=argv, prog_name="htask", standalone_mode=False)
+    except StdoutGone:
+        drop_stdout(sys.stdout.inner if isinstance(sys.stdout, GuardedStdout) else sys.stdout)
+        return int(ExitCode.OK)
     except HtaskError as exc:
         if GlobalOptions.debug:
             traceback.print_exc()
+        if isinstance(exc, OutputError):
+            drop_stdout(sys.stdout.inner if isinstance(sys.stdout, GuardedStdout) else sys.stdout)
         if isinstance(exc, InvalidInput) and exc.diagnostics:
             for line in exc.diagnostics:
-                sys.stderr.write(line + "\n")
+                _stderr_line(line)
         message = str(exc)
         if message:
             error_line(message)
         return int(exc.exit_code)
     except (typer.Abort, KeyboardInterrupt):
+        _Interrupt.seen = False  # said here already
         error_line("interrupted")
         return int(ExitCode.INTERRUPTED)
     except typer.Exit as exc:
@@ -56,6 +123,13 @@ def run(argv: list[str]) -> int:
     if isinstance(result, int):
         return result
     return int(ExitCode.OK)
+
+
+def _stderr_line(line: str) -> None:
+    try:
+        sys.stderr.write(clean_text(line)[0] + "\n")
+    except (OSError, ValueError, AttributeError):
+        pass
 
 
 if __name__ == "__main__":

@@ -53,6 +53,10 @@ class StoreError(HtaskError):
     """The semantic memory store is missing, corrupt, or cannot be built."""
 
 
+class OutputError(HtaskError):
+    """Standard output or an output file cannot be written (closed, full, a folder...)."""
+
+
 class TaskFailed(HtaskError):
     """A skill ran and did not complete."""
 

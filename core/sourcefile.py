@@ -5,7 +5,10 @@ Recipes and scenes are validated completely before anything is built from them
 ``path:line:col: error: message``.  To do that the validator needs the source
 position of each key and value, which plain ``yaml.safe_load`` throws away.
 
-Safety: the file is size-capped, and YAML anchors/aliases are refused outright.
+Safety: the bytes are read through :mod:`htask.core.reading` (regular files
+only, size-capped, strict UTF-8, no control characters); nesting is refused
+while composing, and every scalar is checked for type and range.  YAML
+anchors/aliases are refused outright.
 An alias bomb ("billion laughs") only explodes when aliases are expanded; the
 composer shares alias nodes, so composing is linear in the file size, and we
 stop at the first alias before any expansion happens.
@@ -20,7 +23,8 @@ from typing import Any, Iterable
 
 import yaml
 
-MAX_FILE_BYTES = 1_000_000
+from htask.core import reading
+from htask.core.reading import MAX_DEPTH, MAX_FILE_BYTES
 MAX_NODES = 200_000
 
 Pointer = tuple[str | int, ...]
@@ -92,7 +96,12 @@ def _position(mark: yaml.Mark | None) -> Position:
 
 
 class _Converter:
-    """Turns composed YAML nodes into plain Python values, recording positions."""
+    """Turns composed YAML nodes into plain Python values, recording positions.
+
+    Only plain values come out: str, int, float, bool, None, list and dict.
+    Every scalar is checked here (tag, range, characters), so no caller ever
+    sees a date, a 5,000-digit integer, an infinity or a lone surrogate.
+    """
 
     def __init__(self, path: str) -> None:
         self.path = path
@@ -108,10 +117,12 @@ class _Converter:
         self.count += 1
         if self.count > MAX_NODES:
             raise self.fail(node, f"document has more than {MAX_NODES} nodes")
-        if len(pointer) > 64:
-            raise self.fail(node, "document is nested more than 64 levels deep")
+        if len(pointer) > MAX_DEPTH:
+            raise self.fail(node, f"document is nested more than {MAX_DEPTH} levels deep")
         self.values[pointer] = _position(node.start_mark)
         if isinstance(node, yaml.MappingNode):
+            if node.tag != _MAP_TAG:
+                raise self.fail(node, f"YAML tag {node.tag!r} is not allowed in htask files")
             result: dict[Any, Any] = {}
             for key_node, value_node in node.value:
                 if not isinstance(key_node, yaml.ScalarNode):
@@ -124,18 +135,77 @@ class _Converter:
                 result[key] = self.convert(value_node, child)
             return result
         if isinstance(node, yaml.SequenceNode):
+            if node.tag != _SEQ_TAG:
+                raise self.fail(node, f"YAML tag {node.tag!r} is not allowed in htask files")
             return [self.convert(item, pointer + (index,)) for index, item in enumerate(node.value)]
         return self._scalar(node)
 
     def _scalar(self, node: yaml.ScalarNode) -> Any:
+        if node.tag not in _SCALAR_TAGS:
+            raise self.fail(node, f"YAML tag {node.tag!r} is not allowed in htask files (quote the value to make it text)")
+        if node.tag == _INT_TAG:
+            why = reading.check_integer(node.value)
+            if why is not None:
+                raise self.fail(node, why)
         try:
-            return self._scalar_loader.construct_object(node, deep=True)
+            value = self._scalar_loader.construct_object(node, deep=True)
         except yaml.constructor.ConstructorError as exc:
             raise self.fail(node, f"cannot read value: {exc.problem}") from None
+        except (ValueError, OverflowError, TypeError, IndexError):
+            kind = node.tag.rsplit(":", 1)[-1]
+            raise self.fail(node, f"cannot read value: {_shown(node.value)} is not a valid {kind}") from None
+        if isinstance(value, bool) or value is None:
+            return value
+        if isinstance(value, int):
+            why = reading.check_int_value(value)
+        elif isinstance(value, float):
+            why = reading.check_float(value)
+        elif isinstance(value, str):
+            why = _text_problem(value)
+        else:  # pragma: no cover - the tag check above admits nothing else
+            why = f"unsupported value of type {type(value).__name__}"
+        if why is not None:
+            raise self.fail(node, why)
+        return value
+
+
+_MAP_TAG = "tag:yaml.org,2002:map"
+_SEQ_TAG = "tag:yaml.org,2002:seq"
+_INT_TAG = "tag:yaml.org,2002:int"
+_SCALAR_TAGS = frozenset(f"tag:yaml.org,2002:{name}" for name in ("str", "int", "float", "bool", "null"))
+
+
+def _shown(text: str) -> str:
+    """A scalar's text for a message: repr, cut short, never a lone surrogate."""
+    cleaned, _ = reading.clean_text(text)
+    return repr(cleaned if len(cleaned) <= 40 else cleaned[:37] + "...")
+
+
+def _text_problem(value: str) -> str | None:
+    """Why a string value (after YAML escapes such as \\0 or \\ud800) is refused, or None."""
+    try:
+        reading.check_characters(value, "")
+    except reading.UnreadableInput as exc:
+        return f"text value contains {exc.problem.replace(' is not allowed', '')}, which is not allowed"
+    return None
 
 
 class _NoAliasComposer(yaml.SafeLoader):
-    """A SafeLoader that refuses anchors and aliases before expanding anything."""
+    """A SafeLoader that refuses anchors and aliases before expanding anything, and deep nesting while composing.
+
+    PyYAML composes recursively (one Python frame per level), so the depth is
+    counted on the way down and the document refused at ``MAX_DEPTH`` levels,
+    long before the interpreter's recursion limit.  Dates are not resolved
+    implicitly (YAML 1.2 has no timestamp type): ``2001-13-45`` is text.
+    """
+
+    yaml_implicit_resolvers = {
+        first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:timestamp"]
+        for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+    }
+
+    _htask_path = ""
+    _htask_depth = 0
 
     def compose_node(self, parent, index):  # type: ignore[no-untyped-def]
         if self.check_event(yaml.AliasEvent):
@@ -151,20 +221,38 @@ class _NoAliasComposer(yaml.SafeLoader):
                 Diagnostic(self._htask_path, _position(event.start_mark),
                            "YAML anchors ('&name') are not allowed in htask files")
             )
-        return super().compose_node(parent, index)
+        if self._htask_depth > MAX_DEPTH:
+            raise SourceError(Diagnostic(self._htask_path, _position(event.start_mark),
+                                         f"document is nested more than {MAX_DEPTH} levels deep"))
+        self._htask_depth += 1
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._htask_depth -= 1
 
 
 def parse_yaml(text: str, path: str) -> SourceDocument:
     """Parse ``text`` (the contents of ``path``) into a :class:`SourceDocument`.
 
-    Raises :class:`SourceError` for syntax errors, aliases and oversized input.
+    Raises :class:`SourceError` for syntax errors, aliases, oversized input,
+    refused characters, nesting and values (see :mod:`htask.core.reading`).
+    A leading byte-order mark is dropped, as :func:`read_yaml` does.
     """
-    if len(text.encode("utf-8", errors="replace")) > MAX_FILE_BYTES:
+    if len(text) > MAX_FILE_BYTES or len(text.encode("utf-8", errors="replace")) > MAX_FILE_BYTES:
         raise SourceError(Diagnostic(path, Position(1, 1), f"file is larger than {MAX_FILE_BYTES} bytes"))
-    loader = _NoAliasComposer(text)
-    loader._htask_path = path  # type: ignore[attr-defined]
+    if text.startswith("\ufeff"):
+        text = text[1:]
     try:
-        node = loader.get_single_node()
+        reading.check_characters(text, path)
+    except reading.UnreadableInput as exc:
+        raise _source_error(exc) from None
+    try:
+        loader = _NoAliasComposer(text)
+        loader._htask_path = path
+        try:
+            node = loader.get_single_node()
+        finally:
+            loader.dispose()
     except SourceError:
         raise
     except yaml.MarkedYAMLError as exc:
@@ -173,8 +261,6 @@ def parse_yaml(text: str, path: str) -> SourceDocument:
         raise SourceError(Diagnostic(path, _position(mark), f"YAML syntax: {problem}")) from None
     except yaml.YAMLError as exc:
         raise SourceError(Diagnostic(path, Position(1, 1), f"YAML syntax: {exc}")) from None
-    finally:
-        loader.dispose()
     if node is None:
         return SourceDocument(path, None, {(): Position(1, 1)}, {})
     converter = _Converter(path)
@@ -182,17 +268,15 @@ def parse_yaml(text: str, path: str) -> SourceDocument:
     return SourceDocument(path, data, converter.values, converter.keys)
 
 
+def _source_error(exc: reading.UnreadableInput) -> SourceError:
+    return SourceError(Diagnostic(exc.source, Position(exc.line, exc.col), exc.problem))
+
+
 def read_yaml(path: Path | str) -> SourceDocument:
-    """Read and parse a user YAML file; unreadable files become a :class:`SourceError`."""
+    """Read and parse a user YAML file through the reading layer; any refusal becomes a :class:`SourceError`."""
     shown = str(path)
     try:
-        raw = Path(path).read_bytes()
-    except OSError as exc:
-        raise SourceError(Diagnostic(shown, Position(1, 1), f"cannot read file: {exc.strerror}")) from None
-    if len(raw) > MAX_FILE_BYTES:
-        raise SourceError(Diagnostic(shown, Position(1, 1), f"file is larger than {MAX_FILE_BYTES} bytes"))
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise SourceError(Diagnostic(shown, Position(1, 1), f"file is not UTF-8 (byte {exc.start})")) from None
+        text = reading.read_text(path, MAX_FILE_BYTES)
+    except reading.UnreadableInput as exc:
+        raise _source_error(exc) from None
     return parse_yaml(text, shown)

@@ -20,7 +20,7 @@ def test_positions_of_keys_and_values():
         ("a: &x [1]\nb: *x\n", "anchors"),
         ("a: [1\n", "YAML syntax"),
         ("a: 1\na: 2\n", "duplicate key 'a'"),
-        ("a: !!python/object:os.system x\n", "cannot read value"),
+        ("a: !!python/object:os.system x\n", "YAML tag"),
     ],
 )
 def test_bad_yaml_is_one_diagnostic(text, fragment):
