@@ -120,6 +120,13 @@ def _run_guarded(argv: list[str]) -> int:
         return int(getattr(exc, "exit_code", ExitCode.USAGE))
     except BrokenPipeError:
         return int(ExitCode.OK)
+    except RuntimeError as exc:
+        # RocksDB finds damage lazily too (a block that fails its checksum mid-query).
+        if not str(exc).startswith(("Corruption", "IO error")) or GlobalOptions.debug:
+            raise
+        error_line(f"the semantic memory store is damaged ({' '.join(str(exc).split())[:200]}): "
+                   "rebuild it with `htask ontology build`")
+        return int(ExitCode.FAILED)
     if isinstance(result, int):
         return result
     return int(ExitCode.OK)

@@ -52,4 +52,4 @@ def robots_option() -> Any:
 
 
 def seed_option() -> Any:
-    return typer.Option(0, "--seed", help="Seed of the simulated perception noise.")
+    return typer.Option(0, "--seed", min=0, max=2**32 - 1, help="Seed of the simulated perception noise.")

@@ -228,3 +228,36 @@ def read_line(stream: BinaryIO, limit: int = MAX_LINE_BYTES) -> tuple[bytes | No
         if not rest or rest.endswith(b"\n"):
             break
     return line[:limit], True
+
+
+def read_user_line(stream: object, limit: int = MAX_LINE_BYTES) -> tuple[str | None, str | None]:
+    """One line typed or piped by a person: ``(text, problem)``; ``(None, None)`` at end of input.
+
+    Reads bytes from ``stream.buffer`` when there is one (bounded by
+    :func:`read_line`), else text from a text stream (tests pass
+    ``io.StringIO``), bounded the same way in characters.  Undecodable bytes
+    become U+FFFD; ``problem`` then says so, or says the line was too long
+    and skipped (``text`` is then ``""``).
+    """
+    buffer = getattr(stream, "buffer", None)
+    if buffer is not None:
+        raw, too_long = read_line(buffer, limit)
+        if raw is None:
+            return None, None
+        if too_long:
+            return "", f"the line is longer than {limit} bytes; it was skipped"
+        text, replaced = clean_text(raw.decode("utf-8", "surrogateescape"))
+    else:
+        line = stream.readline(limit + 1)  # type: ignore[attr-defined]
+        if not line:
+            return None, None
+        if not line.endswith("\n") and len(line) > limit:
+            while True:
+                rest = stream.readline(1 << 16)  # type: ignore[attr-defined]
+                if not rest or rest.endswith("\n"):
+                    break
+            return "", f"the line is longer than {limit} characters; it was skipped"
+        text, replaced = clean_text(line.rstrip("\r\n"))
+    if replaced:
+        return text, f"{replaced} undecodable byte(s) in the line replaced with U+FFFD"
+    return text, None

@@ -4,6 +4,13 @@ The query text is the user's, so it is checked before it runs: rdflib must
 parse it as a query (SELECT, ASK, CONSTRUCT, DESCRIBE); anything that parses
 as an update (INSERT, DELETE, LOAD, CLEAR, DROP...) is refused.  The store is
 opened read-only as well, so this is a clear message rather than the only guard.
+
+A read-only query makes no outbound requests either, unless asked: ``SERVICE``
+(federation: the engine sends the inner pattern to another endpoint over
+HTTP) and ``FROM`` / ``FROM NAMED`` (which some engines dereference) are
+refused unless ``allow_service`` is set (``htask ontology query
+--allow-service``).  The engine evaluates rows lazily, so errors raised while
+iterating them are caught like those raised by ``query()`` itself.
 """
 
 from __future__ import annotations
@@ -36,21 +43,50 @@ class QueryResult:
         return doc
 
 
-def check_read_only(sparql: str) -> None:
-    """InvalidInput unless ``sparql`` is a well-formed read-only query."""
+MAX_QUERY_CHARS = 100_000
+FEDERATION = {"ServiceGraphPattern": "SERVICE", "DatasetClause": "FROM / FROM NAMED"}
+
+
+def _federation(parsed: Any) -> str | None:
+    """The first federating clause in a parsed query (walked without recursion), or None."""
+    from rdflib.plugins.sparql.parserutils import CompValue
+
+    todo = [parsed]
+    while todo:
+        item = todo.pop()
+        if isinstance(item, CompValue):
+            if item.name in FEDERATION:
+                return FEDERATION[item.name]
+            todo.extend(item.values())
+        elif isinstance(item, (list, tuple)) or hasattr(item, "asList"):
+            todo.extend(item)
+    return None
+
+
+def check_read_only(sparql: str, *, allow_service: bool = False) -> None:
+    """InvalidInput unless ``sparql`` is a well-formed read-only query (without federation unless allowed)."""
     from pyparsing import ParseException
     from rdflib.plugins.sparql.parser import parseQuery, parseUpdate
 
     if not sparql.strip():
         raise InvalidInput("empty SPARQL query")
+    if len(sparql) > MAX_QUERY_CHARS:
+        raise InvalidInput(f"the SPARQL query is longer than {MAX_QUERY_CHARS} characters")
     try:
-        parseQuery(sparql)
-        return
+        parsed = parseQuery(sparql)
     except ParseException as exc:
         query_error = exc
+    except RecursionError:
+        raise InvalidInput("the SPARQL query is nested too deeply") from None
+    else:
+        clause = None if allow_service else _federation(parsed)
+        if clause is not None:
+            raise InvalidInput(f"{clause} is refused: it makes the query engine fetch data from elsewhere "
+                               "(give --allow-service to allow it)")
+        return
     try:
         parseUpdate(sparql)
-    except ParseException:
+    except (ParseException, RecursionError):
         pass
     else:
         raise InvalidInput("only read-only queries are allowed (SELECT, ASK, CONSTRUCT, DESCRIBE); updates are refused")
@@ -61,13 +97,26 @@ def _text(term: Any) -> str | None:
     return None if term is None else str(term)
 
 
-def run_read_only(memory: SemanticMemory, sparql: str, limit: int | None = None) -> QueryResult:
+def run_read_only(memory: SemanticMemory, sparql: str, limit: int | None = None, *,
+                  allow_service: bool = False) -> QueryResult:
     """Run a user's query after :func:`check_read_only`; rows as plain strings."""
-    check_read_only(sparql)
+    check_read_only(sparql, allow_service=allow_service)
     try:
-        result = memory.graph.query(sparql)
-    except Exception as exc:  # the engine's own errors (unknown function, bad IRI...)
-        raise InvalidInput(f"SPARQL query failed: {exc}") from exc
+        return _collect(memory, sparql, limit)
+    except InvalidInput:
+        raise
+    except Exception as exc:  # the engine's own errors (unknown function, bad IRI, a SERVICE that fails...)
+        raise InvalidInput(f"SPARQL query failed: {_one_line(exc)}") from exc
+
+
+def _one_line(exc: BaseException) -> str:
+    text = " ".join(str(exc).split()) or type(exc).__name__
+    return text if len(text) <= 300 else text[:297] + "..."
+
+
+def _collect(memory: SemanticMemory, sparql: str, limit: int | None) -> QueryResult:
+    """Evaluate and gather the rows (lazily produced by the engine, hence inside the caller's guard)."""
+    result = memory.graph.query(sparql)
     if result.type == "ASK":
         return QueryResult(kind="ASK", boolean=bool(result.askAnswer))
     out = QueryResult(kind=result.type)

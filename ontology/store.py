@@ -83,19 +83,40 @@ def resolve(location: str | os.PathLike[str] | None) -> str | Path:
 def current_build(store_dir: Path) -> Path | None:
     """The complete build ``current`` names, or None when the store was never built."""
     link = store_dir / "current"
-    if not link.is_symlink() and not link.exists():
-        return None
-    target = link.resolve()
-    if not (target / MANIFEST_NAME).exists() or not (target / "oxigraph").is_dir():
+    try:
+        if not link.is_symlink():
+            return None  # missing, or a real folder that ``build`` replaces
+        target = link.resolve(strict=True)
+        if not (target / MANIFEST_NAME).is_file() or not (target / "oxigraph").is_dir():
+            return None
+    except (OSError, RuntimeError):  # a dangling link, a loop, a file where a folder should be
         return None
     return target
 
 
+DAMAGED_HINT = "rebuild it with `htask ontology build`"
+
+
+def damaged(where: Path | str, detail: str) -> StoreError:
+    """The one message for a store that exists but cannot be used as it is."""
+    detail = " ".join(str(detail).split())
+    if len(detail) > 200:
+        detail = detail[:197] + "..."
+    return StoreError(f"the store at {where} is damaged ({detail}): {DAMAGED_HINT}")
+
+
 def read_manifest(build_dir: Path) -> dict[str, Any]:
+    path = build_dir / MANIFEST_NAME
     try:
-        return json.loads((build_dir / MANIFEST_NAME).read_text(encoding="utf-8"))
+        manifest = json.loads(path.read_bytes()[:MAX_MANIFEST_BYTES + 1].decode("utf-8"))
     except (OSError, ValueError) as exc:
-        raise StoreError(f"store manifest {build_dir / MANIFEST_NAME} is unreadable: {exc}") from exc
+        raise damaged(build_dir, f"its manifest is unreadable: {exc}") from exc
+    if not isinstance(manifest, dict):
+        raise damaged(build_dir, "its manifest is not a JSON object")
+    return manifest
+
+
+MAX_MANIFEST_BYTES = 10_000_000
 
 
 # --------------------------------------------------------------------------- build
@@ -228,31 +249,69 @@ def build(
     conceptnet: Path | None = None,
     progress: Progress | None = None,
 ) -> dict[str, Any]:
-    """Build WordNet (+ a ConceptNet assertions file) into ``store_dir`` atomically; return the manifest."""
-    import pyoxigraph as ox
+    """Build WordNet (+ a ConceptNet assertions file) into ``store_dir`` atomically; return the manifest.
 
+    A location that cannot be written (read-only, a file, below a file) is a
+    :class:`StoreError` before any work; so is a build that fails part-way
+    (a full disk), after its partial files are removed: the previous store is
+    untouched.  Before swapping, ``current`` is repaired if it is a real
+    folder or a broken link, and stray temporaries of killed builds go.
+    """
     if conceptnet is not None and not Path(conceptnet).is_file():
         raise StoreError(f"ConceptNet file not found: {conceptnet}")
     store_dir = Path(store_dir)
-    store_dir.mkdir(parents=True, exist_ok=True)
     builds = store_dir / "builds"
-    builds.mkdir(exist_ok=True)
+    if store_dir.exists() and not store_dir.is_dir():
+        raise StoreError(f"cannot build the store at {store_dir}: it is a file, not a folder "
+                         "(choose a folder with --store or HTASK_STORE)")
+    try:
+        store_dir.mkdir(parents=True, exist_ok=True)
+        builds.mkdir(exist_ok=True)
+        if not os.access(store_dir, os.W_OK | os.X_OK) or not os.access(builds, os.W_OK | os.X_OK):
+            raise PermissionError(13, "Permission denied")
+    except OSError as exc:
+        raise StoreError(f"cannot build the store at {store_dir}: {exc.strerror or exc} "
+                         "(choose a writable folder with --store or HTASK_STORE)") from None
     started = time.time()
     with _BuildLock(store_dir):
         build_id = time.strftime("%Y%m%dT%H%M%S", time.gmtime(started)) + f"-{os.getpid()}"
         tmp = builds / f".partial-{build_id}"
+        final = builds / build_id
         shutil.rmtree(tmp, ignore_errors=True)
-        tmp.mkdir()
         try:
+            tmp.mkdir()
             manifest = _build_into(tmp, conceptnet, progress, started)
-            final = builds / build_id
+            _record_stored_triples(tmp, manifest)
             os.replace(tmp, final)
             _swap_current(store_dir, final)
-        except BaseException:
+        except BaseException as exc:
             shutil.rmtree(tmp, ignore_errors=True)
+            if final.exists() and current_build(store_dir) != final.resolve():
+                shutil.rmtree(final, ignore_errors=True)  # moved into place, but never made current
+            if isinstance(exc, (OSError, RuntimeError)) and not isinstance(exc, RecursionError):
+                # RocksDB reports a full disk as RuntimeError("IO error: No space left on device ...").
+                detail = " ".join(str(exc).split())[:200]
+                raise StoreError(f"the build of the store at {store_dir} failed ({detail}); "
+                                 "the previous store, if any, is unchanged") from exc
             raise
         _prune(store_dir)
     return manifest
+
+
+def _record_stored_triples(build_dir: Path, manifest: dict[str, Any]) -> None:
+    """Add the database's exact triple count to the manifest file, for ``htask ontology check``.
+
+    ``counts.triples`` counts what the sources produced (a few repeat); the
+    store's own count after loading is what a later check can compare.
+    """
+    import pyoxigraph as ox
+
+    db = ox.Store.read_only(str(build_dir / "oxigraph"))
+    try:
+        manifest["stored_triples"] = len(db)
+    finally:
+        del db
+    (build_dir / MANIFEST_NAME).write_text(json.dumps(manifest, indent=2, sort_keys=False) + "\n", encoding="utf-8")
 
 
 def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, started: float) -> dict[str, Any]:
@@ -302,12 +361,24 @@ def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, s
 
 
 def _swap_current(store_dir: Path, final: Path) -> None:
+    """Point ``current`` at ``final`` with one atomic rename (repairing a ``current`` that is a real folder)."""
     link = store_dir / "current"
     tmp_link = store_dir / f".current-{os.getpid()}"
     if tmp_link.is_symlink() or tmp_link.exists():
         tmp_link.unlink()
+    if link.is_dir() and not link.is_symlink():
+        # Not a store htask wrote (it always writes a link): set it aside, then drop it.
+        aside = store_dir / "builds" / f".replaced-current-{os.getpid()}"
+        os.replace(link, aside)
+        shutil.rmtree(aside, ignore_errors=True)
+    elif link.exists() and not link.is_symlink():
+        link.unlink()  # a plain file named current
     os.symlink(os.path.relpath(final, store_dir), tmp_link)
-    os.replace(tmp_link, link)
+    try:
+        os.replace(tmp_link, link)
+    except BaseException:
+        tmp_link.unlink(missing_ok=True)
+        raise
 
 
 def _prune(store_dir: Path) -> None:
@@ -321,9 +392,13 @@ def _prune(store_dir: Path) -> None:
     for path in builds:
         if path not in keep:
             shutil.rmtree(path, ignore_errors=True)
-    for path in (store_dir / "builds").glob(".partial-*"):
-        # Left by a build that was killed; it holds the lock no more (we hold it now).
-        shutil.rmtree(path, ignore_errors=True)
+    for pattern in (".partial-*", ".replaced-current-*"):
+        for path in (store_dir / "builds").glob(pattern):
+            # Left by a build that was killed; it holds the lock no more (we hold it now).
+            shutil.rmtree(path, ignore_errors=True)
+    for path in store_dir.glob(".current-*"):
+        if path.is_symlink():  # a swap killed between its two steps
+            path.unlink(missing_ok=True)
 
 
 # --------------------------------------------------------------------------- open
@@ -371,6 +446,17 @@ class SemanticMemory:
         return cache_dir() / folder / f"{stem}-{hashlib.sha256(text.encode()).hexdigest()[:20]}.npz"
 
 
+def _existing_build(store_dir: Path) -> Path:
+    """The build ``current`` names; StoreError saying whether the store is missing or damaged."""
+    build_dir = current_build(store_dir)
+    if build_dir is not None:
+        return build_dir
+    link = store_dir / "current"
+    if link.is_symlink() or link.exists():
+        raise damaged(store_dir, "`current` does not name a complete build")
+    raise StoreError(f"no semantic memory store at {store_dir} (run `htask ontology build`)")
+
+
 def open_local(store_dir: Path) -> SemanticMemory:
     """Open a built store read-only; StoreError when it is missing or unreadable."""
     import pyoxigraph as ox
@@ -378,14 +464,12 @@ def open_local(store_dir: Path) -> SemanticMemory:
     from oxrdflib import OxigraphStore
     from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
 
-    build_dir = current_build(store_dir)
-    if build_dir is None:
-        raise StoreError(f"no semantic memory store at {store_dir} (run `htask ontology build`)")
+    build_dir = _existing_build(store_dir)
     manifest = read_manifest(build_dir)
     try:
         db = ox.Store.read_only(str(build_dir / "oxigraph"))
-    except OSError as exc:
-        raise StoreError(f"cannot open the store at {build_dir}: {exc}") from exc
+    except (OSError, RuntimeError, ValueError) as exc:  # RocksDB: "Corruption: ...", "IO error: ..."
+        raise damaged(store_dir, str(exc)) from exc
     # The default graph's identifier, so rdflib's queries run on the data, not on an empty named graph.
     graph = rdflib.Graph(store=OxigraphStore(store=db), identifier=DATASET_DEFAULT_GRAPH_ID)
     return SemanticMemory(graph=graph, location=str(store_dir), manifest=manifest, db=db)
@@ -429,3 +513,63 @@ def open_memory(
                 notify(f"the store at {where} has an older format; rebuilding it from WordNet (about a minute)...")
             build(where, None, progress=progress)
     return open_local(where)
+
+
+# --------------------------------------------------------------------------- check
+
+
+def check(store_dir: Path) -> dict[str, Any]:
+    """Verify the store at ``store_dir`` against its manifest: triple count and source checksums.
+
+    Returns a report (``ok`` and one entry per check); a store that cannot be
+    opened or counted at all is a :class:`StoreError` saying it is damaged.
+    Reading every key for the count also makes RocksDB verify the block
+    checksums of one full index.  A source that is no longer on disk is
+    reported as not checked, not as a failure: the store does not need it.
+    """
+    import pyoxigraph as ox
+
+    store_dir = Path(store_dir)
+    build_dir = _existing_build(store_dir)
+    manifest = read_manifest(build_dir)
+    checks: list[dict[str, Any]] = []
+    try:
+        db = ox.Store.read_only(str(build_dir / "oxigraph"))
+        found = len(db)
+        del db
+    except (OSError, RuntimeError, ValueError) as exc:
+        raise damaged(store_dir, str(exc)) from exc
+    exact = manifest.get("stored_triples")
+    counted = (manifest.get("counts") or {}).get("triples")
+    if isinstance(exact, int):
+        checks.append({"check": "triples", "expected": exact, "found": found, "ok": found == exact})
+    elif isinstance(counted, int):
+        # Older builds recorded only what the sources produced (a few repeat) plus the manifest triple.
+        ok = counted * 0.999 <= found <= counted + 1
+        checks.append({"check": "triples", "expected": counted, "found": found, "ok": ok, "approximate": True})
+    else:
+        checks.append({"check": "triples", "expected": None, "found": found, "ok": False})
+    for source in manifest.get("sources") or []:
+        checks.append(_check_source(source))
+    return {"store": str(store_dir), "build": str(build_dir), "ok": all(c["ok"] for c in checks), "checks": checks}
+
+
+def _check_source(source: dict[str, Any]) -> dict[str, Any]:
+    kind = str(source.get("kind"))
+    path = Path(str(source.get("path")))
+    expected = source.get("sha256")
+    entry: dict[str, Any] = {"check": f"{kind} source", "path": str(path)}
+    try:
+        if kind == "wordnet" and isinstance(expected, dict):
+            from htask.ontology import wordnet_source
+
+            found = wordnet_source.source_checksums(path)
+            changed = sorted(name for name, digest in expected.items() if found.get(name) != digest)
+            entry.update(ok=not changed, changed=changed)
+        elif isinstance(expected, str):
+            entry.update(ok=_sha256(path) == expected)
+        else:
+            entry.update(ok=False, detail="the manifest has no checksum for it")
+    except OSError as exc:
+        entry.update(ok=True, checked=False, detail=f"not checked: {exc.strerror or exc}")
+    return entry

@@ -97,9 +97,15 @@ class JsonlTrace:
 
 
 def write_trace(events: Iterable[Event], path: Path) -> int:
-    """Write ``events`` to ``path`` as JSONL; returns how many were written."""
+    """Write ``events`` to ``path`` as JSONL; returns how many were written.
+
+    Written whole or not at all (:func:`htask.core.writing.atomic_output`);
+    a failure is an :class:`~htask.core.errors.OutputError`.
+    """
+    from htask.core.writing import atomic_output
+
     count = 0
-    with path.open("w", encoding="utf-8") as stream:
+    with atomic_output(Path(path), "the trace") as stream:
         trace = JsonlTrace(stream)
         for event in events:
             trace(event)

@@ -175,11 +175,12 @@ def test_chat_never_mind_then_two_requests(chat) -> None:
 def test_chat_confirm_and_json(chat) -> None:
     result = chat(["Oh.", "the sandwich", "yes", "Oh.", "tea", "no"], "--confirm", "--json")
     assert result.code == 0, result.stderr
-    doc = json.loads(result.stdout)
-    kinds = [[r["kind"] for r in turn["replies"]] for turn in doc["turns"]]
+    lines = [json.loads(line) for line in result.stdout.splitlines()]  # JSON Lines: one per turn
+    session, turns = lines[0], lines[1:]
+    kinds = [[r["kind"] for r in turn["replies"]] for turn in turns]
     assert kinds == [["question"], ["confirm"], ["accept"], ["question"], ["confirm"], ["cancel"]]
-    assert doc["turns"][2]["replies"][0]["skill"] == "sandwich"
-    assert doc["confirm"] is True
+    assert turns[2]["replies"][0]["skill"] == "sandwich"
+    assert session["kind"] == "session" and session["confirm"] is True
 
 
 @pytest.mark.slow

@@ -3,7 +3,11 @@
 Lines come from standard input, so a conversation can be piped in
 (``printf 'I need something\\ntea, please\\n' | htask chat --robot none``).
 The prompt goes to stderr and the robot's replies to stdout; end of input
-ends the session.  The dialogue itself is
+ends the session.  A bad line (control characters, too long, undecodable) is
+answered with one error line on stderr and the conversation goes on; lines
+are read with a bound (:func:`htask.core.reading.read_user_line`).  With
+``--json`` every turn is printed as it happens, one JSON document per line
+(JSON Lines: a ``session`` line, then ``turn`` and ``error`` lines).  The dialogue itself is
 :class:`htask.ontology.conversation.Conversation`; understanding and acting
 are :class:`htask.cli.interaction.Assistant`, the same as ``htask say``.
 """
@@ -16,7 +20,9 @@ import typer
 
 from htask.cli.options import (check_choice, check_measure, json_option, measure_option, robots_option,
                                scene_option, seed_option, store_option)
-from htask.cli.output import emit_json
+from htask.cli.output import emit_json_line, error_line
+from htask.core.errors import HtaskError, InvalidInput
+from htask.core.reading import read_user_line
 
 PROMPT = "you> "
 ROBOT = "robot> "
@@ -30,7 +36,7 @@ def chat_command(
     seed: int = seed_option(),
     measure: str = measure_option(),
     store: str | None = store_option(),
-    as_json: bool = json_option("At the end, print the whole conversation as one JSON document."),
+    as_json: bool = json_option("Print each turn as it happens, one JSON document per line (JSON Lines)."),
 ) -> None:
     """Talk to the robot: requests, its questions and your answers, several requests per session."""
     from htask.cli.commands.language import open_store
@@ -42,30 +48,52 @@ def chat_command(
 
     check_choice("robot", robot, ROBOTS)
     check_measure(measure)
+    if sys.stdin is None:
+        raise InvalidInput("standard input is closed: pipe the lines in, or run chat in a terminal")
     the_scene = resolve_scene(scene)
     assistant = Assistant(the_scene, open_store(store), robot=robot, robots=robots, seed=seed, measure=measure)
     talk = Conversation(assistant, confirm=confirm)
     interactive = sys.stdin.isatty()
     if interactive and not as_json:
         stderr.print("Say something to the robot (Ctrl-D to end).", markup=False)
+    if as_json:
+        emit_json_line({"kind": "session", "scene": the_scene.name, "robot": robot, "confirm": confirm})
     while not talk.finished:
         if not as_json:
             stderr.print(PROMPT, end="", markup=False)
-        line = sys.stdin.readline()
-        if not line:
+        try:
+            line, problem = read_user_line(sys.stdin)
+        except (OSError, ValueError) as exc:
+            raise InvalidInput(f"cannot read standard input: {getattr(exc, 'strerror', None) or exc}") from None
+        if line is None:
             if not as_json:
                 stderr.print("", markup=False)
             break
-        for reply in talk.hear(line):
-            if as_json:
+        if problem is not None:
+            error_line(problem)
+            if not line:  # too long: skipped
+                if as_json:
+                    emit_json_line({"kind": "error", "heard": None, "error": problem})
                 continue
+        heard = len(talk.history)
+        try:
+            replies = talk.hear(line)
+        except HtaskError as exc:  # one bad line is answered, and the conversation goes on
+            error_line(str(exc))
+            if as_json:
+                emit_json_line({"kind": "error", "heard": line, "error": str(exc)})
+            continue
+        if as_json:
+            if len(talk.history) > heard:
+                note = {"note": problem} if problem else {}
+                emit_json_line({"kind": "turn", **talk.history[-1], **note})
+            continue
+        for reply in replies:
             stdout.print(ROBOT + reply.text, markup=False)
             execution = reply.data.get("execution")
             if execution is not None:
                 for text in render_summary(execution).splitlines():
                     stdout.print("       " + text, markup=False)
-    if as_json:
-        emit_json({"scene": the_scene.name, "robot": robot, "confirm": confirm, "turns": talk.history})
 
 
 def register(app: typer.Typer) -> None:

@@ -147,12 +147,16 @@ def query_command(
     store: str | None = store_option(),
     json_out: bool = json_option("Print the results as one JSON document."),
     limit: int = typer.Option(1000, "--limit", min=0, help="Print at most this many rows (0: all)."),
+    allow_service: bool = typer.Option(
+        False, "--allow-service", help="Allow SERVICE and FROM clauses, which fetch data from other endpoints."
+    ),
 ) -> None:
-    """Run a read-only SPARQL query against the store."""
-    from htask.ontology.sparql import run_read_only
+    """Run a read-only SPARQL query against the store (no outbound requests unless --allow-service)."""
+    from htask.ontology.sparql import check_read_only, run_read_only
 
+    check_read_only(sparql, allow_service=allow_service)  # before a store is opened, or built
     memory = _open(store)
-    result = run_read_only(memory, sparql, limit=limit or None)
+    result = run_read_only(memory, sparql, limit=limit or None, allow_service=allow_service)
     if json_out:
         emit_json(result.as_dict())
         return
@@ -165,6 +169,37 @@ def query_command(
         stdout.print("\t".join("" if v is None else v for v in row), markup=False)
     if result.truncated:
         note(f"(showing the first {len(result.rows)} rows; --limit 0 shows all)")
+
+
+@ontology_app.command("check")
+def check_command(
+    store: str | None = store_option(),
+    json_out: bool = json_option("Print the report as one JSON document."),
+) -> None:
+    """Verify the store against its manifest: the triple count and the sources' checksums."""
+    from htask.core.errors import StoreError
+    from htask.ontology import store as store_mod
+
+    where = _local_store(store)
+    report = store_mod.check(where)
+    if json_out:
+        emit_json(report)
+    else:
+        stdout.print(f"store      {report['store']}", markup=False)
+        for entry in report["checks"]:
+            state = "ok" if entry["ok"] else "FAILED"
+            if entry["check"] == "triples":
+                detail = f"{entry['found']:,} found, {entry['expected']} expected" + (
+                    " (approximately: an older build)" if entry.get("approximate") else "")
+            else:
+                detail = entry.get("detail") or entry["path"]
+                if entry.get("changed"):
+                    detail += f" (changed: {', '.join(entry['changed'])})"
+            stdout.print(f"{entry['check']:<20}{state:<8}{detail}", markup=False)
+    if not report["ok"]:
+        failed = ", ".join(e["check"] for e in report["checks"] if not e["ok"])
+        raise StoreError(f"the store at {where} does not match its manifest ({failed}): {store_mod.DAMAGED_HINT}")
+    note(f"the store at {where} matches its manifest")
 
 
 @ontology_app.command("neighbours")

@@ -49,6 +49,17 @@ def _run_dry(
     return result, events
 
 
+def _check_failing(forest: list["SkillTree"], failing: list[str]) -> None:
+    """UsageError for a --fail name that is neither an object instance nor a node id of the skills run."""
+    from htask.core.sourcefile import did_you_mean
+
+    known = {n.node_id for tree in forest for n in tree.root.walk()}
+    known |= {name for tree in forest for use in tree.objects for name in use.instances}
+    for name in failing:
+        if name not in known:
+            raise UsageError(f"--fail {name!r} names no object instance or node id of the skill{did_you_mean(name, known)}")
+
+
 def _run_sim(
     chosen: "SkillTree", forest: list["SkillTree"], scene_name: str | None, seed: int | None, robots: int,
     gui: bool, record: Path | None, as_json: bool,
@@ -133,7 +144,7 @@ def run(
     ),
     as_json: bool = json_option("Print one JSON document: skill, success, actions, events."),
     scene: str | None = typer.Option(None, "--scene", help="Scene file (or built-in name) to run in PyBullet."),
-    seed: int | None = typer.Option(None, "--seed", help="Random scene from this seed (without --scene); perception noise seed."),
+    seed: int | None = typer.Option(None, "--seed", min=0, max=2**32 - 1, help="Random scene from this seed (without --scene); perception noise seed."),
     gui: bool = typer.Option(False, "--gui", help="Show the PyBullet window."),
     record: Path | None = typer.Option(None, "--record", help="Write an animated GIF of the run (fixed camera)."),
 ) -> None:
@@ -142,7 +153,16 @@ def run(
         raise UsageError("physics runs need --scene FILE or --dry-run for now")  # text pinned by test_run_dry_run
     if dry_run and (scene is not None or gui or record is not None):
         raise UsageError("--scene, --gui and --record are for physics runs, not --dry-run")
+    if fail and not dry_run:
+        raise UsageError("--fail is for --dry-run only")
+    from htask.core.writing import check_output_path
+
+    if trace is not None:
+        check_output_path(trace, "--trace")
+    if record is not None:
+        check_output_path(record, "--record", (".gif",))
     chosen, forest = _load_forest(skill)
+    _check_failing(forest, fail)
     if not dry_run:
         result, events, report = _run_sim(chosen, forest, scene, seed, robots, gui, record, as_json)
         if trace is not None:
