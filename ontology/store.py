@@ -5,6 +5,7 @@ Layout of a store directory (``--store``, ``HTASK_STORE``, or the user cache dir
     <store>/current          symlink -> builds/<build id>   (the store readers open)
     <store>/builds/<id>/oxigraph/        the Oxigraph (RocksDB) database
     <store>/builds/<id>/manifest.json    sources, their sha256, counts, version, time
+    <store>/builds/<id>/check.json       the database's exact triple count (``htask ontology check``)
     <store>/build.lock                   held while a build runs
 
 A build writes a fresh ``builds/<id>`` and only then swaps ``current`` with one
@@ -39,6 +40,7 @@ if TYPE_CHECKING:  # pragma: no cover
     import rdflib
 
 MANIFEST_NAME = "manifest.json"
+CHECK_NAME = "check.json"  # the database's exact triple count, written after loading
 FORMAT_VERSION = 2  # 2: sense tag counts (hs:count)
 WORDNET_SYNSETS_TOTAL = 117_659  # for the progress bar only
 
@@ -299,19 +301,21 @@ def build(
 
 
 def _record_stored_triples(build_dir: Path, manifest: dict[str, Any]) -> None:
-    """Add the database's exact triple count to the manifest file, for ``htask ontology check``.
+    """Write the database's exact triple count beside the manifest (``check.json``), for ``htask ontology check``.
 
     ``counts.triples`` counts what the sources produced (a few repeat); the
-    store's own count after loading is what a later check can compare.
+    store's own count after loading is what a later check can compare.  It is
+    a file of its own so that the manifest stays identical to the copy in the
+    graph (endpoints serve that copy).
     """
     import pyoxigraph as ox
 
     db = ox.Store.read_only(str(build_dir / "oxigraph"))
     try:
-        manifest["stored_triples"] = len(db)
+        count = len(db)
     finally:
         del db
-    (build_dir / MANIFEST_NAME).write_text(json.dumps(manifest, indent=2, sort_keys=False) + "\n", encoding="utf-8")
+    (build_dir / CHECK_NAME).write_text(json.dumps({"stored_triples": count}) + "\n", encoding="utf-8")
 
 
 def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, started: float) -> dict[str, Any]:
@@ -539,7 +543,7 @@ def check(store_dir: Path) -> dict[str, Any]:
         del db
     except (OSError, RuntimeError, ValueError) as exc:
         raise damaged(store_dir, str(exc)) from exc
-    exact = manifest.get("stored_triples")
+    exact = _stored_triples(build_dir)
     counted = (manifest.get("counts") or {}).get("triples")
     if isinstance(exact, int):
         checks.append({"check": "triples", "expected": exact, "found": found, "ok": found == exact})
@@ -552,6 +556,14 @@ def check(store_dir: Path) -> dict[str, Any]:
     for source in manifest.get("sources") or []:
         checks.append(_check_source(source))
     return {"store": str(store_dir), "build": str(build_dir), "ok": all(c["ok"] for c in checks), "checks": checks}
+
+
+def _stored_triples(build_dir: Path) -> int | None:
+    try:
+        value = json.loads((build_dir / CHECK_NAME).read_bytes()[:10_000].decode("utf-8")).get("stored_triples")
+    except (OSError, ValueError, AttributeError):
+        return None
+    return value if isinstance(value, int) and not isinstance(value, bool) else None
 
 
 def _check_source(source: dict[str, Any]) -> dict[str, Any]:

@@ -18,6 +18,8 @@ Layout (``BASE`` is a reserved ``.invalid`` host: these are names, not addresses
 
 from __future__ import annotations
 
+from htask.core.reading import clean_text
+
 import hashlib
 import re
 from urllib.parse import quote, unquote
@@ -53,7 +55,9 @@ def _local(text: str) -> str:
     # Most names need no escaping; skipping quote() for them halves a WordNet build's IRI cost.
     if _PLAIN.fullmatch(text):
         return text
-    return quote(text, safe=_SAFE)
+    # A lone surrogate (an undecodable byte from argv or stdin) has no UTF-8 form; it
+    # becomes U+FFFD, so an IRI can always be built and simply names no node.
+    return quote(clean_text(text)[0], safe=_SAFE)
 
 
 def schema(name: str) -> str:

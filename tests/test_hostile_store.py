@@ -31,7 +31,7 @@ def _tiny_build(build_dir: Path, triples: int = 300, record_exact: bool = True) 
     del db
     manifest = {"format": store.FORMAT_VERSION, "counts": {"triples": triples}, "sources": []}
     if record_exact:
-        manifest["stored_triples"] = triples
+        (build_dir / store.CHECK_NAME).write_text(json.dumps({"stored_triples": triples}), encoding="utf-8")
     (build_dir / store.MANIFEST_NAME).write_text(json.dumps(manifest), encoding="utf-8")
     return manifest
 
@@ -102,10 +102,7 @@ def test_check_passes_on_a_sound_store_and_fails_on_a_wrong_count(cli, tmp_path)
     assert result.code == ExitCode.OK, result.stderr
     report = json.loads(result.stdout)
     assert report["ok"] and report["checks"][0] == {"check": "triples", "expected": 120, "found": 120, "ok": True}
-    manifest_path = store.current_build(root) / store.MANIFEST_NAME
-    manifest = json.loads(manifest_path.read_text())
-    manifest["stored_triples"] = 121
-    manifest_path.write_text(json.dumps(manifest))
+    (store.current_build(root) / store.CHECK_NAME).write_text(json.dumps({"stored_triples": 121}))
     result = cli("ontology", "check", "--store", root)
     assert result.code == ExitCode.FAILED
     assert "triples" in result.stdout and "FAILED" in result.stdout
@@ -146,9 +143,10 @@ def test_build_replaces_a_current_that_is_a_real_folder(tmp_path, tiny_builds):
     os.symlink("nowhere", root / ".current-999999")  # left by a swap that was killed
     (root / "builds").mkdir()
     (root / "builds" / ".partial-old").mkdir()
-    manifest = store.build(root)
+    store.build(root)
     assert (root / "current").is_symlink() and store.current_build(root) is not None
-    assert manifest["stored_triples"] == 300 and store.check(root)["ok"]
+    report = store.check(root)
+    assert report["ok"] and report["checks"][0] == {"check": "triples", "expected": 300, "found": 300, "ok": True}
     assert sorted(p.name for p in (root / "builds").iterdir()) == [store.current_build(root).name]
     assert not list(root.glob(".current-*"))
 

@@ -15,6 +15,7 @@ import typer
 from htask.cli.options import check_measure, json_option, measure_option, scene_option, store_option
 from htask.cli.output import emit_json, note
 from htask.core.errors import InvalidInput
+from htask.core.reading import clean_text
 
 if TYPE_CHECKING:
     from htask.ontology.similarity import ScoreTable
@@ -28,6 +29,9 @@ def split_list(text: str | None, option: str) -> list[str] | None:
     """``a,b,c`` -> ``[a, b, c]``; empty entries are an error, duplicates are dropped."""
     if text is None:
         return None
+    text, replaced = clean_text(text)
+    if replaced:
+        note(f"htask: note: {option}: {replaced} undecodable byte(s) replaced with U+FFFD")
     parts = [p.strip() for p in text.split(",")]
     if not parts or any(not p for p in parts):
         raise InvalidInput(f"{option} takes a comma-separated list of words, e.g. {option} tea,cup")
