@@ -42,6 +42,7 @@ from pathlib import Path
 from typing import Any
 
 from htask.core.errors import StoreError
+from htask.core.locking import ExclusiveLock
 from htask.ontology import fetch, pip_index
 
 Progress = Callable[[str, float, float | None], None]
@@ -290,14 +291,27 @@ def ensure(
     """
     sdist = sdist or DIVISI2
     output = Path(output) if output is not None else default_output()
-    record = provenance_of(output)
-    if output.is_file() and record is not None and record.get("sdist_sha256") == sdist.sha256:
-        return ConceptNet4Data(path=output, **{k: record[k] for k in (
-            "package", "version", "sdist", "sdist_sha256", "url", "edges", "negated_edges")})
+    cached = _cached(output, sdist)
+    if cached is not None:
+        return cached
     try:
         output.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise StoreError(f"cannot create {output.parent}: {exc.strerror or exc}") from exc
+    with ExclusiveLock(output.with_name(output.name + ".lock")):  # one download into the .part file at a time
+        return _cached(output, sdist) or _fetch_and_convert(output, sdist, settings, progress, notify)
+
+
+def _cached(output: Path, sdist: PinnedSdist) -> ConceptNet4Data | None:
+    record = provenance_of(output)
+    if not output.is_file() or record is None or record.get("sdist_sha256") != sdist.sha256:
+        return None
+    return ConceptNet4Data(path=output, **{k: record[k] for k in (
+        "package", "version", "sdist", "sdist_sha256", "url", "edges", "negated_edges")})
+
+
+def _fetch_and_convert(output: Path, sdist: PinnedSdist, settings: pip_index.IndexSettings | None,
+                       progress: Progress | None, notify: Callable[[str], None] | None) -> ConceptNet4Data:
     archive = output.parent / sdist.filename
     settings = settings or pip_index.load()
     if fetch.recorded_sum(archive) == sdist.sha256 and archive.is_file():

@@ -188,7 +188,7 @@ def test_checksum_mismatch_leaves_nothing(index: pip_index.IndexSettings, tmp_pa
     _Index.listed_sha = PIN.sha256  # the listing lies; the bytes are checked anyway
     with pytest.raises(StoreError, match="checksum mismatch"):
         conceptnet4.ensure(out, sdist=PIN, settings=index)
-    assert sorted(p.name for p in tmp_path.iterdir()) == []
+    assert sorted(p.name for p in tmp_path.iterdir() if p.suffix != ".lock") == []
 
 
 def test_truncated_download_resumes(index: pip_index.IndexSettings, tmp_path: Path) -> None:

@@ -6,6 +6,7 @@ import gzip
 import json
 import os
 import subprocess
+import time
 import sys
 from pathlib import Path
 
@@ -86,6 +87,37 @@ def test_an_explicit_location_is_never_built_on_demand(cli, tmp_path: Path) -> N
         assert result.code == 1 and "Traceback" not in result.stderr, command
         assert result.stderr.strip().splitlines()[-1].startswith("htask: error: no semantic memory store at")
     assert not typo.exists()
+
+
+def test_a_folder_of_other_files_is_refused_untouched(cli, tmp_path: Path) -> None:  # noqa: ANN001
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "notes.txt").write_text("my own file\n")
+    for command in (["ontology", "build", "--no-conceptnet"], ["say", "hi", "--robot", "none"], ["ontology", "info"]):
+        result = cli(*command, "--store", mine)
+        assert result.code == 1 and "Traceback" not in result.stderr, (command, result.stderr)
+    assert "holds other files (notes.txt)" in cli("ontology", "build", "--no-conceptnet", "--store", mine).stderr
+    assert sorted(p.name for p in mine.iterdir()) == ["notes.txt"]
+
+
+def test_a_first_build_waits_for_anothers_and_builds_nothing(tmp_path: Path, wordnet_store: Path) -> None:
+    """Two processes that need a first store build it once: the second finds it after the lock."""
+    from htask.core.locking import ExclusiveLock
+
+    location = tmp_path / "store"
+    (location / "builds").mkdir(parents=True)
+    code = ("import json, sys\nfrom pathlib import Path\nfrom htask.ontology import store\n"
+            "m = store.build(Path(sys.argv[1]), None, only_if_missing=True)\n"
+            "print(json.dumps(m['built_at']))\n")
+    with ExclusiveLock(location / "build.lock"):  # "another process" is building
+        waiter = subprocess.Popen([sys.executable, "-c", code, str(location)], stdout=subprocess.PIPE, text=True)
+        time.sleep(2.0)
+        assert waiter.poll() is None  # it waits for the lock
+        os.symlink(store.current_build(wordnet_store), location / "current")  # the other build completes
+    out, _ = waiter.communicate(timeout=120)
+    assert waiter.returncode == 0
+    assert json.loads(out) == store.read_manifest(store.current_build(wordnet_store))["built_at"]
+    assert list((location / "builds").iterdir()) == []  # it built nothing itself
 
 
 def test_many_processes_read_one_store(wordnet_store: Path) -> None:
