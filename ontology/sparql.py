@@ -26,21 +26,51 @@ if TYPE_CHECKING:  # pragma: no cover
 
 @dataclass
 class QueryResult:
-    kind: str  # SELECT | ASK | CONSTRUCT
+    """A query's answer, its terms kept as rdflib gave them (for the standard serialisations)."""
+
+    kind: str  # SELECT | ASK | CONSTRUCT | DESCRIBE
     variables: list[str] = field(default_factory=list)
-    rows: list[list[str | None]] = field(default_factory=list)
+    terms: list[list[Any]] = field(default_factory=list)  # rows (SELECT) or triples (CONSTRUCT, DESCRIBE)
     boolean: bool | None = None
     truncated: bool = False
 
-    def as_dict(self) -> dict[str, Any]:
-        doc: dict[str, Any] = {"kind": self.kind}
+    @property
+    def rows(self) -> list[list[str | None]]:
+        """The rows as plain text (the tab-separated output)."""
+        return [[_text(v) for v in row] for row in self.terms]
+
+    def to_sparql_json(self) -> dict[str, Any]:
+        """The W3C SPARQL 1.1 Query Results JSON document of a SELECT or ASK."""
         if self.kind == "ASK":
-            doc["boolean"] = self.boolean
-            return doc
-        doc["variables"] = self.variables
-        doc["rows"] = [dict(zip(self.variables, row)) for row in self.rows]
-        doc["truncated"] = self.truncated
-        return doc
+            return {"head": {}, "boolean": bool(self.boolean)}
+        bindings = [{var: _binding(term) for var, term in zip(self.variables, row) if term is not None}
+                    for row in self.terms]
+        return {"head": {"vars": self.variables}, "results": {"bindings": bindings}}
+
+    def to_rdf(self, form: str) -> str:
+        """A CONSTRUCT or DESCRIBE answer as ``turtle``, ``ntriples`` or ``json-ld`` text."""
+        import rdflib
+
+        graph = rdflib.Graph()
+        for triple in self.terms:
+            graph.add(tuple(triple))
+        return graph.serialize(format={"ntriples": "nt"}.get(form, form))
+
+
+def _binding(term: Any) -> dict[str, str]:
+    """One RDF term as the results format writes it: uri, literal (with language or datatype) or bnode."""
+    from rdflib import BNode, Literal
+
+    if isinstance(term, Literal):
+        out = {"type": "literal", "value": str(term)}
+        if term.language:
+            out["xml:lang"] = term.language
+        elif term.datatype is not None:
+            out["datatype"] = str(term.datatype)
+        return out
+    if isinstance(term, BNode):
+        return {"type": "bnode", "value": str(term)}
+    return {"type": "uri", "value": str(term)}
 
 
 MAX_QUERY_CHARS = 100_000
@@ -124,11 +154,10 @@ def _collect(memory: SemanticMemory, sparql: str, limit: int | None) -> QueryRes
         out.variables = [str(v) for v in result.vars or []]
         rows = (list(row) for row in result)
     else:
-        out.variables = ["subject", "predicate", "object"]
         rows = (list(t) for t in result)
     for row in rows:
-        if limit is not None and len(out.rows) >= limit:
+        if limit is not None and len(out.terms) >= limit:
             out.truncated = True
             break
-        out.rows.append([_text(v) for v in row])
+        out.terms.append(row)
     return out

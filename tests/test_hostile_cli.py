@@ -196,12 +196,12 @@ def test_score_words_with_undecodable_bytes_is_clean(tmp_path):
 
     assert vocab.word("caf\udcffe") == vocab.word("caf\ufffde")  # an IRI that can be written
     blocker = tmp_path / "a-file"
-    blocker.write_text("x")  # a store location that cannot be built: the command stops there
+    blocker.write_text("x")  # a store location that holds no store: the command stops there
     result = _process("score", "--words", os.fsdecode(b"tea,\xff\xfe"), "--items", "cup",
                       "--store", str(blocker / "store"), "--json")
     assert b"Traceback" not in result.stderr
     assert b"--words: 2 undecodable byte(s) replaced with U+FFFD" in result.stderr
-    assert result.returncode == ExitCode.FAILED and b"cannot build the store" in result.stderr
+    assert result.returncode == ExitCode.FAILED and b"no semantic memory store at" in result.stderr
 
 
 def test_full_stdout_is_one_line():

@@ -176,7 +176,23 @@ def test_cli_info_query_neighbours(cli, wordnet_store: Path) -> None:  # noqa: A
     assert doc["relations"]["wn:hypernym"] > 80_000
     q = f"SELECT ?d WHERE {{ <{vocab.synset('tea.n.01')}> <{vocab.SKOS_DEFINITION}> ?d }}"
     result = cli("ontology", "query", q, "--store", wordnet_store, "--json")
-    assert result.code == 0 and "steeping tea leaves" in json.loads(result.stdout)["rows"][0]["d"]
+    doc = json.loads(result.stdout)  # the W3C SPARQL 1.1 Query Results JSON format
+    assert result.code == 0 and doc["head"]["vars"] == ["d"]
+    definition = doc["results"]["bindings"][0]["d"]
+    assert definition["type"] == "literal" and definition["xml:lang"] == "en"
+    assert "steeping tea leaves" in definition["value"]
+    result = cli("ontology", "query", "ASK { ?s ?p ?o }", "--store", wordnet_store, "--json")
+    assert json.loads(result.stdout) == {"head": {}, "boolean": True}
+    tea = vocab.synset("tea.n.01")
+    construct = f"CONSTRUCT {{ <{tea}> <{vocab.SKOS_DEFINITION}> ?d }} WHERE {{ <{tea}> <{vocab.SKOS_DEFINITION}> ?d }}"
+    import pyoxigraph as ox
+
+    for form, rdf_format in (("turtle", ox.RdfFormat.TURTLE), ("ntriples", ox.RdfFormat.N_TRIPLES)):
+        result = cli("ontology", "query", construct, "--format", form, "--store", wordnet_store)
+        triples = list(ox.parse(result.stdout.encode(), rdf_format))
+        assert result.code == 0 and len(triples) == 1 and str(triples[0].subject) == f"<{tea}>"
+    result = cli("ontology", "query", construct, "--json", "--store", wordnet_store)
+    assert json.loads(result.stdout)[0]["@id"] == tea  # JSON-LD
     result = cli("ontology", "query", "DELETE WHERE { ?s ?p ?o }", "--store", wordnet_store)
     assert result.code == 1 and "read-only" in result.stderr and result.stdout == ""
     result = cli("ontology", "query", "SELECT nonsense", "--store", wordnet_store)

@@ -131,12 +131,19 @@ def info_command(
         stdout.print(f"  {key:<34}{count:>10,}")
 
 
+class RdfOutput(str, Enum):
+    turtle = "turtle"
+    ntriples = "ntriples"
+
+
 @ontology_app.command("query")
 def query_command(
     sparql: str = typer.Argument(..., help="A SPARQL SELECT, ASK, CONSTRUCT or DESCRIBE query (read-only)."),
     store: str | None = store_option(),
-    json_out: bool = json_option("Print the results as one JSON document."),
-    limit: int = typer.Option(1000, "--limit", min=0, help="Print at most this many rows (0: all)."),
+    json_out: bool = json_option("SELECT/ASK: the W3C SPARQL 1.1 Query Results JSON; CONSTRUCT/DESCRIBE: JSON-LD."),
+    form: RdfOutput = typer.Option(RdfOutput.turtle, "--format",
+                                   help="How CONSTRUCT and DESCRIBE print their triples."),
+    limit: int = typer.Option(1000, "--limit", min=0, help="Print at most this many rows or triples (0: all)."),
     allow_service: bool = typer.Option(
         False, "--allow-service", help="Allow SERVICE and FROM clauses, which fetch data from other endpoints."
     ),
@@ -147,18 +154,23 @@ def query_command(
     check_read_only(sparql, allow_service=allow_service)  # before a store is opened, or built
     memory = _open(store)
     result = run_read_only(memory, sparql, limit=limit or None, allow_service=allow_service)
+    graph_answer = result.kind in ("CONSTRUCT", "DESCRIBE")
+    if result.truncated:
+        note(f"(the first {len(result.terms)} {'triples' if graph_answer else 'rows'} only; --limit 0 gives all)")
+    if graph_answer:
+        import sys
+
+        sys.stdout.write(result.to_rdf("json-ld" if json_out else form.value))
+        return
     if json_out:
-        emit_json(result.as_dict())
+        emit_json(result.to_sparql_json())
         return
     if result.kind == "ASK":
         stdout.print("true" if result.boolean else "false")
         return
-    if result.kind == "SELECT":
-        stdout.print("\t".join(result.variables))
+    stdout.print("\t".join(result.variables), markup=False)
     for row in result.rows:
         stdout.print("\t".join("" if v is None else v for v in row), markup=False)
-    if result.truncated:
-        note(f"(showing the first {len(result.rows)} rows; --limit 0 shows all)")
 
 
 @ontology_app.command("check")
