@@ -141,16 +141,27 @@ def wordnet_root() -> Path:
 
 @lru_cache(maxsize=1)
 def open_wordnet() -> WordNetCorpusReader:
-    """NLTK's WordNet reader (``nltk.corpus.wordnet``), with the data found or prepared first."""
+    """NLTK's WordNet reader over WordNet 3.0, with the data found or prepared first.
+
+    NLTK's reader maps the loaded WordNet onto WordNet 3.0 for the
+    multilingual data when it opens, deciding whether to by comparing the data's
+    version ("3.0") with a corpus name ("wordnet"), so it always reads
+    ``index.sense`` twice and builds the identity map: 6 of its 11 seconds on
+    two cores.  The data here is WordNet 3.0 itself, so the map is skipped; no
+    part of htask uses the multilingual functions.
+    """
     import warnings
 
-    wordnet_root()
-    from nltk.corpus import wordnet
+    from nltk.corpus.reader.wordnet import WordNetCorpusReader as Reader
 
+    class WordNet30Reader(Reader):
+        def map_wn(self, version: str = "wordnet") -> None:
+            return None
+
+    root = wordnet_root()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # "multilingual functions are not available"
-        wordnet.ensure_loaded()
-    return wordnet
+        return WordNet30Reader(str(root), None)
 
 
 def source_checksums(root: Path | None = None) -> dict[str, str]:
