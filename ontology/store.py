@@ -300,6 +300,9 @@ def build(
                                  "the previous store, if any, is unchanged") from exc
             raise
         _prune(store_dir)
+    from htask.ontology.derived import collect_garbage
+
+    collect_garbage()  # caches of stores that are gone; this one's stay if its data did not change
     return manifest
 
 
@@ -450,23 +453,18 @@ class SemanticMemory:
         return self.graph.query(sparql, initBindings=bindings or {})
 
     def derived_cache_file(self, folder: str, stem: str, format_version: int) -> Path:
-        """Where a cache derived from this store lives: ``<cache>/<folder>/<stem>-<key>.npz``.
+        """Where a cache derived from this store lives (:mod:`htask.ontology.derived`).
 
-        The key hashes the manifest's sources and counts with the cache's own
-        format version, so a rebuilt or different store never reads another's
-        cache; the store itself stays the source of truth.
+        Its name carries the store's key (the manifest's sources and counts)
+        and the cache's own format version, so a rebuilt or different store
+        never reads another's cache; the store itself stays the source of
+        truth, and ``htask ontology gc`` prunes what no store needs.
         """
-        import hashlib
+        from htask.ontology import derived
 
-        from htask.ontology.wordnet_source import cache_dir
-
-        key: dict[str, Any] = {"sources": self.manifest.get("sources"), "counts": self.manifest.get("counts"),
-                               "format": format_version}
-        if self.is_endpoint:
-            # An endpoint may serve part of a store under that store's manifest.
-            key["endpoint"] = self.location
-        text = json.dumps(key, sort_keys=True)
-        return cache_dir() / folder / f"{stem}-{hashlib.sha256(text.encode()).hexdigest()[:20]}.npz"
+        key = derived.store_key(self.manifest, self.location if self.is_endpoint else None)
+        derived.register(key, self.location)
+        return derived.cache_path(folder, stem, key, format_version)
 
 
 def _existing_build(store_dir: Path) -> Path:

@@ -64,9 +64,13 @@ class _Index(http.server.BaseHTTPRequestHandler):
     html_only = False
     truncate_at: int | None = None  # send only this many bytes of the file, then close
     requests: list[tuple[str, str | None]] = []
+    proxied: list[str] = []
 
     def do_GET(self) -> None:  # noqa: N802
         kind = type(self)
+        if self.path.startswith("http://"):  # asked as a proxy: the absolute URL of another host
+            kind.proxied.append(self.path)
+            self.path = "/" + self.path.split("/", 3)[3]
         kind.requests.append((self.path, self.headers.get("Range")))
         if self.path == "/simple/divisi2/":
             if kind.html_only or "json" not in (self.headers.get("Accept") or ""):
@@ -117,7 +121,7 @@ class _Index(http.server.BaseHTTPRequestHandler):
 @pytest.fixture
 def index():  # noqa: ANN201
     _Index.archive, _Index.listed_sha, _Index.html_only, _Index.truncate_at = ARCHIVE, PIN.sha256, False, None
-    _Index.requests = []
+    _Index.requests, _Index.proxied = [], []
     httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), _Index)
     thread = threading.Thread(target=httpd.serve_forever, daemon=True)
     thread.start()
@@ -170,6 +174,16 @@ def test_fetch_convert_and_cache(index: pip_index.IndexSettings, tmp_path: Path)
     again = conceptnet4.ensure(out, sdist=PIN, settings=index)
     assert again == data and len(_Index.requests) == before
     assert not list(tmp_path.glob("*.part"))
+
+
+def test_pips_proxy_is_used(index: pip_index.IndexSettings, tmp_path: Path) -> None:
+    """With pip's proxy set, every request goes through it (here the local index acts as the proxy)."""
+    proxy = index.index_url.rsplit("/simple", 1)[0]
+    behind = pip_index.IndexSettings(index_url="http://pypi.invalid/simple", proxy=proxy, timeout_s=10)
+    data = conceptnet4.ensure(tmp_path / "cn4.csv.gz", sdist=PIN, settings=behind)
+    assert data.url == f"http://pypi.invalid/files/{PIN.filename}"
+    assert _Index.proxied[0] == "http://pypi.invalid/simple/divisi2/"
+    assert _Index.proxied[-1] == f"http://pypi.invalid/files/{PIN.filename}"
 
 
 def test_html_index_pages_work_too(index: pip_index.IndexSettings, tmp_path: Path) -> None:

@@ -272,6 +272,23 @@ def fetch_command(
     stdout.print(f"next: htask ontology build --conceptnet {doc['path']}", markup=False)
 
 
+@ontology_app.command("gc")
+def gc_command(
+    dry_run: bool = typer.Option(False, "--dry-run", help="Only list what would be removed."),
+    json_out: bool = json_option("Print what was kept and removed as JSON."),
+) -> None:
+    """Remove derived caches (walk graphs, backgrounds) of stores that are gone or were rebuilt with other data."""
+    from htask.ontology.derived import collect_garbage
+
+    report = collect_garbage(dry_run=dry_run)
+    if json_out:
+        emit_json({**report.to_json(), "dry_run": dry_run})
+        return
+    verb = "would remove" if dry_run else "removed"
+    stdout.print(f"{verb} {len(report.removed)} cache files ({report.freed_bytes / 1e6:.1f} MB); "
+                 f"kept {report.kept} for {len(report.stores)} stores", markup=False)
+
+
 def _local_build(store: str | None) -> Path:
     """The complete build a local store's ``current`` names (the default store is built first if missing)."""
     from htask.ontology import store as store_mod
