@@ -253,14 +253,14 @@ class _SceneChecker:
             shape = raw.get("shape")
             size = None
             if "shape" in raw:
-                if shape not in SHAPES:
+                if not isinstance(shape, str) or shape not in SHAPES:
                     self.err(ptr + ("shape",), f"unknown shape {shape!r}{did_you_mean(str(shape), SHAPES)}")
                     shape = None
                 elif "size" in raw:
                     size = self.vector(raw.get("size"), SHAPES[shape], ptr + ("size",), positive=True)
             mass = self.number(raw.get("mass_kg"), ptr + ("mass_kg",), positive=True) if "mass_kg" in raw else None
             colour_name = raw.get("colour", "grey")
-            if colour_name not in COLOURS:
+            if not isinstance(colour_name, str) or colour_name not in COLOURS:
                 self.err(ptr + ("colour",), f"unknown colour {colour_name!r}{did_you_mean(str(colour_name), COLOURS)}")
                 colour_name = "grey"
             if None in (instance, category, tag, position, shape, size, mass):
