@@ -14,7 +14,7 @@ from typing import Any
 import typer
 
 from htask.cli.app import GlobalOptions, load_commands
-from htask.cli.output import GuardedStdout, StdoutGone, drop_stdout, error_line
+from htask.cli.output import GuardedStdout, StdoutGone, drop_stdout, error_line, note
 from htask.core.errors import ExitCode, HtaskError, InvalidInput, OutputError
 from htask.core.reading import clean_text
 
@@ -46,6 +46,8 @@ def run(argv: list[str]) -> int:
         if _Interrupt.seen and code == ExitCode.INTERRUPTED:
             # typer turns KeyboardInterrupt into a silent exit 130; say why.
             error_line("interrupted")
+        if guarded.replaced:
+            note(f"htask: note: {guarded.replaced} undecodable character(s) replaced with U+FFFD in the output")
         try:
             guarded.flush()
         except StdoutGone:

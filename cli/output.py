@@ -43,6 +43,8 @@ class GuardedStdout:
 
     def __init__(self, inner: TextIO) -> None:
         self.inner = inner
+        self.replaced = 0  # lone surrogates replaced with U+FFFD in text output
+
 
     def _guard(self, action: Any, *args: Any) -> Any:
         try:
@@ -57,6 +59,8 @@ class GuardedStdout:
             raise OutputError(f"cannot write to standard output: {exc}") from None
 
     def write(self, text: str) -> int:
+        text, replaced = clean_text(text)  # undecodable input echoed back: always valid UTF-8 out
+        self.replaced += replaced
         return self._guard(self.inner.write, text)
 
     def writelines(self, lines: Any) -> None:

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from htask.core.errors import InvalidInput
+from htask.core.reading import has_surrogates
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.store import SemanticMemory
@@ -70,6 +71,8 @@ def check_read_only(sparql: str, *, allow_service: bool = False) -> None:
 
     if not sparql.strip():
         raise InvalidInput("empty SPARQL query")
+    if has_surrogates(sparql):
+        raise InvalidInput("the SPARQL query contains bytes that are not UTF-8")
     if len(sparql) > MAX_QUERY_CHARS:
         raise InvalidInput(f"the SPARQL query is longer than {MAX_QUERY_CHARS} characters")
     try:

@@ -252,3 +252,44 @@ def test_chat_with_stdin_closed_is_one_line(tmp_path):
     assert result.returncode == ExitCode.FAILED
     assert result.stderr.decode().strip() == ("htask: error: standard input is closed: "
                                               "pipe the lines in, or run chat in a terminal")
+
+
+def test_say_record_needs_a_gif_name_before_anything_runs(cli, tmp_path):
+    result = cli("say", "I am thirsty", "--record", tmp_path / "x.txt", "--store", tmp_path / "never-built")
+    assert result.code == ExitCode.USAGE and "the file name must end in .gif" in result.stderr
+    assert not (tmp_path / "never-built").exists()
+
+
+def test_sparql_with_undecodable_bytes_is_one_line():
+    with pytest.raises(InvalidInput, match="not UTF-8"):
+        check_read_only("SELECT * WHERE { ?s ?p \"\udcff\" }")
+
+
+def test_text_output_is_valid_utf8_whatever_the_input(tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    result = _process("ontology", "neighbours", os.fsdecode(b"te\xffa"), "--store", str(blocker / "s"))
+    assert b"Traceback" not in result.stderr
+    result.stderr.decode("utf-8")  # the error line names the store, and is valid UTF-8
+
+
+@pytest.mark.slow
+def test_say_json_is_strict_utf8_and_reports_the_replacement(request):
+    from _store_access import store_location
+
+    location = store_location(request, "wordnet")
+    result = _process("say", os.fsdecode(b"I am thirsty \xff\xfe"), "--robot", "none", "--json", "--store", location)
+    assert result.returncode == ExitCode.OK, result.stderr
+    doc = json.loads(result.stdout.decode("utf-8"))  # strict: raises on invalid UTF-8
+    assert "\ufffd" in json.dumps(doc, ensure_ascii=False)
+    assert b"undecodable character(s) replaced with U+FFFD" in result.stderr
+
+
+@pytest.mark.slow
+def test_neighbours_text_output_replaces_undecodable_bytes(request):
+    from _store_access import store_location
+
+    location = store_location(request, "wordnet")
+    result = _process("ontology", "neighbours", os.fsdecode(b"te\xffa"), "--store", location)
+    assert result.returncode == ExitCode.OK, result.stderr
+    assert "te\ufffda" in result.stderr.decode("utf-8") + result.stdout.decode("utf-8")

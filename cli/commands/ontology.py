@@ -214,6 +214,11 @@ def neighbours_command(
 
     if pos is not None and pos.lower() not in POS_CODES:
         raise UsageError(f"--pos must be one of n, v, a, r (got {pos!r})")
+    from htask.core.reading import clean_text
+
+    word, replaced = clean_text(word)
+    if replaced:
+        note(f"htask: note: {replaced} undecodable byte(s) in the word replaced with U+FFFD")
     if not word.strip() or any(ord(c) < 32 for c in word):
         raise InvalidInput("give a word without control characters")
     memory = _open(store)

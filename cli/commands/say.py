@@ -34,6 +34,10 @@ def say_command(
     from htask.cli.interaction import run_say
 
     check_measure(measure)  # the robot is checked by run_say, which the library calls too
+    if record is not None:
+        from htask.core.writing import check_output_path
+
+        check_output_path(record, "--record", (".gif",))  # before the run, not after it
     run_say(text, scene=scene, robot=robot, robots=robots, gui=gui, record=record, seed=seed, explain=explain,
             measure=measure, store=store, as_json=as_json)
 
