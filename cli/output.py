@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import errno
 import json
+import math
 import os
 import sys
 from typing import Any, TextIO
@@ -91,10 +92,30 @@ def drop_stdout(stream: TextIO) -> None:
         pass
 
 
+def _finite(value: Any) -> Any:
+    """``value`` with every NaN or infinity replaced by None (JSON has no such numbers)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {key: _finite(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite(item) for item in value]
+    return value
+
+
 def json_text(document: Any, *, indent: int | None = 2) -> str:
-    """``document`` as JSON that is valid UTF-8; replacements are reported on stderr."""
-    text = json.dumps(document, indent=indent, ensure_ascii=False, sort_keys=False,
-                      separators=None if indent is not None else (",", ":"))
+    """``document`` as strict JSON that is valid UTF-8; replacements are reported on stderr.
+
+    Python's ``json`` writes NaN and Infinity, which are not JSON; such numbers
+    become ``null`` (and are reported), so every consumer can parse the output.
+    """
+    options: dict[str, Any] = {"indent": indent, "ensure_ascii": False, "sort_keys": False,
+                               "separators": None if indent is not None else (",", ":")}
+    try:
+        text = json.dumps(document, allow_nan=False, **options)
+    except ValueError:
+        note("htask: note: numbers that are not finite are written as null in the JSON output")
+        text = json.dumps(_finite(document), allow_nan=False, **options)
     text, replaced = clean_text(text)
     if replaced:
         note(f"htask: note: {replaced} undecodable character(s) replaced with U+FFFD in the JSON output")

@@ -293,3 +293,22 @@ def test_neighbours_text_output_replaces_undecodable_bytes(request):
     result = _process("ontology", "neighbours", os.fsdecode(b"te\xffa"), "--store", location)
     assert result.returncode == ExitCode.OK, result.stderr
     assert "te\ufffda" in result.stderr.decode("utf-8") + result.stdout.decode("utf-8")
+
+
+def test_json_output_has_no_nan(capsys):
+    from htask.cli.output import emit_json
+
+    emit_json({"score": float("nan"), "rows": [1.0, float("inf")]})
+    out = capsys.readouterr()
+    assert json.loads(out.out, parse_constant=lambda name: pytest.fail(f"{name} in JSON")) == {
+        "score": None, "rows": [1.0, None]}
+    assert "not finite" in out.err
+
+
+def test_schema_to_a_full_device_or_folder_is_one_line(cli, tmp_path):
+    result = cli("schema", "--output", tmp_path)
+    assert result.code == ExitCode.USAGE and "is a folder" in result.stderr
+    if Path("/dev/full").exists():
+        result = cli("schema", "--output", "/dev/full")
+        assert result.code == ExitCode.FAILED
+        assert "htask: error: cannot write the schema /dev/full: No space left on device" in result.stderr

@@ -80,10 +80,11 @@ def schema(
     if output is None:
         sys.stdout.write(text)
         return
-    try:
-        output.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise InvalidInput(f"cannot write {output}: {exc.strerror}") from None
+    from htask.core.writing import atomic_output, check_output_path
+
+    check_output_path(output, "--output")
+    with atomic_output(output, "the schema") as stream:  # whole or not at all
+        stream.write(text)
     note(f"wrote {output}")
 
 
