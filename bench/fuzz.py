@@ -397,6 +397,10 @@ def property_of(target: Target, examples: int, seed: int | None = None) -> Calla
     return test
 
 
+PER_ROUND = {"recipe_bytes": 200, "scene_bytes": 200, "recipe_tree": 60, "scene_doc": 40, "chat": 15}
+"""Cases per target in each round of ``main`` (cheap targets get more; the rest 25)."""
+
+
 def main(argv: list[str]) -> None:
     parser = argparse.ArgumentParser(prog="python -m bench.fuzz", description=__doc__.splitlines()[0])
     parser.add_argument("--minutes", type=float, default=1.0, help="Total time to fuzz for (default 1).")
@@ -422,7 +426,7 @@ def main(argv: list[str]) -> None:
             if left <= 0:
                 break
             try:
-                property_of(target, 25, None if args.seed is None else args.seed + rounds)()
+                property_of(target, PER_ROUND.get(target.name, 25), None if args.seed is None else args.seed + rounds)()
             except (Failure, HypothesisException, Exception) as exc:  # noqa: BLE001 - reported, then go on
                 failures.append(f"{target.name}: {type(exc).__name__}: {str(exc)[:2000]}")
     elapsed = time.monotonic() - started
