@@ -1,0 +1,283 @@
+"""WordNet's lexicon read from the store: base forms, senses, derivations, hypernyms.
+
+Lingual perception needs a little of WordNet per remark - the base form of
+each word, its senses in WordNet's order, the words derived from a sense, a
+synset's hypernyms - and NLTK's WordNet reader costs seconds to open in every
+process (it parses all the index files first).  The store already holds all
+of it (``docs/semantic-memory.md``): word nodes, sense nodes with their rank,
+synsets with their part of speech, lexical and semantic pointers.  This module
+answers those questions with a few pattern lookups each (microseconds), so a
+command pays only for the words it reads.
+
+Base forms follow WordNet's morphy (``morphy(7WN)``): a word listed in the
+part of speech's exception file (``noun.exc``, ``verb.exc``, ...) takes the
+forms listed there; otherwise one pass of the part of speech's suffix rules
+(``-ies`` -> ``-y``, ``-ing`` -> ``-e`` or nothing, ...); of the word itself
+and those candidates, the ones that are lemmas of that part of speech, in that
+order.  The exception files are WordNet's own, read from the folder the store
+was built from (or Debian's ``/usr/share/wordnet``).  ``tests/test_lexicon.py``
+checks every answer against NLTK's reader on thousands of words.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import TYPE_CHECKING
+from urllib.parse import unquote
+
+from htask.ontology import vocab
+
+if TYPE_CHECKING:  # pragma: no cover
+    from htask.ontology.store import SemanticMemory
+
+POS_LETTERS = ("n", "v", "a", "r")
+EXCEPTION_FILES = {"n": "noun.exc", "v": "verb.exc", "a": "adj.exc", "r": "adv.exc"}
+
+# WordNet's detachment rules, per part of speech (morphy(7WN)): (suffix, replacement).
+SUFFIX_RULES: dict[str, tuple[tuple[str, str], ...]] = {
+    "n": (("s", ""), ("ses", "s"), ("ves", "f"), ("xes", "x"), ("zes", "z"), ("ches", "ch"), ("shes", "sh"),
+          ("men", "man"), ("ies", "y")),
+    "v": (("s", ""), ("ies", "y"), ("es", "e"), ("es", ""), ("ed", "e"), ("ed", ""), ("ing", "e"), ("ing", "")),
+    "a": (("er", ""), ("est", ""), ("er", "e"), ("est", "e")),
+    "r": (),
+}
+
+DEBIAN_WORDNET = Path("/usr/share/wordnet")
+UNRANKED = 10_000  # sorts a sense without hs:rank after every ranked one
+
+
+@dataclass(frozen=True)
+class Sense:
+    """One sense of a word: its synset, the lemma as WordNet spells it there, and its rank."""
+
+    synset: str  # NLTK name, e.g. ``tea.n.01``
+    lemma: str  # e.g. ``tea`` (case as in WordNet: ``Earl_Grey``)
+    pos: str  # the synset's letter: n, v, a, s (adjective satellite), r
+    rank: int  # 1 = the word's most frequent sense of that part of speech
+
+    @property
+    def iri(self) -> str:
+        return vocab.sense(self.synset, self.lemma)
+
+
+def _pos_matches(synset_pos: str, pos: str) -> bool:
+    return synset_pos == pos or (pos == "a" and synset_pos == "s")
+
+
+@lru_cache(maxsize=4)
+def read_exceptions(folder: str) -> dict[str, dict[str, tuple[str, ...]]]:
+    """pos -> inflected form -> base forms, from WordNet's ``*.exc`` files in ``folder`` (missing: empty)."""
+    table: dict[str, dict[str, tuple[str, ...]]] = {}
+    for pos, name in EXCEPTION_FILES.items():
+        entries: dict[str, tuple[str, ...]] = {}
+        try:
+            with open(Path(folder) / name, encoding="utf-8") as fp:
+                for line in fp:
+                    terms = line.split()
+                    if len(terms) >= 2:
+                        entries[terms[0]] = tuple(terms[1:])
+        except OSError:
+            pass
+        table[pos] = entries
+    return table
+
+
+def exceptions_folder(memory: SemanticMemory) -> Path:
+    """Where the store's WordNet came from, if it is here; else Debian's WordNet."""
+    for source in memory.manifest.get("sources", []):
+        if source.get("kind") == "wordnet" and source.get("path"):
+            candidate = Path(str(source["path"]))
+            if (candidate / "verb.exc").is_file():
+                return candidate
+    return DEBIAN_WORDNET
+
+
+class SortedIndex:
+    """Lookups in WordNet's sorted ``index.<pos>`` files by binary search, as WordNet's own tools do."""
+
+    FILES = {"n": "index.noun", "v": "index.verb", "a": "index.adj", "r": "index.adv"}
+
+    def __init__(self, folder: Path) -> None:
+        self.folder = folder
+
+    def line(self, lemma: str, pos: str) -> str | None:
+        """The index line of ``lemma`` (lower case, underscores) in ``pos``, or None."""
+        try:
+            fp = open(self.folder / self.FILES[pos], "rb")
+        except OSError:
+            return None
+        target = lemma.encode("utf-8")
+        with fp:
+
+            def first_line_from(position: int) -> bytes:
+                """The first whole line that starts at or after ``position``."""
+                fp.seek(max(position - 1, 0))
+                if position:
+                    fp.readline()
+                return fp.readline()
+
+            def before(position: int) -> bool:  # that line sorts before the target (the header does)
+                text = first_line_from(position)
+                return bool(text) and (text.startswith(b"  ") or text.split(b" ", 1)[0] < target)
+
+            fp.seek(0, 2)
+            low, high = 0, fp.tell()
+            while low < high:
+                middle = (low + high) // 2
+                if before(middle):
+                    low = middle + 1
+                else:
+                    high = middle
+            text = first_line_from(low)
+        return text.decode("utf-8") if text.split(b" ", 1)[0] == target else None
+
+    def offsets(self, lemma: str, pos: str) -> list[int]:
+        """The synset offsets of ``lemma`` in ``pos``, in WordNet's sense order."""
+        text = self.line(lemma, pos)
+        if text is None:
+            return []
+        fields = text.split()
+        pointers = int(fields[3])
+        senses = int(fields[2])
+        return [int(f) for f in fields[6 + pointers: 6 + pointers + senses]]
+
+
+class Lexicon:
+    """WordNet questions answered from one open store (local or endpoint), memoised per instance."""
+
+    def __init__(self, memory: SemanticMemory, exceptions: dict[str, dict[str, tuple[str, ...]]] | None = None) -> None:
+        self._memory = memory
+        folder = exceptions_folder(memory)
+        self._exceptions = exceptions if exceptions is not None else read_exceptions(str(folder))
+        self._index = SortedIndex(folder)
+        self._senses: dict[str, tuple[Sense, ...]] = {}
+        self._objects: dict[tuple[str, str], tuple[str, ...]] = {}
+
+    # ------------------------------------------------------------------ raw access
+
+    def _targets(self, subject: str, predicate: str) -> tuple[str, ...]:
+        """Objects of ``subject predicate ?o`` (IRIs or literal values), memoised."""
+        key = (subject, predicate)
+        found = self._objects.get(key)
+        if found is None:
+            db = self._memory.db
+            if db is not None:
+                import pyoxigraph as ox
+
+                found = tuple(q.object.value for q in db.quads_for_pattern(ox.NamedNode(subject), ox.NamedNode(predicate),
+                                                                          None, None))
+            else:
+                from rdflib import URIRef
+
+                found = tuple(str(o) for o in self._memory.graph.objects(URIRef(subject), URIRef(predicate)))
+            self._objects[key] = found
+        return found
+
+    def _subjects(self, predicate: str, obj: str) -> tuple[str, ...]:
+        db = self._memory.db
+        if db is not None:
+            import pyoxigraph as ox
+
+            return tuple(q.subject.value for q in db.quads_for_pattern(None, ox.NamedNode(predicate), ox.NamedNode(obj), None))
+        from rdflib import URIRef
+
+        return tuple(str(s) for s in self._memory.graph.subjects(URIRef(predicate), URIRef(obj)))
+
+    # ------------------------------------------------------------------ senses
+
+    def _sense(self, iri: str) -> Sense | None:
+        """The sense a sense IRI names, with its synset's part of speech and its rank."""
+        synsets = self._targets(iri, vocab.P_SYNSET)
+        if not synsets:
+            return None
+        name = vocab.synset_name(synsets[0])
+        lemma = unquote(iri[len(vocab.WN_SENSE):])[len(name) + 1:]
+        pos = (self._targets(synsets[0], vocab.P_POS) or (name.rsplit(".", 2)[1],))[0]
+        rank = self._targets(iri, vocab.P_RANK)
+        return Sense(name, lemma, pos, int(rank[0]) if rank else UNRANKED)
+
+    def all_senses(self, word: str) -> tuple[Sense, ...]:
+        """Every WordNet sense of ``word`` (any part of speech), by part of speech then rank."""
+        key = vocab.normalise_word(word)
+        found = self._senses.get(key)
+        if found is None:
+            # Word nodes are shared with ConceptNet's concepts: only sense nodes count.
+            senses = [self._sense(iri) for iri in self._subjects(vocab.P_WORD, vocab.word(key))
+                      if iri.startswith(vocab.WN_SENSE)]
+            found = tuple(sorted((s for s in senses if s is not None),
+                                 key=lambda s: ("a" if s.pos == "s" else s.pos, s.rank, s.synset)))
+            self._senses[key] = found
+        return found
+
+    def senses(self, word: str, pos: str) -> tuple[Sense, ...]:
+        """The senses of ``word`` in part of speech ``pos`` (``a`` includes satellites), in WordNet's order.
+
+        The order is the index file's (``index.adj`` lists a word's head and
+        satellite adjectives in one sequence, which per-kind ranks cannot
+        give); the index is sorted, so one binary search finds the line.
+        """
+        found = [s for s in self.all_senses(word) if _pos_matches(s.pos, pos)]
+        if pos == "a" and len({s.pos for s in found}) > 1:
+            order = {offset: i for i, offset in enumerate(self._index.offsets(vocab.normalise_word(word), pos))}
+            found.sort(key=lambda s: order.get(self._offset(s.synset), len(order)))
+        return tuple(found)
+
+    def _offset(self, synset: str) -> int:
+        values = self._targets(vocab.synset(synset), vocab.P_OFFSET)
+        return int(values[0]) if values else -1
+
+    def synsets(self, word: str, pos: str) -> list[str]:
+        """Synset names of ``word``'s base forms in ``pos``, each form's most frequent first.
+
+        As ``wn.synsets(word, pos)``: "quadratics" gives the synsets of
+        "quadratics" and then those of "quadratic".
+        """
+        names = (s.synset for form in self.base_forms(word, pos) for s in self.senses(form, pos))
+        return list(dict.fromkeys(names))
+
+    def is_lemma(self, word: str, pos: str) -> bool:
+        return bool(self.senses(word, pos))
+
+    # ------------------------------------------------------------------ morphology
+
+    def base_forms(self, word: str, pos: str) -> list[str]:
+        """WordNet's base forms of ``word`` in ``pos`` (morphy), the word itself first when it is a lemma."""
+        form = word.lower()
+        listed = self._exceptions.get(pos, {}).get(form)
+        if listed is not None:
+            candidates: Iterable[str] = (form, *listed)
+        else:
+            candidates = (form, *(form[: -len(old)] + new for old, new in SUFFIX_RULES.get(pos, ()) if form.endswith(old)))
+        return [c for c in dict.fromkeys(candidates) if self.is_lemma(c, pos)]
+
+    # ------------------------------------------------------------------ relations
+
+    def lemma_names(self, synset: str) -> list[str]:
+        """The lemmas of a synset, as WordNet spells them."""
+        senses = (self._sense(iri) for iri in self._subjects(vocab.P_SYNSET, vocab.synset(synset)))
+        return sorted(s.lemma for s in senses if s is not None)
+
+    def derived(self, sense: Sense) -> list[Sense]:
+        """The senses WordNet marks as derivationally related to ``sense``."""
+        found = (self._sense(t) for t in self._targets(sense.iri, vocab.wordnet_relation("derivation")))
+        return [s for s in found if s is not None]
+
+    def hypernym_closure(self, synset: str, *, instances: bool = True) -> frozenset[str]:
+        """``synset`` and every synset above it (hypernyms, and instance hypernyms unless told not to)."""
+        predicates = [vocab.wordnet_relation("hypernym")]
+        if instances:
+            predicates.append(vocab.wordnet_relation("instance_hypernym"))
+        seen = {synset}
+        todo = [vocab.synset(synset)]
+        while todo:
+            node = todo.pop()
+            for predicate in predicates:
+                for parent in self._targets(node, predicate):
+                    name = vocab.synset_name(parent)
+                    if name not in seen:
+                        seen.add(name)
+                        todo.append(parent)
+        return frozenset(seen)

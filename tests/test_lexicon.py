@@ -1,0 +1,58 @@
+"""The store-backed lexicon answers as NLTK's WordNet reader does (it replaces the reader on the hot path)."""
+
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import pytest
+
+from htask.ontology import store
+from htask.ontology.lexicon import Lexicon
+from htask.ontology.wordnet_source import open_wordnet
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def pair(wordnet_store: Path):  # noqa: ANN201
+    return Lexicon(store.open_local(wordnet_store)), open_wordnet()
+
+
+def _sample(wn, size: int, seed: int) -> list[tuple[str, str]]:  # noqa: ANN001
+    """Seeded (form, pos) pairs: WordNet lemmas as they are and with the endings the rules undo, and exceptions."""
+    rng = random.Random(seed)
+    lemmas = {pos: sorted(wn.all_lemma_names(pos)) for pos in "nvar"}
+    out: list[tuple[str, str]] = []
+    for pos, names in lemmas.items():
+        for name in rng.sample(names, size):
+            out.append((name, pos))
+            out.extend((name + ending, pos) for ending in ("s", "es", "ed", "ing", "er", "est", "ies"))
+        out.extend((form, pos) for form in rng.sample(sorted(wn._exception_map[pos]), min(50, len(wn._exception_map[pos]))))
+    return out
+
+
+def test_base_forms_equal_morphy(pair) -> None:  # noqa: ANN001
+    lexicon, wn = pair
+    cases = _sample(wn, 150, seed=11)
+    assert len(cases) > 3000
+    wrong = [(form, pos, lexicon.base_forms(form, pos), wn._morphy(form, pos)) for form, pos in cases
+             if lexicon.base_forms(form, pos) != wn._morphy(form, pos)]
+    assert wrong == []
+
+
+def test_senses_derivations_and_hypernyms_equal_the_reader(pair) -> None:  # noqa: ANN001
+    lexicon, wn = pair
+    rng = random.Random(12)
+    for pos in "nvar":
+        for name in rng.sample(sorted(wn.all_lemma_names(pos)), 120):
+            expected = list(dict.fromkeys(s.name() for s in wn.synsets(name, pos=pos)))  # NLTK repeats some
+            assert lexicon.synsets(name, pos) == expected, (name, pos)
+            for sense in lexicon.senses(name, pos)[:2]:
+                lemma = next(l for l in wn.synset(sense.synset).lemmas() if l.name() == sense.lemma)
+                assert sorted((d.synset, d.lemma) for d in lexicon.derived(sense)) == sorted(
+                    (o.synset().name(), o.name()) for o in lemma.derivationally_related_forms())
+                synset = wn.synset(sense.synset)
+                assert lexicon.hypernym_closure(sense.synset) == frozenset(
+                    {synset.name()} | {h.name() for h in synset.closure(lambda s: s.hypernyms() + s.instance_hypernyms())})
+                assert lexicon.lemma_names(sense.synset) == sorted(l.name() for l in synset.lemmas())
