@@ -1,7 +1,8 @@
 """Caches derived from a store (walk graphs, backgrounds, item fields), and their pruning.
 
 A derived cache is only ever a copy of what the store implies, so it is named
-by the store it came from: ``<cache>/<folder>/<stem>@<store key>.v<format>.npz``,
+by the store it came from: ``<cache>/<folder>/<stem>@<store key>.v<format>.npz``
+(or a folder of that name without ``.npz``, for memory-mapped arrays),
 where the store key hashes the manifest's sources and counts (and, for an
 endpoint, its URL).  A rebuilt store with the same sources keeps its caches; a
 different one never reads another's.
@@ -110,6 +111,21 @@ def _alive(key: str, location: str) -> bool:
         return False
 
 
+def _size(path: Path) -> int:
+    if path.is_dir():
+        return sum(p.stat().st_size for p in path.rglob("*") if p.is_file())
+    return path.stat().st_size
+
+
+def _remove(path: Path) -> None:
+    import shutil
+
+    if path.is_dir():
+        shutil.rmtree(path, ignore_errors=True)
+    else:
+        path.unlink(missing_ok=True)
+
+
 @dataclass
 class GarbageReport:
     kept: int = 0
@@ -134,18 +150,17 @@ def collect_garbage(*, dry_run: bool = False) -> GarbageReport:
         now = time.time()
         for folder in FOLDERS:
             for path in sorted((root / folder).glob("*")) if (root / folder).is_dir() else []:
-                if not path.is_file():
-                    continue
                 stale_tmp = ".tmp" in path.name and now - path.stat().st_mtime > _STALE_TMP_S
-                if path.suffix == ".npz" and key_of(path) in alive and not stale_tmp:
+                ours = path.suffix == ".npz" or (path.is_dir() and "@" in path.name)  # files, or array folders
+                if ours and not stale_tmp and key_of(path) in alive:
                     report.kept += 1
                     continue
-                if path.suffix != ".npz" and not stale_tmp:
+                if not ours and not stale_tmp:
                     continue  # not ours to judge
-                report.freed_bytes += path.stat().st_size
+                report.freed_bytes += _size(path)
                 report.removed.append(str(path))
                 if not dry_run:
-                    path.unlink(missing_ok=True)
+                    _remove(path)
         if not dry_run and alive != entries:
             _save(root, alive)
     return report

@@ -31,13 +31,14 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from htask.core import progress
 from htask.ontology import relations, vocab
+from htask.ontology.node_index import NodeIndex
 
 if TYPE_CHECKING:  # pragma: no cover
     import numpy as np
@@ -50,7 +51,7 @@ ITERATIONS = 30
 # A word's walk norm comes from a local push down to this residual per unit of
 # out-degree (Andersen, Chung & Lang 2006); bench.scoring reports its error.
 PUSH_EPSILON = 3e-5
-GRAPH_FORMAT = 4
+GRAPH_FORMAT = 5  # 5: a folder of memory-mapped .npy arrays, IRIs as a sorted blob
 _GLOSS_TOKEN = re.compile(r"[a-z][a-z'-]*[a-z]|[a-z]")
 # Closed-class words of glosses, which WordNet's morphology would otherwise map
 # to unrelated senses ("a" the vitamin, "an" the letter name, "or" gold).
@@ -70,7 +71,7 @@ class WalkGraph:
     walk (below) multiplies by ``spread`` itself; the local push reads its rows.
     """
 
-    index: dict[str, int]
+    index: Mapping[str, int]  # a dict while built, a NodeIndex over the cache's arrays once read
     spread: sp.csr_matrix
     # word node -> its senses' synset nodes and tag counts, so a word's seeds
     # need no store lookup: (indptr over nodes, synset indexes, counts).
@@ -86,12 +87,15 @@ class WalkGraph:
             return []
         indptr, synsets, counts = self.senses
         lo, hi = int(indptr[i]), int(indptr[i + 1])
+        return [(self.name(j), int(c)) for j, c in zip(synsets[lo:hi].tolist(), counts[lo:hi].tolist())]
+
+    def name(self, row: int) -> str:
+        """The IRI of node ``row``."""
+        if isinstance(self.index, NodeIndex):
+            return self.index.name(row)
         if self._names is None:
-            names = [""] * self.size
-            for name, j in self.index.items():
-                names[j] = name
-            self._names = names
-        return [(self._names[j], int(c)) for j, c in zip(synsets[lo:hi].tolist(), counts[lo:hi].tolist())]
+            self._names = _names_in_order(self.index)
+        return self._names[row]
 
     @property
     def size(self) -> int:
@@ -234,7 +238,8 @@ carries the store's manifest key), so a process that opens the same store again 
 
 
 def cache_file(memory: SemanticMemory) -> Path:
-    return memory.derived_cache_file("ppr", "graph", GRAPH_FORMAT)
+    """The graph's cache folder (``graph@<store key>.v5``)."""
+    return memory.derived_cache_file("ppr", "graph", GRAPH_FORMAT).with_suffix("")
 
 
 def load_graph(memory: SemanticMemory) -> WalkGraph:
@@ -256,37 +261,57 @@ def load_graph(memory: SemanticMemory) -> WalkGraph:
     return graph
 
 
+_ARRAYS = ("data", "indices", "indptr", "shape", "names_blob", "names_offsets", "names_order",
+           "sense_indptr", "sense_synsets", "sense_counts")
+
+
 def _read(path: Path) -> WalkGraph | None:
+    """The graph from its cache folder, memory-mapped: pages are read as a remark touches them."""
     import numpy as np
     import scipy.sparse as sp
 
     try:
-        with np.load(path, allow_pickle=False) as data:
-            names = data["names"].tobytes().decode("utf-8").split("\n")
-            matrix = sp.csr_matrix((data["data"], data["indices"], data["indptr"]), shape=tuple(data["shape"]))
-            senses = (data["sense_indptr"], data["sense_synsets"], data["sense_counts"])
-    except (OSError, ValueError, KeyError, UnicodeDecodeError):
+        a = {name: np.load(path / f"{name}.npy", mmap_mode="r", allow_pickle=False) for name in _ARRAYS}
+        matrix = sp.csr_matrix((a["data"], a["indices"], a["indptr"]), shape=tuple(int(n) for n in a["shape"]),
+                               copy=False)
+    except (OSError, ValueError, KeyError):
         return None
-    if len(names) != matrix.shape[0] or len(senses[0]) != len(names) + 1:
+    index = NodeIndex(a["names_blob"], a["names_offsets"], a["names_order"])
+    senses = (a["sense_indptr"], a["sense_synsets"], a["sense_counts"])
+    if len(index) != matrix.shape[0] or len(senses[0]) != len(index) + 1:
         return None
-    return WalkGraph(dict(zip(names, range(len(names)))), matrix, senses, _names=names)
+    return WalkGraph(index, matrix, senses)
 
 
 def _write(graph: WalkGraph, path: Path) -> None:
+    """One ``.npy`` per array in a folder, written aside and renamed into place whole."""
+    import shutil
+
     import numpy as np
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    names = [""] * graph.size
-    for name, i in graph.index.items():
-        names[i] = name
+    index = graph.index if isinstance(graph.index, NodeIndex) else NodeIndex.from_names(_names_in_order(graph.index))
     m = graph.spread
-    # IRIs as one UTF-8 blob: a fixed-width unicode array would be ~80 MB.
-    blob = np.frombuffer("\n".join(names).encode("utf-8"), dtype=np.uint8)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.npz")
     assert graph.senses is not None
-    np.savez(tmp, names=blob, data=m.data, indices=m.indices, indptr=m.indptr, shape=np.array(m.shape),
-             sense_indptr=graph.senses[0], sense_synsets=graph.senses[1], sense_counts=graph.senses[2])
-    os.replace(tmp, path)
+    arrays = {"data": m.data, "indices": m.indices, "indptr": m.indptr, "shape": np.array(m.shape),
+              "names_blob": index.blob, "names_offsets": index.offsets, "names_order": index.order,
+              "sense_indptr": graph.senses[0], "sense_synsets": graph.senses[1], "sense_counts": graph.senses[2]}
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir()
+    for name, array in arrays.items():
+        np.save(tmp / f"{name}.npy", np.asarray(array), allow_pickle=False)
+    try:
+        os.replace(tmp, path)
+    except OSError:  # another process wrote the same graph first
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _names_in_order(index: Mapping[str, int]) -> list[str]:
+    names = [""] * len(index)
+    for name, i in index.items():
+        names[i] = name
+    return names
 
 
 def _gloss_words(text: str, morphy: Any, known_words: set[str]) -> set[str]:

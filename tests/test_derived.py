@@ -62,3 +62,19 @@ def test_a_store_rebuilt_with_other_data_loses_its_old_caches(tmp_path: Path, mo
     manifest_path = store.current_build(where) / store.MANIFEST_NAME
     manifest_path.write_text(json.dumps({"format": store.FORMAT_VERSION, "sources": [], "counts": {"triples": 9}}))
     assert derived.collect_garbage().removed == [str(cache)] and not cache.exists()
+
+
+def test_node_index_finds_every_name_and_nothing_else() -> None:
+    import random
+
+    from htask.ontology.node_index import NodeIndex
+
+    rng = random.Random(5)
+    names = list(dict.fromkeys(f"http://x.invalid/{rng.choice(['a', 'é', 'z', '漢'])}{rng.randrange(10**6)}"
+                               for _ in range(3000)))
+    index = NodeIndex.from_names(names)
+    assert len(index) == len(names) and list(index) == names
+    assert all(index[name] == row and index.name(row) == name for row, name in enumerate(names))
+    assert index.get("http://x.invalid/missing") is None and "http://x.invalid/" not in index
+    with pytest.raises(KeyError):
+        index["nope"]
