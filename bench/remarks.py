@@ -64,3 +64,21 @@ def development(path: Path = DATA) -> list[Remark]:
 def held_out(path: Path = DATA) -> list[Remark]:
     """The third scored only to report."""
     return [r for r in read_remarks(path) if r.held_out]
+
+
+def main(argv: list[str]) -> None:
+    """``python -m bench.remarks``: how many remarks per scene and label, on each side of the split."""
+    from collections import Counter
+
+    rows = read_remarks(Path(argv[0]) if argv else DATA)
+    counts = Counter((r.scene, r.label, "held-out" if r.held_out else "development") for r in rows)
+    print(f"{len(rows)} remarks in {DATA.name}: {sum(not r.held_out for r in rows)} development, "
+          f"{sum(r.held_out for r in rows)} held out")
+    for (scene, label, side), n in sorted(counts.items()):
+        print(f"  {scene:13s} {label:9s} {side:12s} {n:4d}")
+
+
+if __name__ == "__main__":
+    import sys
+
+    main(sys.argv[1:])

@@ -47,7 +47,6 @@ from htask.core.errors import InvalidInput
 MAX_UTTERANCE_CHARS = 1000
 """A spoken remark, not a document: longer input is refused rather than analysed slowly."""
 
-AUXILIARY_LEMMAS = frozenset({"be", "have", "do"})
 CONTENT_TAG_PREFIXES = {"NN": "n", "VB": "v", "JJ": "a"}
 STEM_LETTERS = 4
 MAX_DERIVED_TERMS = 2
@@ -77,6 +76,13 @@ class ContentWord:
     pos: str  # "n" | "v" | "a" (WordNet's letters)
     tag: str
     terms: tuple[str, ...]
+    term_pos: tuple[str, ...] = ()  # each term's part of speech (derived nouns are "n"); empty: all ``pos``
+
+    def pos_of(self, term: str) -> str:
+        """The part of speech ``term`` is looked up under (the sentence's, or the derivation's)."""
+        if term in self.terms and len(self.term_pos) == len(self.terms):
+            return self.term_pos[self.terms.index(term)]
+        return self.pos
 
     def to_json(self) -> dict[str, Any]:
         return {"text": self.text, "lemma": self.lemma, "pos": self.pos, "tag": self.tag, "terms": list(self.terms)}
@@ -182,6 +188,14 @@ class Morphology:
             return min(forms, key=lambda f: (f != word, len(f)))
         return word
 
+    def has(self, word: str, pos: str) -> bool:
+        """Whether WordNet knows ``word`` (any inflection) in part of speech ``pos``."""
+        return bool(self._wn._morphy(word, pos))
+
+    def is_adjective(self, word: str) -> bool:
+        """Whether WordNet lists ``word`` itself, uninflected, as an adjective ("exhausted", "jammed")."""
+        return any(lem.name().lower() == word for s in self._wn.synsets(word, pos="a") for lem in s.lemmas())
+
     def derived(self, lemma: str, pos: str, target_pos: str) -> list[str]:
         """Lemmas of part of speech ``target_pos`` that WordNet derives from ``lemma`` (any sense).
 
@@ -208,28 +222,170 @@ def _content_pos(tag: str) -> str | None:
     return CONTENT_TAG_PREFIXES.get(tag[:2])
 
 
-def analyze(utterance: str, morphology: Morphology | None = None) -> Analysis:
-    """Tokens, tags, content words and lemmas of ``utterance`` (see the module rules)."""
+# --------------------------------------------------------------------------- grammar (closed classes)
+#
+# Everything below is English grammar, written by hand because it is linguistics,
+# not knowledge of any domain: contractions, the closed word classes, and which
+# verbs link a subject to a state.  No list here names a thing or a need.
+
+CONTRACTIONS = {
+    "'m": "am", "'re": "are", "'ve": "have", "'ll": "will", "'d": "would", "n't": "not",
+    "ca": "can", "wo": "will", "sha": "shall",  # what Treebank rules leave of can't, won't, shan't
+}
+"""Clitics as the Treebank tokenizer splits them, and their full forms.  ``'s`` is handled apart (is / us / possessive)."""
+
+S_AS_IS = frozenset({"it", "he", "she", "that", "what", "where", "who", "there", "here", "how", "this", "everything",
+                     "nothing", "something", "when", "why"})
+"""Words after which a clitic ``'s`` is *is* ("it's", "that's"); after *let* it is *us*; otherwise a possessive."""
+
+AUXILIARY_LEMMAS = frozenset({"be", "have", "do"})
+MODALS = frozenset({"can", "could", "may", "might", "must", "shall", "should", "will", "would", "ought"})
+LINKING_VERBS = frozenset({"be", "feel", "seem", "get", "look", "become", "appear", "sound", "grow", "stay",
+                           "remain", "turn", "go", "keep"})
+"""Verbs that link a subject to a state: the word after them ("I feel tired") is the content."""
+SUBJECT_PRONOUNS = frozenset({"i", "you", "we", "they", "he", "she"})
+FUNCTION_WORDS = frozenset("""
+i me my mine myself you your yours yourself we us our ours ourselves they them their theirs he him his she her hers
+it its itself this that these those there here who whom whose which what where when why how
+a an the some any no every each all both either neither much many more most few little lot several
+something anything nothing everything someone anyone everyone somebody anybody everybody nobody
+and or but nor so yet if because as than then though although while
+of to in on at by for from with without about into onto over under up down out off through after before
+not please let just also too very really quite rather only even still again ever never always
+yes yeah no ok okay oh ah hey well
+""".split())
+"""Pronouns, determiners, quantifiers, conjunctions, prepositions, particles, intensifiers and interjections:
+closed classes that a tagger may mis-tag as nouns, verbs or adjectives ("something/NN", "please/VB")."""
+
+
+def expand_contractions(words: list[str]) -> list[str]:
+    """Clitics to full words, by the word before them (``'s`` after *it* is *is*, after *let* it is *us*)."""
+    out: list[str] = []
+    for i, word in enumerate(words):
+        lower = word.lower()
+        if lower in ("'s", "’s") and i > 0:
+            before = words[i - 1].lower()
+            out.append("us" if before == "let" else "is" if before in S_AS_IS else word)
+        elif lower.replace("’", "'") in CONTRACTIONS and (lower not in ("ca", "wo", "sha") or
+                                                                (i + 1 < len(words) and words[i + 1].lower() == "n't")):
+            out.append(CONTRACTIONS[lower.replace("’", "'")])
+        else:
+            out.append(word)
+    return out
+
+
+def _skip_modifiers(tokens: list[Token], j: int, step: int) -> int:
+    """The first index from ``j`` (moving by ``step``) that is not an adverb or *not*."""
+    while 0 <= j < len(tokens) and (tokens[j].tag.startswith("RB") or tokens[j].text.lower() in ("not", "so", "very",
+                                                                                                   "really", "just", "a", "bit")):
+        if tokens[j].text.lower() == "a" and not (j + step < len(tokens) and tokens[j + step].text.lower() == "bit"):
+            break
+        j += step
+    return j
+
+
+def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
+    """Fix the tags that English clause structure decides, where a lexicon tagger guesses from the word alone.
+
+    * after a subject pronoun or a modal (adverbs and *not* between), a word
+      WordNet knows as a verb is the clause's verb ("I like cats", "I need ...",
+      "I could use ...");
+    * a sentence-initial word (after *please*) followed by a determiner or a
+      pronoun is an imperative verb when WordNet knows it as one ("Water the
+      plants", "Brew me a cup");
+    * a past participle after a linking verb (*be*, *feel*, *seem*, *get* ...)
+      is the adjective WordNet has, when it has it ("I am exhausted", "it is
+      jammed"): the person names a state, not an action (a present participle
+      after *be* stays the progressive verb: "we are moving");
+    * a word right after a determiner or possessive that is tagged as a verb,
+      or as an adjective with no noun after it, is the noun phrase's head
+      noun when WordNet knows it as a noun ("a break", "the remote").
+    """
+    out = list(tokens)
+    for i, token in enumerate(out):
+        lower = token.text.lower()
+        if lower in FUNCTION_WORDS or not _HAS_LETTER.search(lower):
+            continue
+        j = _skip_modifiers(out, i - 1, -1)
+        before = out[j].text.lower() if j >= 0 else None
+        if (before in SUBJECT_PRONOUNS or before in MODALS or (j >= 0 and out[j].tag == "MD")) \
+                and not token.tag.startswith(("VB", "MD")) and morph.has(lower, "v"):
+            out[i] = Token(token.text, "VBP" if before not in MODALS else "VB")
+            continue
+        sentence_start = j < 0 or out[j].tag in (".", ":") or before == "please"
+        nxt = out[i + 1] if i + 1 < len(out) else None
+        if sentence_start and nxt is not None and not token.tag.startswith(("VB", "MD")) and \
+                (nxt.tag in ("DT", "PRP", "PRP$") or nxt.text.lower() in ("me", "us", "some", "the", "my", "a")) \
+                and morph.has(lower, "v"):
+            out[i] = Token(token.text, "VB")
+            continue
+        if token.tag in ("VBN", "VBD") and before is not None and \
+                morph.lemma(before, "v") in LINKING_VERBS and morph.is_adjective(lower):
+            out[i] = Token(token.text, "JJ")
+            continue
+        if i > 0 and out[i - 1].tag in ("DT", "PRP$") and token.tag.startswith("VB") and morph.has(lower, "n"):
+            out[i] = Token(token.text, "NN")  # "a break", "the call": a determiner opens a noun phrase
+            continue
+        if i > 0 and out[i - 1].tag in ("DT", "PRP$") and token.tag.startswith("JJ") and morph.has(lower, "n") and \
+                (nxt is None or not nxt.tag.startswith(("NN", "JJ"))):
+            out[i] = Token(token.text, "NN")  # "the dark", "the remote": the phrase needs its head noun
+    return out
+
+
+def _is_linking(tokens: list[Token], i: int, morph: Morphology) -> bool:
+    """A linking verb whose complement (adverbs between) is an adjective: it carries no content of its own."""
+    j = _skip_modifiers(tokens, i + 1, 1)
+    return j < len(tokens) and tokens[j].tag.startswith("JJ")
+
+
+def analyze(utterance: str, morphology: Morphology | None = None, *, grammar: bool = True) -> Analysis:
+    """Tokens, tags, content words and lemmas of ``utterance`` (see the module rules).
+
+    ``grammar=False`` skips the closed-class and clause rules (contractions,
+    function words, tag repairs, linking verbs): the front end as it was
+    before issue 11, kept so ``bench.tagger_eval`` can measure what they add.
+    """
     text = clean_utterance(utterance)
     tokenizer_name, tokenize = _tokenizer()
     tagger_name, tag = _tagger()
-    tokens = tuple(Token(t, p) for t, p in tag(tokenize(text)))
     morph = morphology or _default_morphology()
+    words_in = tokenize(text)
+    if grammar:
+        words_in = expand_contractions(words_in)
+    tokens_list = [Token(t, p) for t, p in tag(words_in)]
+    if grammar:
+        tokens_list = repair_tags(tokens_list, morph)
+    tokens = tuple(tokens_list)
     words: list[ContentWord] = []
-    for token in tokens:
+    for i, token in enumerate(tokens):
         pos = _content_pos(token.tag)
         if pos is None or not _HAS_LETTER.search(token.text):
             continue
         lower = token.text.lower()
-        lemma = morph.lemma(lower, pos)
+        if grammar and (lower in FUNCTION_WORDS or lower in MODALS or lower in CONTRACTIONS):
+            continue
+        if grammar and lower == "bit" and i > 0 and tokens[i - 1].text.lower() == "a" and \
+                i + 1 < len(tokens) and tokens[i + 1].tag.startswith("JJ"):
+            continue  # "a bit cold": a degree modifier, not a piece
+        lemma = lower if (grammar and pos == "a" and morph.is_adjective(lower)) else morph.lemma(lower, pos)
         if pos == "v" and lemma in AUXILIARY_LEMMAS:
             continue
+        if grammar and pos == "v" and lemma in LINKING_VERBS and _is_linking(tokens_list, i, morph):
+            continue
         terms = [lemma]
+        term_pos = [pos]
         if pos == "a":
-            terms += morph.derived(lemma, "a", "n")
+            derived = morph.derived(lemma, "a", "n")
+            terms += derived
+            term_pos += ["n"] * len(derived)
         elif pos == "n" and lemma.endswith("ing"):
-            terms += morph.derived(lemma, "n", "v")
-        words.append(ContentWord(token.text, lemma, pos, token.tag, tuple(dict.fromkeys(terms))))
+            derived = morph.derived(lemma, "n", "v")
+            terms += derived
+            term_pos += ["v"] * len(derived)
+        seen: dict[str, str] = {}
+        for t, p in zip(terms, term_pos):
+            seen.setdefault(t, p)
+        words.append(ContentWord(token.text, lemma, pos, token.tag, tuple(seen), tuple(seen.values())))
     notes = () if words else ("no nouns, verbs or adjectives found",)
     return Analysis(utterance, text, tokens, tuple(words), tokenizer_name, tagger_name, notes)
 

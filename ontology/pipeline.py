@@ -87,7 +87,7 @@ def understand(
     scorer = scorer or Scorer(memory, measure)
     items = tuple(scene.categories)
     item_terms = [scorer.item_term(i) for i in items]
-    word_terms = {t: scorer.word_term(t) for w in analysis.words for t in w.terms}
+    word_terms = {t: scorer.word_term(t, w.pos_of(t)) for w in analysis.words for t in w.terms}
     scorer.preload(rows=list(word_terms.values()), columns=item_terms)
     pairs: list[ScoredPair] = []
     chosen_terms: dict[str, str] = {}
@@ -118,10 +118,11 @@ def understand(
         # A walk can start from the whole remark at once (UKB's context
         # personalisation): each content word's terms share one word's mass, so
         # a generic verb ("make") cannot outvote the word that carries the need.
-        seeds: dict[str, float] = {}
+        seeds: dict[Any, float] = {}
         for word in analysis.words:
             for text in word.terms:
-                seeds[text] = seeds.get(text, 0.0) + 1.0 / (len(word.terms) * len(analysis.words))
+                term = word_terms[text]
+                seeds[term] = seeds.get(term, 0.0) + 1.0 / (len(word.terms) * len(analysis.words))
         walk = scorer.context_walk(seeds)
         row = scorer.scores(walk, item_terms)
         choice_pairs = [ScoredPair(CONTEXT_WORD, name, row[term.text]) for name, term in zip(items, item_terms)]

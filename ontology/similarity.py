@@ -133,6 +133,7 @@ class Term:
     text: str
     synsets: tuple[str, ...] = ()  # NLTK names, when objects.ttl names the sense
     concepts: tuple[str, ...] = ()  # ConceptNet texts
+    pos: str | None = None  # a word's part of speech in its sentence (n/v/a): only those senses are walked
 
 
 class Scorer:
@@ -161,8 +162,9 @@ class Scorer:
                     (concept.concept,) if concept.concept else ())
 
     @staticmethod
-    def word_term(word: str) -> Term:
-        return Term(vocab.normalise_word(word))
+    def word_term(word: str, pos: str | None = None) -> Term:
+        """A word to score; with ``pos`` (the part of speech its sentence gives) only those senses count."""
+        return Term(vocab.normalise_word(word), pos=pos)
 
     # -- profiles: whatever a measure compares (a set, a weighted set, a walk)
     #
@@ -206,6 +208,13 @@ class Scorer:
         less often the virus, hardly ever "lacking originality".  When the word
         is also a ConceptNet concept, that concept gets as much mass as all the
         synsets together: the two sources are trusted alike.
+
+        With ``term.pos`` (the part of speech the sentence gives the word) only
+        the senses of that part of speech restart the walk - unless WordNet has
+        none of them, when the tagger is the likelier to be wrong and every
+        sense counts - and the part-of-speech-less ConceptNet concept keeps the
+        share of the word's tagged uses that part of speech has (see the
+        comment below; docs/tagger.md).
         """
         from htask.ontology import ppr
 
@@ -215,10 +224,24 @@ class Scorer:
         else:
             graph = ppr.load_graph(self.memory)  # it carries every word's senses and tag counts
             seeds = {}
-            for synset, count in graph.word_senses(vocab.word(term.text)):
+            every = 0.0
+            senses = graph.word_senses(vocab.word(term.text))
+            pos = term.pos if any(_pos_letter(vocab.synset_parts(s)[1]) == term.pos for s, _ in senses) else None
+            for synset, count in senses:
+                every += count + 1.0
+                if pos is not None and _pos_letter(vocab.synset_parts(synset)[1]) != pos:
+                    continue
                 seeds[synset] = seeds.get(synset, 0.0) + count + 1.0
             if vocab.concept(term.text) in graph.index:
-                seeds[vocab.concept(term.text)] = sum(seeds.values()) or 1.0
+                # ConceptNet 4's concepts carry no part of speech.  The rule: a concept is the
+                # word in its usual reading, so it is trusted in proportion to how often the
+                # word is used in the sentence's part of speech (WordNet's tag counts, plus
+                # one per sense): "jam" said as a verb brings the concept (mostly the fruit
+                # spread) at the verb's share of the word's uses only.
+                share = (sum(seeds.values()) / every) if (pos is not None and every) else 1.0
+                seeds[vocab.concept(term.text)] = (sum(seeds.values()) or 1.0) * share if share else 0.0
+                if not seeds[vocab.concept(term.text)]:
+                    del seeds[vocab.concept(term.text)]
         total = sum(seeds.values())
         return {iri: w / total for iri, w in seeds.items()} if total else {}
 
@@ -263,11 +286,13 @@ class Scorer:
         for term, walk in zip(todo, walks):
             self._profiles[("column", term)] = walk
 
-    def context_walk(self, words: Mapping[str, float]) -> Any:
-        """``ppr`` only: the walk from several words at once (word -> seed weight); None when none is known."""
+    def context_walk(self, words: Mapping[str | Term, float]) -> Any:
+        """``ppr`` only: the walk from several words (text or :class:`Term`) at once, each with a seed weight;
+        None when none is known."""
         from htask.ontology import walk_scoring
 
-        return walk_scoring.combine([(weight, self.row_profile(self.word_term(text))) for text, weight in words.items()])
+        return walk_scoring.combine([(weight, self.row_profile(w if isinstance(w, Term) else self.word_term(w)))
+                                     for w, weight in words.items()])
 
     def scores(self, row: Any, items: Sequence[Term]) -> dict[str, float | None]:
         """The measure between one row profile (a word's, or a whole remark's walk) and each item."""
@@ -341,6 +366,11 @@ class Scorer:
             scores = {k: (None if v is None else _clean(v)) for k, v in scores.items()}
             rows.append(ScoreRow(word, scores, best_item(scores)))
         return ScoreTable(self.measure, tuple(items), tuple(rows), unknown_items)
+
+
+def _pos_letter(pos: str) -> str:
+    """WordNet's satellite adjectives (``s``) are adjectives (``a``)."""
+    return "a" if pos == "s" else pos
 
 
 def _clean(value: float) -> float:

@@ -64,3 +64,75 @@ def test_control_characters_become_spaces() -> None:
 def test_other_languages_are_analysed_without_crashing(text: str) -> None:
     result = analyze(text)
     assert result.tokens  # tokenised, tagged; their words are unknown to the store later
+
+
+# --------------------------------------------------------------------------- issue 11: grammar rules
+
+
+def pos_of(text: str) -> dict[str, str]:
+    return {w.text.lower(): w.pos for w in analyze(text).words}
+
+
+def test_contractions_are_expanded_and_dropped_as_auxiliaries() -> None:
+    result = analyze("I'm tired and we're late")
+    assert "am" in [t.text for t in result.tokens] and "are" in [t.text for t in result.tokens]
+    assert all(not w.text.startswith("'") for w in result.words)
+    assert [t.text for t in analyze("It's late").tokens][:2] == ["It", "is"]
+    assert [t.text for t in analyze("Let's go").tokens][:2] == ["Let", "us"]
+    assert "not" in [t.text for t in analyze("I can't sleep").tokens]
+
+
+def test_function_words_are_never_content_words() -> None:
+    lemmas_found = lemmas("Please give me something for my sister")
+    assert "please" not in lemmas_found and "something" not in lemmas_found
+    assert "sister" in lemmas_found
+
+
+def test_the_verb_after_a_subject_pronoun_or_modal_is_a_verb() -> None:
+    assert pos_of("They love old films")["love"] == "v"
+    assert pos_of("We could use a hand")["use"] == "v"
+
+
+def test_sentence_initial_imperative_is_a_verb() -> None:
+    assert pos_of("Wash the dishes")["wash"] == "v"
+
+
+def test_past_participle_after_a_linking_verb_is_the_wordnet_adjective() -> None:
+    word = next(w for w in analyze("The children seem bored").words if w.text == "bored")
+    assert (word.pos, word.lemma) == ("a", "bored")
+    assert "seem" not in lemmas("The children seem bored")  # a linking verb carries no content
+    assert pos_of("We are moving to Spain")["moving"] == "v"  # progressive, not an adjective
+
+
+def test_the_head_of_a_noun_phrase_is_a_noun() -> None:
+    assert pos_of("I need a break")["break"] == "n"
+
+
+def test_grammar_off_is_the_old_front_end() -> None:
+    assert any(w.text == "'m" for w in analyze("I'm tired", grammar=False).words)
+    assert not any(w.text == "'m" for w in analyze("I'm tired").words)
+
+
+def test_derived_terms_carry_their_own_part_of_speech() -> None:
+    word = analyze("I am thirsty").words[0]
+    assert word.pos_of("thirsty") == "a" and word.pos_of("thirst") == "n"
+
+
+@pytest.mark.slow
+def test_seeds_keep_the_sentences_part_of_speech(request: pytest.FixtureRequest) -> None:
+    """A verb walks from verb senses only; the POS-less ConceptNet concept keeps the verb's share of uses."""
+    from _store_access import store_location
+
+    from htask.ontology import vocab
+    from htask.ontology.similarity import Scorer
+    from htask.ontology.store import open_memory
+
+    scorer = Scorer(open_memory(store_location(request, "conceptnet"), build_if_missing=False), "ppr")
+    every = scorer.seeds(scorer.word_term("jam"))
+    verb = scorer.seeds(scorer.word_term("jam", "v"))
+    synsets = [iri for iri in verb if iri.startswith(vocab.WN) and not iri.startswith(vocab.WN_SENSE)]
+    assert synsets and all(vocab.synset_parts(iri)[1] == "v" for iri in synsets)
+    concept = vocab.concept("jam")
+    assert concept in every and verb.get(concept, 0.0) < every[concept]
+    # a part of speech WordNet does not have for the word: the tagger is wrong, every sense counts
+    assert scorer.seeds(scorer.word_term("jam", "a")) == every
