@@ -12,6 +12,8 @@ objects:
     instances: [Milk]
   - category: cream
     instances: [Cream]
+# The verbs a request for this skill uses (describes the skill; a request whose verb no skill lists is declined).
+verbs: [make, brew, pour, prepare, fix, serve, bring, get, give, fetch, have]
 replies:
   accept: "I'll make you a coffee."
   accept_feeling: "You sound {feeling}. I'll make you a coffee."

@@ -50,6 +50,7 @@ def compile_document(doc: SourceDocument) -> SkillTree:
         description=data.get("description", ""),
         objects=objects,
         replies=dict(data["replies"]),
+        verbs=tuple(data.get("verbs", ())),
         root=compile_node(data["task"], ROOT_ID, category_of),
         source=doc.path,
     )

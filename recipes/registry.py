@@ -41,6 +41,7 @@ class ValueType(str, Enum):
     VARIANT = "variant"  # one of an action's variants
     OBJECTS = "objects"  # the list of object uses
     REPLIES = "replies"  # mapping of reply template name to text
+    VERB_LIST = "verb_list"  # list of lowercase English verbs (base forms)
     NODE = "node"  # a task-tree node
 
 
@@ -48,6 +49,7 @@ PATTERNS: dict[ValueType, str] = {
     ValueType.SKILL_ID: "[a-z][a-z0-9_]*",
     ValueType.CATEGORY: "[a-z][a-z0-9_]*",
     ValueType.INSTANCE: "[A-Z][A-Za-z0-9_]*",
+    ValueType.VERB_LIST: "[a-z]+",
 }
 """Spelling rules (unanchored; the schema anchors them).  Instances start with a
 capital, places and categories do not, so ``to: Cupp`` is caught as an
@@ -59,6 +61,7 @@ SPELLING_HINTS: dict[ValueType, str] = {
     ValueType.SKILL_ID: "a lowercase identifier such as 'tea' or 'make_toast'",
     ValueType.CATEGORY: "a lowercase identifier such as 'bread' or 'ice_cream'",
     ValueType.INSTANCE: "an identifier starting with a capital letter, such as 'Cup' or 'Bread1'",
+    ValueType.VERB_LIST: "a lowercase English verb in its base form, such as 'make' or 'brew'",
 }
 
 
@@ -127,6 +130,9 @@ DOCUMENT_FIELDS: tuple[FieldSpec, ...] = (
     FieldSpec("description", ValueType.TEXT, False, "What the skill does, in a sentence.", ""),
     FieldSpec("objects", ValueType.OBJECTS, True, "The object categories the skill uses and their instance names."),
     FieldSpec("replies", ValueType.REPLIES, True, "What the robot says when it takes on, finishes or fails the skill."),
+    FieldSpec("verbs", ValueType.VERB_LIST, False,
+              "The verbs a request for this skill may use (e.g. [make, brew]): a request whose verb no skill lists "
+              "is declined.", ()),
     FieldSpec("task", ValueType.NODE, True, "The task tree: one node."),
 )
 

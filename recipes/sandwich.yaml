@@ -13,6 +13,8 @@ objects:
     instances: [Lettuce]
   - category: cheese
     instances: []     # the skill is about cheese too, though the paper's tree does not move it
+# The verbs a request for this skill uses (describes the skill; a request whose verb no skill lists is declined).
+verbs: [make, prepare, fix, build, assemble, serve, bring, get, give, fetch, have]
 replies:
   accept: "I'll make you a sandwich."
   accept_feeling: "You sound {feeling}. I'll make you a sandwich."

@@ -46,6 +46,8 @@ def value_schema(vtype: ValueType) -> dict[str, Any]:
         ValueType.DESTINATION: {"anyOf": [_ref("instance"), _ref("place")]},
         ValueType.OBJECTS: {"type": "array", "minItems": 1, "items": _ref("object_use")},
         ValueType.REPLIES: _ref("replies"),
+        ValueType.VERB_LIST: {"type": "array", "uniqueItems": True,
+                              "items": {"type": "string", "pattern": _anchored(reg.PATTERNS[ValueType.VERB_LIST])}},
         ValueType.NODE: _ref("node"),
     }
     return dict(table[vtype])

@@ -10,6 +10,8 @@ objects:
     instances: [Tea]
   - category: sugar
     instances: [Sugar]
+# The verbs a request for this skill uses (describes the skill; a request whose verb no skill lists is declined).
+verbs: [make, brew, pour, prepare, fix, serve, bring, get, give, fetch, have]
 replies:
   accept: "I'll make you a cup of tea."
   accept_feeling: "You sound {feeling}. I'll make you a cup of tea."

@@ -72,6 +72,7 @@ class SkillTree:
     replies: dict[str, str]
     root: TaskNode
     source: str = "<memory>"
+    verbs: tuple[str, ...] = ()  # verbs a request for the skill may use ("make", "brew"); see the recipe format
     extra: dict[str, object] = field(default_factory=dict)
 
     @property

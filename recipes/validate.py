@@ -117,10 +117,25 @@ class RecipeChecker:
             self._objects_readable = False
         if "replies" in data:
             self.replies(data["replies"])
+        if "verbs" in data:
+            self.verbs(data["verbs"])
         if "task" in data:
             self.node(data["task"], ("task",), 1)
         self.problems.sort(key=lambda d: (d.position.line, d.position.col))
         return self.problems
+
+    def verbs(self, value: Any) -> None:
+        """A list of distinct lowercase verbs."""
+        if not isinstance(value, list):
+            self.err(("verbs",), f"'verbs' must be a list of verbs, got {describe(value)}")
+            return
+        seen: set[str] = set()
+        for i, verb in enumerate(value):
+            if self.spelt(verb, ValueType.VERB_LIST, ("verbs", i), "verbs") is None:
+                continue
+            if verb in seen:
+                self.err(("verbs", i), f"verb '{verb}' is listed twice")
+            seen.add(verb)
 
     def format(self, value: Any) -> None:
         if type(value) is not int or value != reg.FORMAT_VERSION:
