@@ -76,6 +76,8 @@ MIN_RATIO_SAMPLES = 20
 """Fewer random lemmas than this relating to two skills: too little data to set a margin; it stays off."""
 
 ACT = "act"
+OFFER = "offer"  # one yes/no question about the single likely skill
+DECLINE = "decline"  # the remark asks for an action no skill does
 ASK_LOW = "ask_low_score"
 ASK_CLOSE = "ask_too_close"
 ASK_NOTHING = "ask_no_choice"
@@ -115,7 +117,7 @@ class Thresholds:
 class Decision:
     """Whether to act, on which skill, and otherwise what to ask or say."""
 
-    kind: str  # ACT, ASK_LOW, ASK_CLOSE, ASK_NOTHING or MISSING
+    kind: str  # ACT, OFFER, ASK_LOW, ASK_CLOSE, ASK_NOTHING, DECLINE or MISSING
     skill: str | None  # the skill to start; None unless kind == ACT
     proposed: str | None  # what Algorithm 1 chose (even when not acting)
     candidates: tuple[str, ...]  # skill ids to name in a question, best first
@@ -126,6 +128,9 @@ class Decision:
     notes: tuple[str, ...] = ()
     lift: float | None = None  # ppr: the proposed skill's best lift
     min_lift: float | None = None  # ppr: the threshold it was held to
+    probability: float | None = None  # the calibrated model's P(the proposed skill is wanted)
+    evidence: dict[str, Any] | None = None  # the model's inputs (htask.agent.evidence)
+    policy: str = "lift"  # which policy decided: lift (this module), calibrated or paper (htask.agent.decision)
 
     @property
     def act(self) -> bool:
@@ -148,6 +153,9 @@ class Decision:
             "notes": list(self.notes),
             "lift": None if self.lift is None else round(self.lift, 4),
             "min_lift": None if self.min_lift is None else round(self.min_lift, 4),
+            "probability": None if self.probability is None else round(self.probability, 4),
+            "policy": self.policy,
+            **({"evidence": self.evidence} if self.evidence is not None else {}),
         }
 
 

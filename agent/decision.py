@@ -1,0 +1,226 @@
+"""Five outcomes, one decision: act, offer, ask, decline, or say what is missing.
+
+Policies (``--policy``):
+
+``calibrated`` (default)
+    In this order:
+
+    1. **missing** - the remark names a skill, or an object of a skill, that
+       this table cannot serve, and names no skill it can ("a latte, please"
+       with no coffee here): the robot says what it lacks and what it can do;
+    2. **decline** - the remark is a request whose verb no recipe lists
+       ("wash the dishes") and names no skill's object: it says so, and what
+       it can do;
+    3. otherwise Algorithm 1 proposes a skill - the one the remark names when
+       it names exactly one that this table can serve and is not negated - and
+       the calibrated model (:mod:`htask.agent.model`, over the evidence of
+       :mod:`htask.agent.evidence`) gives the probability that it is wanted:
+       **act** from ``act_at``, **offer** from ``offer_at``, **ask** below;
+    4. a skill to act on whose objects are not all on the table is
+       **missing**, as before.
+
+    ``act_at``, ``offer_at`` and the weights come from
+    ``agent/data/decision.json``, written by ``python -m bench.calibrate_decision``
+    (docs/decision.md): cross-validated on the development remarks, the
+    thresholds minimise the documented per-outcome costs.
+
+``paper``
+    Algorithm 1 exactly as published: act on the skill of the best object.
+    (A skill whose objects are not on the table still is not started: the run
+    could not happen.)
+
+``lift``
+    The previous policy (:func:`htask.ontology.policy.decide`): a lift bar
+    and a runner-up ratio, act or ask.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from htask.agent.evidence import FEATURES, Evidence, gather, named_skills
+from htask.agent.model import Logistic
+from htask.core.errors import InvalidInput, check_choice
+from htask.ontology import policy as lift_policy
+from htask.ontology.policy import (ACT, ASK_LOW, ASK_NOTHING, DECLINE, MISSING, OFFER, Decision, Thresholds,
+                                   missing_instances)
+
+if TYPE_CHECKING:  # pragma: no cover
+    from htask.ontology.pipeline import Understanding
+    from htask.recipes.scene import Scene
+    from htask.recipes.tree import SkillTree
+
+CALIBRATED = "calibrated"
+PAPER = "paper"
+LIFT = "lift"
+POLICIES = (CALIBRATED, PAPER, LIFT)
+DEFAULT_POLICY = CALIBRATED
+MODEL_FORMAT = 1
+
+
+@dataclass(frozen=True)
+class DecisionModel:
+    """The fitted model and its two thresholds, for one store kind and measure."""
+
+    logistic: Logistic
+    act_at: float
+    offer_at: float
+    store: str
+    measure: str
+    provenance: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"store": self.store, "measure": self.measure, "features": list(self.logistic.features),
+                "weights": self.logistic.to_json(), "act_at": round(self.act_at, 6),
+                "offer_at": round(self.offer_at, 6), **self.provenance}
+
+
+def model_path() -> Path:
+    return Path(str(resources.files("htask.agent").joinpath("data", "decision.json")))
+
+
+@lru_cache(maxsize=4)
+def _read(path: str) -> dict[str, Any]:
+    try:
+        doc = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        raise InvalidInput(f"{path}: cannot read the decision model: {exc}") from None
+    if not isinstance(doc, dict) or doc.get("format") != MODEL_FORMAT or not isinstance(doc.get("models"), list):
+        raise InvalidInput(f"{path}: not a decision model file (format {MODEL_FORMAT})")
+    return doc
+
+
+def model_of(entry: Mapping[str, Any]) -> DecisionModel:
+    features = tuple(entry["features"])
+    if features != FEATURES:
+        raise InvalidInput(f"the decision model was fitted on features {features}, this htask computes {FEATURES}: "
+                           "rerun python -m bench.calibrate_decision --write")
+    weights = tuple(float(entry["weights"][f]) for f in features)
+    extra = {k: v for k, v in entry.items() if k not in ("store", "measure", "features", "weights", "act_at", "offer_at")}
+    return DecisionModel(Logistic(features, weights), float(entry["act_at"]), float(entry["offer_at"]),
+                         str(entry["store"]), str(entry["measure"]), extra)
+
+
+def load_model(measure: str, manifest: Mapping[str, Any] | None, path: Path | None = None) -> DecisionModel | None:
+    """The calibrated model for this measure and store kind, or None when there is none."""
+    source = path or model_path()
+    if not source.exists():
+        return None
+    key = lift_policy.store_key(manifest)
+    for entry in _read(str(source))["models"]:
+        if entry.get("measure") == measure and entry.get("store") == key:
+            return model_of(entry)
+    return None
+
+
+def check_policy(name: str) -> None:
+    check_choice("policy", name, POLICIES)
+
+
+def _possible(recipes: Mapping[str, SkillTree], scene: Scene) -> list[str]:
+    return [s for s in sorted(recipes) if not missing_instances(recipes[s], scene)]
+
+
+def decide(
+    understanding: Understanding,
+    scene: Scene,
+    recipes: Mapping[str, SkillTree],
+    thresholds: Thresholds,
+    model: DecisionModel | None,
+    policy: str = DEFAULT_POLICY,
+) -> Decision:
+    """The outcome of the module docstring's ``policy`` for one understood remark."""
+    check_policy(policy)
+    if policy == LIFT:
+        return lift_policy.decide(understanding, scene, recipes, thresholds)
+    if policy == PAPER:
+        return _paper(understanding, scene, recipes)
+    prep = prepare(understanding, scene, recipes, thresholds)
+    if prep.early is not None:
+        return replace(prep.early, policy=policy)
+    base, proposed, evidence, info, possible = prep.base, prep.proposed, prep.evidence, prep.evidence.to_json(), prep.possible
+    if proposed is None:
+        return replace(base, kind=ASK_NOTHING, skill=None, evidence=info, policy=policy)
+    if model is None:
+        return replace(base, notes=base.notes + ("no calibrated decision model for this store: the lift policy decided",),
+                       evidence=info, policy=LIFT)
+    p = model.logistic.probability(evidence.vector())
+    ranked = [s for s in sorted(possible, key=lambda s: (-base.skill_scores.get(s, 0.0), s))]
+    if p >= model.act_at or p >= model.offer_at:
+        missing = missing_instances(recipes[proposed], scene)
+        if missing:
+            names = ", ".join(f"{i} ({c})" for i, c in missing)
+            return Decision(MISSING, None, proposed, (), base.skill_scores, base.ratio, tuple(missing),
+                            reason=f"the scene has no {names} for the {proposed} skill", lift=base.lift,
+                            min_lift=base.min_lift, probability=p, evidence=info, policy=policy)
+        if p >= model.act_at:
+            return Decision(ACT, proposed, proposed, (proposed,), base.skill_scores, base.ratio,
+                            reason=f"P(wanted) = {p:.2f}, at or above {model.act_at:.2f}: act", lift=base.lift,
+                            min_lift=base.min_lift, probability=p, evidence=info, policy=policy)
+        return Decision(OFFER, None, proposed, (proposed,), base.skill_scores, base.ratio,
+                        reason=f"P(wanted) = {p:.2f}: at least {model.offer_at:.2f} to offer, "
+                               f"{model.act_at:.2f} to act", lift=base.lift, min_lift=base.min_lift,
+                        probability=p, evidence=info, policy=policy)
+    candidates = [proposed] + [s for s in ranked if s != proposed]
+    return Decision(ASK_LOW, None, proposed, tuple(c for c in candidates if c in possible), base.skill_scores,
+                    base.ratio, reason=f"P(wanted) = {p:.2f}, below {model.offer_at:.2f} to offer: ask",
+                    lift=base.lift, min_lift=base.min_lift, probability=p, evidence=info, policy=policy)
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """Everything before the model: an early outcome (missing by name, decline), or the proposal and its evidence."""
+
+    early: Decision | None
+    proposed: str | None
+    evidence: Evidence
+    base: Decision  # the lift policy's decision, for its skill scores, ratio and lift
+    possible: list[str]
+
+
+def prepare(understanding: Understanding, scene: Scene, recipes: Mapping[str, SkillTree],
+            thresholds: Thresholds) -> Prepared:
+    """Steps 1-3 of the calibrated policy up to the model (shared by :func:`decide` and the calibration)."""
+    possible = _possible(recipes, scene)
+    named = named_skills(understanding, recipes)
+    serve = [s for s in named if s in possible]
+    evidence = gather(understanding, recipes, thresholds)
+    base = lift_policy.decide(understanding, scene, recipes, thresholds)
+    if named and not serve:
+        early = Decision(MISSING, None, named[0], tuple(possible), {}, None,
+                         tuple((s, s) for s in named if s not in possible)[:1],
+                         reason=f"the remark names the {named[0]} skill, which this table cannot serve",
+                         evidence=evidence.to_json())
+        return Prepared(early, named[0], evidence, base, possible)
+    if evidence.other_action and not named:
+        early = Decision(DECLINE, None, understanding.choice.skill, tuple(possible), {}, None,
+                         reason=f"the request's verb '{evidence.form.verb}' is none that a skill lists",
+                         evidence=evidence.to_json())
+        return Prepared(early, understanding.choice.skill, evidence, base, possible)
+    proposed = understanding.choice.skill
+    if len(serve) == 1 and not evidence.form.negated and serve[0] != proposed:
+        proposed = serve[0]
+        evidence = gather(understanding, recipes, thresholds, proposed=proposed)
+    return Prepared(None, proposed, evidence, base, possible)
+
+
+def _paper(understanding: Understanding, scene: Scene, recipes: Mapping[str, SkillTree]) -> Decision:
+    """Algorithm 1 as published: the best object's skill, always."""
+    skill = understanding.choice.skill
+    if skill is None or skill not in recipes:
+        return Decision(ASK_NOTHING, None, None, tuple(_possible(recipes, scene)), {}, None,
+                        reason=understanding.choice.reason or "no skill was chosen", policy=PAPER)
+    missing = missing_instances(recipes[skill], scene)
+    if missing:
+        names = ", ".join(f"{i} ({c})" for i, c in missing)
+        return Decision(MISSING, None, skill, (), {}, None, tuple(missing),
+                        reason=f"the scene has no {names} for the {skill} skill", policy=PAPER)
+    return Decision(ACT, skill, skill, (skill,), {}, None, reason=understanding.choice.reason, policy=PAPER)
+
+

@@ -1,0 +1,179 @@
+"""The evidence a decision weighs, as numbers: what the remark is about, how clearly, and how it was said.
+
+One :class:`Evidence` per understood remark on one table:
+
+* ``lift``: how many times more related than chance the proposed skill's
+  best object is (:mod:`htask.ontology.background`), as the log of its ratio to
+  the bar that unrelated random words reach one time in twenty on a table
+  with this many objects (``ontology/data/policy.json``), so one number
+  means the same on every table;
+* ``lead``: how far the proposed skill leads the runner-up (log of best over
+  second best score);
+* ``known``: how many content words the semantic memory knows;
+* ``names``: whether the remark names one of the proposed skill's objects or
+  the skill itself (a noun whose WordNet sense is, or is a kind of, the
+  object's sense: "espresso" names coffee), and whether it names another
+  skill's; the robot's own objects and skills are the only project-written
+  knowledge here;
+* the remark's form (:mod:`htask.agent.form`) and whether it is negated;
+* ``other_action``: a request whose verb no recipe lists.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import TYPE_CHECKING, Any
+
+from htask.agent.form import FORMS, Form, remark_form
+
+if TYPE_CHECKING:  # pragma: no cover
+    from htask.ontology.pipeline import Understanding
+    from htask.ontology.policy import Thresholds
+    from htask.recipes.tree import SkillTree
+
+FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "names_other", "negated", "other_action") + tuple(
+    f"form_{f}" for f in FORMS if f != "narration")
+"""The model's inputs, in order (narration is the form the others are measured against)."""
+MAX_LEAD = 3.0
+MAX_KNOWN = 4
+MIN_LIFT_RATIO = 1e-3
+SENSE_DEPTH = 2
+"""A noun names an object through its first senses only: a rare sense should not make "cup" a trophy."""
+
+
+@dataclass(frozen=True)
+class Evidence:
+    """The numbers of one remark on one table, and the facts behind them."""
+
+    proposed: str | None
+    form: Form
+    lift: float  # log(lift / bar); 0 when there is no lift (set measures) or no proposal
+    lead: float
+    known: int
+    named: tuple[str, ...]  # skills the remark names (by an object or the skill's own name), in remark order
+    other_action: bool
+    values: tuple[float, ...] = field(default=())
+
+    def vector(self) -> list[float]:
+        return list(self.values)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"form": self.form.to_json(), "lift": round(self.lift, 4), "lead": round(self.lead, 4),
+                "known": self.known, "named": list(self.named), "other_action": self.other_action,
+                "features": {n: round(v, 4) for n, v in zip(FEATURES, self.values)}}
+
+
+@lru_cache(maxsize=64)
+def _synset_closure(name: str) -> frozenset[str]:
+    from htask.ontology.wordnet_source import open_wordnet
+
+    synset = open_wordnet().synset(name)
+    return frozenset({synset.name()} | {h.name() for h in synset.closure(lambda s: s.hypernyms() + s.instance_hypernyms())})
+
+
+@lru_cache(maxsize=8192)
+def _noun_senses_closure(lemma: str) -> frozenset[str]:
+    """Every synset that the first senses of the noun ``lemma`` are, or are kinds of."""
+    from htask.ontology.wordnet_source import open_wordnet
+
+    out: set[str] = set()
+    for synset in open_wordnet().synsets(lemma, pos="n")[:SENSE_DEPTH]:
+        out |= _synset_closure(synset.name())
+    return frozenset(out)
+
+
+def skill_names(recipes: Mapping[str, SkillTree]) -> dict[str, tuple[set[str], set[str]]]:
+    """Skill -> (words that name it: its id and categories, the WordNet synsets of its objects and of its id)."""
+    from htask.ontology.objects import load_object_concepts
+    from htask.ontology.wordnet_source import open_wordnet
+
+    concepts = load_object_concepts()
+    wn = open_wordnet()
+    out: dict[str, tuple[set[str], set[str]]] = {}
+    for skill, tree in recipes.items():
+        words = {skill} | set(tree.categories)
+        synsets = {concepts[c].synset for c in tree.categories if c in concepts and concepts[c].synset}
+        own = wn.synsets(skill, pos="n")
+        if own:
+            synsets.add(own[0].name())
+        out[skill] = (words, {s for s in synsets if s})
+    return out
+
+
+def named_skills(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> tuple[str, ...]:
+    """The skills whose objects (or own names) the remark's nouns name, in the order they are named.
+
+    In "a cup of coffee" the measure noun before *of* gives way to the noun after it
+    (a partitive construction names its contents).
+    """
+    names = skill_names(recipes)
+    tokens = [t.text.lower() for t in understanding.analysis.tokens]
+    nouns = [w for w in understanding.analysis.words if w.pos == "n"]
+    found: list[tuple[str, str]] = []  # (noun text, skill)
+    for word in nouns:
+        closure = _noun_senses_closure(word.lemma)
+        for skill in sorted(names):
+            words, synsets = names[skill]
+            if word.lemma in words or closure & synsets:
+                found.append((word.text.lower(), skill))
+    texts = [t for t, _ in found]
+    partitive = set()
+    for i, tok in enumerate(tokens[:-2]):
+        if tok in texts and tokens[i + 1] == "of" and any(t in texts for t in tokens[i + 2:i + 4]):
+            partitive.add(tok)
+    return tuple(dict.fromkeys(s for t, s in found if t not in partitive))
+
+
+def listed_verbs(recipes: Mapping[str, SkillTree]) -> set[str]:
+    return {v for tree in recipes.values() for v in tree.verbs}
+
+
+def skill_scores(understanding: Understanding, uses: Mapping[str, Sequence[str]]) -> dict[str, float]:
+    """Each skill's best score over the pairs Algorithm 1 chose from."""
+    from htask.ontology.pipeline import CONTEXT_WORD
+    from htask.ontology.policy import skill_bests
+
+    pairs = [p for p in understanding.pairs if p.word == CONTEXT_WORD] or list(understanding.pairs)
+    row: dict[str, float | None] = {}
+    for pair in pairs:
+        if pair.score is not None and (row.get(pair.item) is None or pair.score > row[pair.item]):  # type: ignore[operator]
+            row[pair.item] = pair.score
+    return skill_bests(row, uses)
+
+
+def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thresholds: Thresholds,
+           proposed: str | None = None) -> Evidence:
+    """The evidence of the module docstring for one understood remark.
+
+    ``proposed`` overrides Algorithm 1's skill (the decision does so when the
+    remark names one skill that the table can serve).
+    """
+    from htask.ontology.policy import skill_bests
+
+    uses = {skill: tuple(dict.fromkeys(t.categories)) for skill, t in recipes.items()}
+    proposed = proposed or understanding.choice.skill
+    bests = skill_scores(understanding, uses)
+    lift = 0.0
+    candidates = [i for i, v in understanding.lifts.items() if v is not None and any(i in c for c in uses.values())]
+    if proposed is not None and candidates:
+        value = skill_bests(understanding.lifts, uses).get(proposed)
+        bar = thresholds.min_lift_for(len(candidates))
+        if value is not None and bar:
+            lift = math.log(max(value, MIN_LIFT_RATIO) / bar)
+    lead = 0.0
+    if proposed is not None and bests.get(proposed, 0.0) > 0:
+        others = [v for k, v in bests.items() if k != proposed]
+        second = max(others, default=0.0)
+        lead = MAX_LEAD if second <= 0 else min(MAX_LEAD, math.log(bests[proposed] / second))
+    known = len([w for w in understanding.analysis.words if w.lemma not in understanding.unknown_words])
+    form = remark_form(understanding.analysis)
+    named = named_skills(understanding, recipes)
+    other_action = form.kind == "request" and form.verb is not None and form.verb not in listed_verbs(recipes)
+    values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN,
+              float(proposed is not None and proposed in named),
+              float(any(s != proposed for s in named)), float(form.negated), float(other_action)]
+    values += [float(form.kind == f) for f in FORMS if f != "narration"]
+    return Evidence(proposed, form, lift, lead, known, named, other_action, tuple(values))

@@ -1,0 +1,210 @@
+"""Fit the decision model on the development remarks: ``agent/data/decision.json``.
+
+``python -m bench.calibrate_decision [--store DIR] [--write]``
+
+The procedure (docs/decision.md), rerunnable and seeded:
+
+1. every development remark (``bench/data/remarks.tsv`` minus its held-out
+   third) is understood on its scene and taken through the calibrated
+   policy's steps before the model (:func:`htask.agent.decision.prepare`);
+   a remark that reaches the model is one training row: its evidence
+   (:mod:`htask.agent.evidence`) and whether the proposed skill is its label;
+2. the L2 penalty is the one of :data:`PENALTIES` with the lowest
+   :data:`FOLDS`-fold cross-validated log loss (folds seeded by :data:`SEED`);
+3. with that penalty, each row's out-of-fold probability is computed, and
+   the two thresholds (act from ``act_at``, offer from ``offer_at``) are the
+   pair on a grid that minimises the total of :data:`COSTS` over the rows;
+4. the weights are refitted on all rows and written with the thresholds,
+   the costs, the sample sizes and the store's key.
+
+The held-out third is never read here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from bench.remarks import NONE, Remark, development
+
+REPO = Path(__file__).resolve().parents[1]
+SCENES = {"table-1": "table-1", "coffee-table": str(REPO / "tests" / "data" / "coffee-table.yaml")}
+PENALTIES = (0.03, 0.1, 0.3, 1.0, 3.0, 10.0)
+FOLDS = 5
+SEED = 11
+GRID = tuple(round(0.02 * i, 2) for i in range(5, 50))
+COSTS = {
+    "act": {"right": 0.0, "wrong": 10.0, "none": 10.0},
+    "offer": {"right": 1.0, "wrong": 2.0, "none": 2.0},
+    "ask": {"right": 3.0, "wrong": 1.0, "none": 1.0},
+}
+"""What each outcome costs, by what the person wanted: the proposed skill (right), another skill
+(wrong), or nothing (none).  Starting a skill nobody wanted is the worst by far (objects move, the
+person must stop it); an offer costs a yes/no answer, twice that when the answer is no; an open
+question costs the person more than a yes when the robot had it right."""
+
+
+@dataclass(frozen=True)
+class Row:
+    remark: Remark
+    proposed: str | None
+    x: tuple[float, ...]
+    truth: str  # right | wrong | none
+
+
+def truth_of(label: str, proposed: str | None) -> str:
+    if label == NONE:
+        return "none"
+    return "right" if proposed == label else "wrong"
+
+
+class Bench:
+    """One store, its scorer per scene, the recipes and the lift calibration: what every remark is run through."""
+
+    def __init__(self, memory: Any) -> None:
+        from htask.ontology.policy import load_thresholds
+        from htask.ontology.similarity import Scorer
+        from htask.recipes.loader import load_builtin_recipes
+        from htask.recipes.scene import resolve_scene
+
+        self.memory = memory
+        self.recipes = load_builtin_recipes()
+        self.thresholds = load_thresholds("ppr", memory.manifest)
+        self.scenes = {name: resolve_scene(where) for name, where in SCENES.items()}
+        self.scorer = Scorer(memory, "ppr")
+
+    def understand(self, text: str, scene: str) -> Any:
+        from htask.ontology.objects import skill_uses
+        from htask.ontology.pipeline import understand
+
+        return understand(text, self.scenes[scene], self.memory, scorer=self.scorer, uses=skill_uses(self.recipes))
+
+    def prepare(self, text: str, scene: str) -> Any:
+        from htask.agent.decision import prepare
+
+        return prepare(self.understand(text, scene), self.scenes[scene], self.recipes, self.thresholds)
+
+
+def training_rows(bench: Bench, remarks: Sequence[Remark]) -> list[Row]:
+    rows = []
+    for remark in remarks:
+        prep = bench.prepare(remark.text, remark.scene)
+        if prep.early is not None or prep.proposed is None:
+            continue
+        rows.append(Row(remark, prep.proposed, tuple(prep.evidence.vector()), truth_of(remark.label, prep.proposed)))
+    return rows
+
+
+def folds_of(n: int) -> list[int]:
+    order = list(range(n))
+    random.Random(SEED).shuffle(order)
+    fold = [0] * n
+    for rank, i in enumerate(order):
+        fold[i] = rank % FOLDS
+    return fold
+
+
+def out_of_fold(rows: Sequence[Row], penalty: float) -> list[float]:
+    from htask.agent.evidence import FEATURES
+    from htask.agent.model import fit
+
+    fold = folds_of(len(rows))
+    probs = [0.0] * len(rows)
+    for k in range(FOLDS):
+        train = [r for r, f in zip(rows, fold) if f != k]
+        model = fit(FEATURES, [r.x for r in train], [int(r.truth == "right") for r in train], penalty)
+        for i, (r, f) in enumerate(zip(rows, fold)):
+            if f == k:
+                probs[i] = model.probability(r.x)
+    return probs
+
+
+def cv_log_loss(rows: Sequence[Row], penalty: float) -> float:
+    import math
+
+    probs = out_of_fold(rows, penalty)
+    eps = 1e-9
+    return -sum(math.log(max(p, eps)) if r.truth == "right" else math.log(max(1 - p, eps))
+                for r, p in zip(rows, probs)) / max(len(rows), 1)
+
+
+def outcome(p: float, act_at: float, offer_at: float) -> str:
+    return "act" if p >= act_at else "offer" if p >= offer_at else "ask"
+
+
+def best_thresholds(rows: Sequence[Row], probs: Sequence[float]) -> tuple[float, float, float]:
+    """(act_at, offer_at, total cost): the grid pair with the lowest cost (ties: the higher thresholds)."""
+    best = None
+    for act_at in GRID + (1.01,):
+        for offer_at in GRID:
+            if offer_at > act_at:
+                continue
+            cost = sum(COSTS[outcome(p, act_at, offer_at)][r.truth] for r, p in zip(rows, probs))
+            key = (cost, -act_at, -offer_at)
+            if best is None or key < best[0]:
+                best = (key, act_at, offer_at, cost)
+    assert best is not None
+    return best[1], best[2], best[3]
+
+
+def calibrate(memory: Any) -> dict[str, Any]:
+    from htask.agent.evidence import FEATURES
+    from htask.agent.model import fit
+    from htask.ontology.policy import store_key
+
+    bench = Bench(memory)
+    remarks = development()
+    rows = training_rows(bench, remarks)
+    losses = {pen: round(cv_log_loss(rows, pen), 5) for pen in PENALTIES}
+    penalty = min(PENALTIES, key=lambda pen: (losses[pen], -pen))
+    probs = out_of_fold(rows, penalty)
+    act_at, offer_at, cost = best_thresholds(rows, probs)
+    model = fit(FEATURES, [r.x for r in rows], [int(r.truth == "right") for r in rows], penalty)
+    return {
+        "store": store_key(memory.manifest), "measure": "ppr", "features": list(FEATURES),
+        "weights": model.to_json(), "act_at": act_at, "offer_at": offer_at,
+        "procedure": "python -m bench.calibrate_decision (docs/decision.md)",
+        "penalty": penalty, "cv_log_loss": {str(k): v for k, v in losses.items()},
+        "cv_cost": round(cost, 3), "costs": COSTS, "folds": FOLDS, "seed": SEED,
+        "sample": {"development_remarks": len(remarks), "rows_reaching_the_model": len(rows),
+                   "right": sum(r.truth == "right" for r in rows), "wrong": sum(r.truth == "wrong" for r in rows),
+                   "none": sum(r.truth == "none" for r in rows)},
+    }
+
+
+def write(entry: dict[str, Any]) -> Path:
+    from htask.agent.decision import MODEL_FORMAT, model_path
+
+    path = REPO / "agent" / "data" / "decision.json"
+    doc = {"format": MODEL_FORMAT, "models": []}
+    if path.exists():
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    doc["models"] = [m for m in doc["models"] if (m["store"], m["measure"]) != (entry["store"], entry["measure"])]
+    doc["models"].append(entry)
+    doc["models"].sort(key=lambda m: (m["measure"], m["store"]))
+    path.write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
+    assert model_path().name == path.name
+    return path
+
+
+def main(argv: list[str]) -> None:
+    from htask.ontology.store import open_memory
+
+    parser = argparse.ArgumentParser(prog="python -m bench.calibrate_decision", description=__doc__.split("\n")[0])
+    parser.add_argument("--store", default=None)
+    parser.add_argument("--write", action="store_true", help="write agent/data/decision.json")
+    args = parser.parse_args(argv)
+    entry = calibrate(open_memory(args.store, build_if_missing=False))
+    print(json.dumps(entry, indent=2))
+    if args.write:
+        print(f"wrote {write(entry)}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
