@@ -18,7 +18,7 @@ from bench.eval_relatedness import STATEMENTS
 
 
 def main(argv: list[str]) -> None:
-    from htask.cli.interaction import Assistant
+    from htask.agent.assistant import Assistant
     from htask.ontology.store import open_memory
     from htask.recipes.scene import resolve_scene
 

@@ -4,8 +4,8 @@ Lines come from standard input, so a conversation can be piped in
 (``printf 'I need something\\ntea, please\\n' | htask chat --robot none``).
 The prompt goes to stderr and the robot's replies to stdout; end of input
 ends the session.  The dialogue itself is
-:class:`htask.ontology.conversation.Conversation`; understanding and acting
-are :class:`htask.cli.interaction.Assistant`, the same as ``htask say``.
+:class:`htask.agent.conversation.Conversation`; understanding, deciding and acting
+are :class:`htask.agent.assistant.Assistant`, the same as ``htask say``.
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ def chat_command(
     from htask.cli.commands.language import open_store
     from htask.cli.interaction import ROBOTS, Assistant
     from htask.cli.output import stderr, stdout
-    from htask.ontology.conversation import Conversation
+    from htask.agent.conversation import Conversation
     from htask.recipes.report import render_summary
     from htask.recipes.scene import resolve_scene
 

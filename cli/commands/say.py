@@ -1,9 +1,11 @@
 """``htask say TEXT``: from a remark to a skill (and, with a robot, to the robot doing it).
 
 The understanding itself is one library call, :func:`htask.ontology.pipeline.understand`;
-the whole end-to-end path - policy, reply, robot, stage display, explanation -
-is :func:`htask.cli.interaction.run_say`, shared with ``htask chat``; this module
-only parses options.  ``--robot none`` stops after the decision; ``--robot sim``
+the decision and the reply are :mod:`htask.agent` (one dispatch with ``htask chat``);
+the whole end-to-end path - decision, reply, robot, stage display, explanation -
+is :func:`htask.cli.interaction.run_say`; this module only parses options.
+An offer ("Shall I make you a cup of tea?") is printed and nothing starts,
+unless ``--yes`` accepts it.  ``--robot none`` stops after the decision; ``--robot sim``
 (the default) has the PyBullet Baxter do the chosen skill in DIRECT mode.
 """
 
@@ -29,13 +31,20 @@ def say_command(
     record: Path | None = typer.Option(None, "--record", help="Write an animated GIF of the run (fixed camera)."),
     seed: int = seed_option(),
     explain: bool = typer.Option(False, "--explain", help="Show the semantic paths linking the words to the chosen object."),
+    policy: str = typer.Option("calibrated", "--policy",
+                               help="calibrated (default: act, offer, ask, decline or missing, by the calibrated model), "
+                                    "paper (Algorithm 1 as published: always act on the best object) or lift."),
+    yes: bool = typer.Option(False, "--yes", help="Accept an offer: start the skill the robot would offer."),
 ) -> None:
     """Understand a remark and act on it: content words, scores, the skill chosen, the reply, the robot's run."""
     from htask.cli.interaction import run_say
 
+    from htask.agent.decision import check_policy
+
     check_measure(measure)  # the robot is checked by run_say, which the library calls too
+    check_policy(policy)
     run_say(text, scene=scene, robot=robot, robots=robots, gui=gui, record=record, seed=seed, explain=explain,
-            measure=measure, store=store, as_json=as_json)
+            measure=measure, store=store, as_json=as_json, policy=policy, accept_offers=yes)
 
 
 def register(app: typer.Typer) -> None:

@@ -3,18 +3,21 @@
 The paper's robot hears one remark and acts.  This state machine holds a
 dialogue on the same pipeline:
 
-* **idle** - a line is a request: the agent understands it and the policy
-  decides.  Acting is immediate, or (with ``confirm``) offered first; a vague
-  request leads to a question naming the candidate skills; a skill whose
-  objects are missing is refused with the reason.
+* **idle** - a line is a request: the agent understands it, the policy
+  decides, and the one dispatch (:func:`htask.agent.dispatch.respond`) words
+  it.  Acting is immediate, or (with ``confirm``) offered first; an *offer*
+  (one likely skill) waits for yes, no or "something else"; a vague request
+  leads to a question naming the candidate skills; a request for an action
+  no skill does is declined; a skill whose objects are missing is refused
+  with the reason.
 * **asking** - a line answers the question.  It may name a candidate skill
   ("tea, please", "the sandwich": its id, a word of its name, or one of its
   object categories, compared through the analysis lemmas) - or another skill,
   which is then checked like any choice, so a skill whose objects are missing
   is refused with the reason - say yes (when one skill was offered) or no
   ("no, never mind"), or be a new request altogether.
-* **confirming** - yes starts the skill, no drops it; anything else is taken
-  as a new request.
+* **confirming** - yes starts the skill, no drops it, "something else" asks
+  which of the other skills; anything else is taken as a new request.
 
 Nothing here prints or knows about robots: the :class:`Agent` understands
 and acts, and every answer comes back as :class:`Reply` values for the front
@@ -29,6 +32,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
+from htask.agent import dispatch
 from htask.recipes import replies
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -44,6 +48,8 @@ YES_WORDS = frozenset({"yes", "yeah", "yep", "yup", "sure", "ok", "okay", "pleas
 NO_WORDS = frozenset({"no", "nope", "nah", "not", "never", "cancel", "stop", "don't", "dont", "nothing", "n't"})
 NO_PHRASES = ("never mind", "nevermind", "forget it", "no thanks", "no thank you")
 QUIT_WORDS = frozenset({"bye", "goodbye", "quit", "exit"})
+ELSE_PHRASES = ("something else", "anything else", "something different", "another thing", "the other",
+                "other one", "else")
 
 _WORD = re.compile(r"[^\W\d_]+(?:'[^\W\d_]+)?")
 
@@ -56,6 +62,10 @@ class Agent(Protocol):
 
     def consider(self, text: str) -> Any:
         """Understand a request; the result has ``.decision`` and ``.feeling``."""
+        ...
+
+    def respond(self, consideration: Any) -> dispatch.Response:
+        """The one dispatch's reply to a considered request."""
         ...
 
     def decide_skill(self, skill: str) -> Decision:
@@ -109,6 +119,12 @@ def is_yes(words: Sequence[str]) -> bool:
     return any(w in YES_WORDS for w in words)
 
 
+def is_else(text: str) -> bool:
+    """"Something else", "the other one": the person wants another skill than the one offered."""
+    lowered = " ".join(words_of(text))
+    return any(p in lowered for p in ELSE_PHRASES)
+
+
 def skill_vocabulary(tree: SkillTree) -> set[str]:
     """Words that name a skill in an answer: its id, the nouns of its name, its object categories."""
     names = {tree.skill.lower()}
@@ -157,25 +173,26 @@ class Conversation:
     # -- states
 
     def _request(self, text: str) -> list[Reply]:
-        from htask.ontology import policy
-
         result = self.agent.consider(text)
         decision = result.decision
         feeling = getattr(result, "feeling", None)
         obj = getattr(getattr(result, "understanding", None), "choice", None)
         obj_name = getattr(obj, "chosen_object", None)
         info = {"decision": decision.to_json()}
-        if decision.kind == policy.ACT and decision.skill is not None:
-            return self._start_or_offer(decision.skill, feeling, obj_name, text, info)
-        if decision.kind == policy.MISSING and decision.proposed is not None:
+        response = self.agent.respond(result)
+        if response.kind == dispatch.ACCEPT and response.start is not None:
+            return self._start_or_offer(response.start, feeling, obj_name, text, info)
+        if response.kind == dispatch.OFFERED and response.offered is not None:
+            self.pending = Pending((response.offered,), feeling, obj_name, text)
+            self.state = CONFIRMING
+            return [Reply(response.text, "offer", response.offered, info)]
+        if response.kind in (dispatch.MISSING_REPLY, dispatch.DECLINED):
             self._reset()
-            tree = self.agent.recipes[decision.proposed]
-            return [Reply(replies.missing_reply(tree, decision.missing), "missing", None, info)]
-        candidates = tuple(decision.candidates)
+            return [Reply(response.text, response.kind, None, info)]
+        candidates = tuple(response.candidates)
         self.pending = Pending(candidates, feeling, obj_name, text)
         self.state = ASKING
-        trees = [self.agent.recipes[s] for s in candidates if s in self.agent.recipes]
-        return [Reply(replies.question(trees, feeling), "question", None, {**info, "candidates": list(candidates)})]
+        return [Reply(response.text, "question", None, {**info, "candidates": list(candidates)})]
 
     def _answer(self, text: str, words: list[str]) -> list[Reply]:
         assert self.pending is not None
@@ -204,6 +221,13 @@ class Conversation:
         assert self.pending is not None
         pending = self.pending
         skill = pending.candidates[0]
+        if is_else(text):
+            others = tuple(s for s in sorted(self.agent.recipes) if s != skill
+                           and not self.agent.decide_skill(s).missing)
+            self.pending = Pending(others, pending.feeling, pending.obj, pending.utterance)
+            self.state = ASKING if others else IDLE
+            trees = [self.agent.recipes[s] for s in others]
+            return [Reply(replies.question(trees, pending.feeling), "question", None, {"candidates": list(others)})]
         if is_no(words, text):
             self._reset()
             return [Reply(replies.declined_reply(self.agent.recipes[skill]), "cancel", skill)]
