@@ -16,6 +16,9 @@ One :class:`Evidence` per understood remark on one table:
   skill's; the robot's own objects and skills are the only project-written
   knowledge here;
 * the remark's form (:mod:`htask.agent.form`) and whether it is negated;
+* ``asks_for_named``: a request or desire, not negated, that names the
+  proposed skill ("I'd like a cheese sandwich") - naming an object in a
+  narration ("the bread went stale") is no request;
 * ``other_action``: a request whose verb no recipe lists.
 """
 
@@ -34,7 +37,8 @@ if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.policy import Thresholds
     from htask.recipes.tree import SkillTree
 
-FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "names_other", "negated", "other_action") + tuple(
+FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named", "names_other", "negated",
+            "other_action") + tuple(
     f"form_{f}" for f in FORMS if f != "narration")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 MAX_LEAD = 3.0
@@ -172,8 +176,9 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     form = remark_form(understanding.analysis)
     named = named_skills(understanding, recipes)
     other_action = form.kind == "request" and form.verb is not None and form.verb not in listed_verbs(recipes)
-    values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN,
-              float(proposed is not None and proposed in named),
+    names_proposed = proposed is not None and proposed in named
+    asks = names_proposed and form.kind in ("request", "desire") and not form.negated
+    values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]
     values += [float(form.kind == f) for f in FORMS if f != "narration"]
     return Evidence(proposed, form, lift, lead, known, named, other_action, tuple(values))

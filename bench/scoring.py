@@ -1,7 +1,7 @@
 """Scoring speed: one utterance vs 8 items (store open), cold ``htask score``, 250 x 250 tables.
 
-Targets (issue 3, item 14): one utterance against 8 items within 10 ms with
-the store already open; a cold ``htask score`` process within 1.5 s; and
+Targets (issue 3, item 14; issue 11, item 8): one utterance against 8 items
+within 10 ms with the store already open, the calibrated decision included; a cold ``htask score`` process within 1.5 s; and
 250 rows x 250 columns within a minute.  Measured, never asserted.
 
 ``python -m bench.scoring [--store DIR] [--measure jaccard|weighted-jaccard|ppr ...]``
@@ -59,6 +59,41 @@ def utterance_ms(memory, measure: str) -> list[float]:  # noqa: ANN001
     return times
 
 
+def decision_ms(memory, remarks: int = 40) -> tuple[list[float], list[float]]:  # noqa: ANN001
+    """(understand only, understand + calibrated decision) per remark, ms: the paper's six statements and
+    the first ``remarks`` development remarks at table-1, item walks warm, each remark's words cold."""
+    from bench.remarks import development
+    from htask.agent.decision import decide, load_model
+    from htask.ontology.objects import skill_uses
+    from htask.ontology.pipeline import understand
+    from htask.ontology.policy import load_thresholds
+    from htask.ontology.similarity import Scorer
+    from htask.recipes.loader import load_builtin_recipes
+    from htask.recipes.scene import resolve_scene
+
+    scene = resolve_scene("table-1")
+    recipes = load_builtin_recipes()
+    uses = skill_uses(recipes)
+    thresholds = load_thresholds("ppr", memory.manifest)
+    model = load_model("ppr", memory.manifest)
+    texts = list(STATEMENTS) + [r.text for r in development() if r.scene == "table-1"][:remarks]
+    warm = Scorer(memory, "ppr")
+    decide(understand("warm up", scene, memory, scorer=warm, uses=uses), scene, recipes, thresholds, model)
+    only, full = [], []
+    for text in texts:
+        for out, with_decision in ((only, False), (full, True)):
+            scorer = Scorer(memory, "ppr")
+            columns = [scorer.item_term(i) for i in scene.categories]
+            scorer.preload(columns=columns)
+            scorer.item_baselines(columns)
+            t = time.perf_counter()
+            u = understand(text, scene, memory, scorer=scorer, uses=uses)
+            if with_decision:
+                decide(u, scene, recipes, thresholds, model)
+            out.append((time.perf_counter() - t) * 1000)
+    return only, full
+
+
 def cold_score_s(store: str, measure: str, runs: int = 3) -> list[float]:
     exe = Path(sys.executable).with_name("htask")
     times = []
@@ -84,11 +119,18 @@ def main(argv: list[str]) -> None:
     parser.add_argument("--store", default=None, help="store directory (default: HTASK_STORE or the cache dir)")
     parser.add_argument("--measure", action="append", default=None)
     parser.add_argument("--size", type=int, default=250)
+    parser.add_argument("--decision-only", action="store_true", help="only the remark -> decision timing")
     args = parser.parse_args(argv)
     from htask.ontology.store import open_memory, resolve
 
     memory = open_memory(args.store)
     store = str(resolve(args.store))
+    only, full = decision_ms(memory)
+    print(f"analysis + scoring + calibrated decision (ppr, {len(full)} remarks): median {statistics.median(full):.1f} ms, "
+          f"max {max(full):.1f} ms (target 10 ms); the same run without the decision: median "
+          f"{statistics.median(only):.1f} ms", flush=True)
+    if args.decision_only:
+        return
     for measure in args.measure or ["jaccard", "ppr"]:
         ms = utterance_ms(memory, measure)
         cold = cold_score_s(store, measure)

@@ -8,7 +8,7 @@ runs - lives in :mod:`htask.agent.assistant`; this module only renders
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -162,6 +162,7 @@ def run_say(
     as_json: bool = False,
     policy: str | None = None,
     accept_offers: bool = False,
+    runner: Callable[..., Execution] | None = None,
 ) -> Turn:
     """The whole of ``htask say``: understand, decide, reply, act, and print; raises TaskFailed if the run fails."""
     from htask.cli.commands.language import open_store
@@ -176,7 +177,7 @@ def run_say(
     clean_utterance(text)  # a bad utterance fails before the store is opened
     the_scene = resolve_scene(scene)
     assistant = Assistant(the_scene, open_store(store), robot=robot, robots=robots, gui=gui, record=record,
-                          seed=seed, measure=measure, policy=policy)
+                          seed=seed, measure=measure, policy=policy, runner=runner)
     if robot == "sim":
         note(f"the simulated Baxter ({'GUI' if gui else 'DIRECT'}) acts in scene {the_scene.name} if a skill is chosen")
     turn = assistant.say(text, explain=explain, accept_offers=accept_offers)

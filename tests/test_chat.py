@@ -8,11 +8,14 @@ from types import SimpleNamespace
 
 import pytest
 
+from htask.agent import dispatch
+from htask.agent.conversation import ASKING, CONFIRMING, IDLE, Conversation, match_skills, words_of
 from htask.ontology import policy
-from htask.ontology.conversation import ASKING, CONFIRMING, IDLE, Conversation, match_skills, words_of
 from htask.recipes.loader import load_builtin_recipes
+from htask.recipes.scene import resolve_scene
 
 RECIPES = load_builtin_recipes()
+TABLE_1 = resolve_scene("table-1")
 
 
 def decision(kind: str, skill: str | None = None, candidates: tuple[str, ...] = ("tea", "sandwich"),
@@ -34,8 +37,11 @@ class ScriptedAgent:
         return SimpleNamespace(decision=self.table.get(text, decision(policy.ASK_NOTHING)), feeling=self.feeling,
                                understanding=SimpleNamespace(choice=choice))
 
+    def respond(self, consideration) -> dispatch.Response:
+        return dispatch.respond(consideration.decision, RECIPES, TABLE_1, consideration.feeling, None)
+
     def decide_skill(self, skill: str) -> policy.Decision:
-        return decision(policy.ACT, skill, (skill,))
+        return policy.decide_skill(skill, TABLE_1, RECIPES)  # coffee: missing on table-1
 
     def lemmas(self, text: str) -> list[str]:
         return words_of(text) + [w[:-2] for w in words_of(text) if w.endswith("es")]
@@ -186,4 +192,46 @@ def test_chat_confirm_and_json(chat) -> None:
 def test_chat_acts_on_a_clear_request(chat) -> None:
     result = chat(["I want to make a sandwich"])
     assert result.code == 0, result.stderr
-    assert robot_lines(result.stdout) == ["I'll make you a sandwich."]
+    # WordNet alone: the calibrated model acts or, less sure, offers the sandwich - never another skill, never asks
+    assert robot_lines(result.stdout) in (["I'll make you a sandwich."], ["Shall I make you a sandwich?"])
+
+
+# --------------------------------------------------------------------------- issue 11: offers and declines
+
+
+def test_an_offer_waits_for_yes() -> None:
+    agent = ScriptedAgent({"It is chilly": decision(policy.OFFER, "tea", ("tea",))}, feeling="chilly")
+    talk = Conversation(agent)
+    offer = talk.hear("It is chilly")
+    assert talk.state == CONFIRMING and [r.kind for r in offer] == ["offer"]
+    assert offer[0].text == "You sound chilly. Shall I make you a cup of tea?"
+    assert agent.performed == []
+    assert [r.kind for r in talk.hear("yes please")] == ["accept", "done"]
+    assert agent.performed == ["tea"] and talk.state == IDLE
+
+
+def test_an_offer_declined_starts_nothing() -> None:
+    agent = ScriptedAgent({"It is chilly": decision(policy.OFFER, "tea", ("tea",))})
+    talk = Conversation(agent)
+    talk.hear("It is chilly")
+    assert [r.kind for r in talk.hear("no thanks")] == ["cancel"]
+    assert agent.performed == [] and talk.state == IDLE
+
+
+def test_something_else_asks_about_the_other_skills() -> None:
+    agent = ScriptedAgent({"It is chilly": decision(policy.OFFER, "tea", ("tea",))})
+    talk = Conversation(agent)
+    talk.hear("It is chilly")
+    other = talk.hear("something else")
+    assert talk.state == ASKING and other[0].kind == "question"
+    assert "sandwich" in other[0].text and "tea" not in other[0].text.replace("a cup of tea", "")
+    assert [r.kind for r in talk.hear("yes")] == ["accept", "done"]
+    assert agent.performed == ["sandwich"]
+
+
+def test_a_request_no_skill_does_is_declined_with_what_the_robot_can_do() -> None:
+    agent = ScriptedAgent({"Mow the lawn": decision(policy.DECLINE)})
+    talk = Conversation(agent)
+    said = talk.hear("Mow the lawn")
+    assert [r.kind for r in said] == ["decline"] and talk.state == IDLE
+    assert "make tea" in said[0].text and "make a sandwich" in said[0].text

@@ -1,34 +1,67 @@
-"""Knowing when not to act, on a real store: the robot rarely acts on remarks nobody meant for it.
+"""The calibrated decision on a real store: pinned development outcomes, the null, the paper's statements.
 
-The remarks are a seeded sample of WordNet 3.0's example sentences
-(``bench/policy_eval.py``): real English chosen by nobody here.  Some are
-about food or drink, so acting on a few is right; the bound below is what
-the calibrated lift rule must keep to.  The raw-score rule it replaced acted
-on about half of them on WordNet + ConceptNet, so a regression to anything
-like it fails here.
+* The development two thirds of ``bench/data/remarks.tsv`` are decided and
+  each remark's outcome cell is compared with a golden file
+  (tests/golden/policy/): a deterministic regression check, so any change of
+  the front end, the scores or the model shows up remark by remark.  The
+  held-out third is never scored here (only ``python -m bench.policy_eval``
+  reports it).
+* WordNet's example sentences (a seeded sample, real English written for no
+  robot): a skill is started on at most :data:`MAX_NULL_STARTS` of them.
+* The paper's six statements on its three tables, default policy: the
+  paper's skill is started or at least offered, and never asked about.
 """
 
 from __future__ import annotations
 
 import pytest
 
-from bench.policy_eval import example_sentences, evaluate
+from bench.policy_eval import Evaluator, cell, confusion, example_sentences, statements
+from bench.remarks import development
 from htask.ontology.store import open_memory
-from htask.recipes.scene import resolve_scene
 
-MAX_ACT_RATE = 0.15
-"""At most this share of random example sentences may make the robot act (measured: 2-10%, docs/similarity-eval.md)."""
+MAX_NULL_STARTS = 0.03
+"""Issue 11's bound on the WordNet example sentences (measured on 1,000: docs/decision.md)."""
+
+
+def evaluator(request: pytest.FixtureRequest, kind: str) -> Evaluator:
+    from _store_access import store_location
+
+    return Evaluator(open_memory(store_location(request, kind), build_if_missing=False), "calibrated")
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("kind", ["wordnet", "conceptnet"])
-def test_robot_rarely_acts_on_unrelated_remarks(request, kind: str) -> None:
-    from _store_access import store_location
+def test_development_outcomes_are_pinned(request, golden, kind: str) -> None:
+    ev = evaluator(request, kind)
+    assert ev.model is not None, "no calibrated decision model for this store: python -m bench.calibrate_decision"
+    rows = [(r.scene, r.label, r.text) for r in development()]
+    counts, lines = confusion(ev, rows)
+    assert sum(counts.values()) == len(rows)
+    golden(f"policy/development-{kind}.txt", "\n".join(lines) + "\n")
 
-    memory = open_memory(store_location(request, kind), build_if_missing=False)
-    sentences = example_sentences(150, seed=7)
-    assert len(set(sentences)) == 150
-    report = evaluate(memory, resolve_scene("table-1"), sentences)
-    assert report["act_rate"]["lift"] <= MAX_ACT_RATE, report["acted"]["lift"]
-    # the committed lift rule acts no more often than the raw-score rule it replaced
-    assert report["act_rate"]["lift"] <= report["act_rate"]["raw"]
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", ["wordnet", "conceptnet"])
+def test_robot_rarely_starts_on_unrelated_sentences(request, kind: str) -> None:
+    ev = evaluator(request, kind)
+    sentences = example_sentences(300, seed=7)
+    assert len(set(sentences)) == 300
+    counts, lines = confusion(ev, [("table-1", "none", t) for t in sentences])
+    started = [line for line in lines if line.startswith("act wrong")]
+    assert counts["act wrong"] <= MAX_NULL_STARTS * len(sentences), started
+
+
+@pytest.mark.slow
+def test_the_papers_statements_are_at_least_offered_never_asked(request) -> None:
+    got = statements(evaluator(request, "conceptnet"))
+    assert len(got) == 3 and all(len(rows) == 6 for rows in got.values())
+    bad = {(scene, text): c for scene, rows in got.items() for text, c in rows.items()
+           if c not in ("act right", "offer right")}
+    assert bad == {}
+
+
+def test_cells_say_right_only_for_the_label() -> None:
+    assert cell("act", "tea", "tea") == "act right" and cell("act", "tea", "none") == "act wrong"
+    assert cell("offer", "sandwich", "tea") == "offer wrong" and cell("decline", None, "none") == "decline"
+    assert cell("ask_low_score", "tea", "tea") == "ask" and cell("missing_objects", "coffee", "coffee") == "missing"

@@ -1,16 +1,21 @@
-"""The paper's experiment as acceptance tests: ``htask say`` end to end, the Baxter in PyBullet DIRECT mode.
+"""The paper's experiment as acceptance tests: ``htask say --policy paper`` end to end, the Baxter in PyBullet DIRECT mode.
 
-On each of the three table setups, "I am thirsty" and "It is cold outside"
-must make tea and "I am hungry" and "I want to make a sandwich" a sandwich;
-"I need some food" and "I need something to drink" too (on table-1).  For
-every run: the tree's order holds, only the chosen skill's objects move,
-every node on the executed path ends done, no joint limit is violated; the
-text and JSON outputs are golden files (tests/golden/say_e2e/).
+``--policy paper`` is Algorithm 1 exactly as published: act on the best
+object's skill.  On each of the three table setups the paper's six
+statements must make the paper's skill (tea for "I am thirsty", "It is cold
+outside", "I need something to drink"; a sandwich for "I am hungry", "I want
+to make a sandwich", "I need some food").  For every run: the tree's order
+holds, only the chosen skill's objects move, every node on the executed path
+ends done, no joint limit is violated; the text and JSON outputs are golden
+files (tests/golden/say_e2e/).  (The default, calibrated policy on the same
+statements is checked without a robot in tests/test_policy_eval.py: it must
+at least offer the paper's skill, never ask.)
 
 Simulation time is kept small: a run is a pure function of (skill, scene,
 robots, seed), so each is simulated once per module and every statement that
-chooses the same skill on the same scene reuses it (``sim_cache``).  The
-commands themselves run in full, in-process, through the CLI.
+chooses the same skill on the same scene reuses it.  The robot run is
+swapped through :func:`htask.cli.interaction.run_say`'s ``runner`` parameter;
+everything else of ``htask say`` runs in full, in-process.
 """
 
 from __future__ import annotations
@@ -22,8 +27,8 @@ from typing import Any
 
 import pytest
 
+from htask.agent import assistant
 from htask.cli import interaction
-from htask.cli.main import run as run_cli
 from htask.recipes.loader import load_builtin_recipes
 from htask.recipes.stages import node_rows, stages_from_events
 from htask.recipes.tree import NodeKind, TaskNode
@@ -38,16 +43,10 @@ tests/test_say_none.py), but their lifts (1.5-3.0) are ones that unrelated
 remarks reach more than one time in twenty, so the robot asks."""
 
 SCENES = ("table-1", "table-2", "table-3")
-CORE = {"I am thirsty": "tea", "It is cold outside": "tea", "I am hungry": "sandwich",
-        "I want to make a sandwich": "sandwich"}
-EXTRA = {"I need some food": "sandwich", "I need something to drink": "tea"}
-CASES = [(scene, text, skill) for scene in SCENES for text, skill in CORE.items()]
-CASES += [("table-1", text, skill) for text, skill in EXTRA.items()]
-
-KNOWN_MISSES: set[tuple[str, str]] = {(scene, "It is cold outside") for scene in SCENES}
-"""Measured: "cold" leads to tea (the right skill), but its lift on table-1 is 2.18, below the 4.12 that
-unrelated remarks reach one time in twenty on a table of seven objects (ontology/data/policy.json; one in
-five reaches 2.18), so the robot asks "tea or sandwich?" instead of acting.  Strict: a fix fails here until the entry is removed."""
+STATEMENTS = {"I am thirsty": "tea", "It is cold outside": "tea", "I need something to drink": "tea",
+              "I am hungry": "sandwich", "I want to make a sandwich": "sandwich", "I need some food": "sandwich"}
+CASES = [(scene, text, skill) for scene in SCENES for text, skill in STATEMENTS.items()]
+POLICY = "paper"
 
 DROP_KEYS = {"wall_time_s", "events"}
 """Left out of the JSON golden: wall time is not reproducible; the events are pinned by the text golden's stages."""
@@ -70,34 +69,36 @@ def normalise(value: Any) -> Any:
     return value
 
 
-def invoke(*args: str) -> tuple[int, str, str]:
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        code = run_cli(list(args))
-    return code, out.getvalue(), err.getvalue()
-
-
 @pytest.fixture(scope="module")
 def sim_cache():
-    """Simulate each (skill, scene, robots, seed) once for the whole module."""
-    cache: dict[tuple, interaction.Execution] = {}
-    real = interaction._run_sim
+    """Simulate each (skill, scene, robots, seed) once for the whole module: the ``runner`` of run_say."""
+    cache: dict[tuple, assistant.Execution] = {}
 
     def cached(tree, forest, scene, robots, seed, gui, record):  # noqa: ANN001, ANN202
         key = (tree.skill, scene.source, robots, seed)
         if key not in cache:
-            cache[key] = real(tree, forest, scene, robots, seed, gui, record)
+            cache[key] = assistant._run_sim(tree, forest, scene, robots, seed, gui, record)
         return cache[key]
 
-    patch = pytest.MonkeyPatch()
-    patch.setattr(interaction, "_run_sim", cached)
-    yield cache
-    patch.undo()
+    cached.cache = cache  # type: ignore[attr-defined]
+    return cached
+
+
+def run_say(text: str, scene: str, store: str, runner, as_json: bool) -> tuple[int, str, str]:  # noqa: ANN001
+    out, err = io.StringIO(), io.StringIO()
+    code = 0
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            interaction.run_say(text, scene=scene, store=store, policy=POLICY, runner=runner, as_json=as_json)
+        except Exception as exc:  # noqa: BLE001 - reported as the exit status the CLI would give
+            code = getattr(exc, "exit_code", 1)
+            err.write(f"{exc}\n")
+    return code, out.getvalue(), err.getvalue()
 
 
 @pytest.fixture(scope="module")
 def say(request, sim_cache):
-    """``htask say TEXT --scene S`` (text and --json), computed once per case and kept."""
+    """``htask say TEXT --scene S --policy paper`` (text and --json), computed once per case and kept."""
     from _store_access import store_location
 
     location = store_location(request, STORE_KIND)
@@ -105,8 +106,8 @@ def say(request, sim_cache):
 
     def get(scene: str, text: str) -> tuple[int, str, dict, str]:
         if (scene, text) not in results:
-            code, out, err = invoke("say", text, "--scene", scene, "--store", location)
-            jcode, jout, jerr = invoke("say", text, "--scene", scene, "--store", location, "--json")
+            code, out, err = run_say(text, scene, location, sim_cache, False)
+            jcode, jout, jerr = run_say(text, scene, location, sim_cache, True)
             assert code == jcode, err + jerr
             results[(scene, text)] = (code, out, json.loads(jout) if jout.strip() else {}, err + jerr)
         return results[(scene, text)]
@@ -153,12 +154,7 @@ def then_order_violations(node: TaskNode, spans: dict[str, tuple[float, float]])
 
 def check_case(say, scene: str, text: str, skill: str) -> tuple[int, str, dict]:
     code, out, doc, err = say(scene, text)
-    if (scene, text) in KNOWN_MISSES:
-        if doc.get("skill") == skill:
-            pytest.fail(f"{text!r} on {scene} now makes {skill}: remove it from KNOWN_MISSES")
-        assert doc.get("skill") is None, f"{text!r} on {scene} acted on the wrong skill {doc.get('skill')!r}"
-        assert "ontology build --conceptnet" not in err  # the store has ConceptNet: no hint to add it
-        pytest.xfail(f"known miss: {text!r} on {scene} ({doc['decision']['kind']})")
+    assert doc["decision"]["policy"] == POLICY
     assert doc.get("skill") == skill, f"{text!r} on {scene}: chose {doc.get('skill')!r} ({doc.get('decision')})\n{err}"
     assert code == 0, err
     return code, out, doc
@@ -188,7 +184,8 @@ def test_statement_makes_the_paper_skill(say, golden, scene: str, text: str, ski
 def test_tree_order_objects_and_done(say, sim_cache, scene: str, text: str, skill: str) -> None:
     check_case(say, scene, text, skill)
     tree = RECIPES[skill]
-    run = next(ex for (sk, source, _, _), ex in sim_cache.items() if sk == skill and source.endswith(f"{scene}.yaml"))
+    run = next(ex for (sk, source, _, _), ex in sim_cache.cache.items()
+               if sk == skill and source.endswith(f"{scene}.yaml"))
     report = run.report
     spans = {a["node"]: (a["start"], a["end"]) for a in report["actions"] if a["success"]}
     assert then_order_violations(tree.root, spans) == []

@@ -53,9 +53,9 @@ def test_say_none_golden(cli, golden, request, statement: str) -> None:
         assert SKILL_OF[doc["chosen_object"]] == doc["skill"]
         assert 0 < doc["confidence"] <= 1
     golden(f"say/{_slug(statement)}.json", result.stdout)
-    # asking for want of evidence on a WordNet-only store says where more evidence comes from (stderr only)
+    # asking or offering for want of evidence on a WordNet-only store says where more evidence comes from (stderr only)
     hinted = "ontology build --conceptnet" in result.stderr
-    assert hinted == (doc["decision"]["kind"] == "ask_low_score"), result.stderr
+    assert hinted == (doc["decision"]["kind"] in ("ask_low_score", "offer")), result.stderr
 
 
 def _check(kind: str, measure: str, name: str, ok: bool) -> None:

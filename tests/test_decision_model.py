@@ -1,0 +1,72 @@
+"""The decision model and its calibration procedure, on data made here (no store needed)."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from bench import calibrate_decision as cal
+from bench.remarks import Remark, is_held_out, read_remarks
+from htask.agent.decision import DecisionModel, model_of, model_path
+from htask.agent.evidence import FEATURES
+from htask.agent.model import Logistic, fit, log_loss
+
+
+def test_logistic_regression_recovers_a_separating_direction() -> None:
+    rng = random.Random(3)
+    X, y = [], []
+    for _ in range(400):
+        a, b = rng.gauss(0, 1), rng.gauss(0, 1)
+        X.append([1.0, a, b])
+        y.append(int(rng.random() < 1 / (1 + 2.718281828 ** -(2 * a - 0.5))))
+    model = fit(("bias", "a", "b"), X, y, penalty=0.01)
+    assert 1.4 < model.weights[1] < 2.8 and abs(model.weights[2]) < 0.4
+    assert log_loss(model, X, y) < log_loss(Logistic(model.features, (0.0, 0.0, 0.0)), X, y)
+
+
+def test_a_stronger_penalty_shrinks_the_weights() -> None:
+    X = [[1.0, float(i % 2)] for i in range(40)]
+    y = [i % 2 for i in range(40)]
+    loose, tight = fit(("bias", "x"), X, y, 0.01), fit(("bias", "x"), X, y, 10.0)
+    assert abs(tight.weights[1]) < abs(loose.weights[1])
+
+
+def test_thresholds_minimise_the_costs() -> None:
+    rows = [cal.Row(Remark("table-1", "tea", "need", str(i)), "tea", (), "right") for i in range(10)]
+    rows += [cal.Row(Remark("table-1", "none", "trap", f"n{i}"), "tea", (), "none") for i in range(10)]
+    probs = [0.95] * 10 + [0.1] * 10
+    act_at, offer_at, cost = cal.best_thresholds(rows, probs)
+    assert cost == 10 * cal.COSTS["ask"]["none"]  # every need acted on, every none asked
+    assert 0.1 < act_at <= 0.95 and offer_at <= act_at
+
+
+def test_the_held_out_split_depends_on_the_text_only() -> None:
+    rows = read_remarks()
+    assert len(rows) >= 300 and sum(r.scene == "table-1" for r in rows) >= 300
+    held = [r for r in rows if r.held_out]
+    assert 0.25 < len(held) / len(rows) < 0.42
+    assert all(is_held_out(r.text) == r.held_out for r in rows)
+    assert not any(r.text in ("I am thirsty", "It is cold outside", "I am hungry") for r in rows)
+
+
+def test_the_committed_model_matches_the_features() -> None:
+    import json
+
+    doc = json.loads(model_path().read_text(encoding="utf-8"))
+    stores = {m["store"] for m in doc["models"]}
+    assert {"wordnet", "wordnet+conceptnet"} <= stores
+    for entry in doc["models"]:
+        model = model_of(entry)
+        assert isinstance(model, DecisionModel) and model.logistic.features == FEATURES
+        assert 0 < model.offer_at <= model.act_at
+        assert entry["sample"]["rows_reaching_the_model"] > 100
+
+
+def test_a_model_fitted_on_other_features_is_refused() -> None:
+    from htask.core.errors import InvalidInput
+
+    entry = {"store": "wordnet", "measure": "ppr", "features": ["bias"], "weights": {"bias": 0.0},
+             "act_at": 0.9, "offer_at": 0.5}
+    with pytest.raises(InvalidInput, match="calibrate_decision"):
+        model_of(entry)

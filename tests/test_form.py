@@ -1,0 +1,37 @@
+"""The remark's form from grammar (htask.agent.form): greetings, questions, requests, desires, feelings."""
+
+from __future__ import annotations
+
+import pytest
+
+from htask.agent.form import is_desire_verb, remark_form
+from htask.ontology.analysis import analyze
+
+
+@pytest.mark.parametrize("text,kind", [
+    ("Good afternoon to you", "greeting"),
+    ("Thanks so much", "greeting"),
+    ("Where are my glasses?", "question"),
+    ("Is the shop open", "question"),
+    ("Open the door, please", "request"),
+    ("Could you hand me the pen", "request"),
+    ("Tidy the desk", "request"),
+    ("We would love a holiday", "desire"),
+    ("She wants a puppy", "desire"),
+    ("My feet are sore", "feeling"),
+    ("The bus left at noon", "narration"),
+])
+def test_forms(text: str, kind: str) -> None:
+    assert remark_form(analyze(text)).kind == kind
+
+
+def test_a_request_names_its_verb_and_negation_is_seen() -> None:
+    form = remark_form(analyze("Please repaint the shed"))
+    assert (form.kind, form.verb) == ("request", "repaint")
+    assert remark_form(analyze("I am not sleepy")).negated
+    assert not remark_form(analyze("I am sleepy")).negated
+
+
+def test_verbs_of_wanting_come_from_wordnet() -> None:
+    assert is_desire_verb("want") and is_desire_verb("crave") and is_desire_verb("need")
+    assert not is_desire_verb("paint") and not is_desire_verb("run")
