@@ -89,21 +89,26 @@ def _noun_senses_closure(lemma: str) -> frozenset[str]:
     return frozenset(out)
 
 
-def skill_names(recipes: Mapping[str, SkillTree]) -> dict[str, tuple[set[str], set[str]]]:
+def skill_names(recipes: Mapping[str, SkillTree]) -> dict[str, tuple[frozenset[str], frozenset[str]]]:
     """Skill -> (words that name it: its id and categories, the WordNet synsets of its objects and of its id)."""
+    return _skill_names(tuple((skill, tuple(tree.categories)) for skill, tree in sorted(recipes.items())))
+
+
+@lru_cache(maxsize=16)
+def _skill_names(skills: tuple[tuple[str, tuple[str, ...]], ...]) -> dict[str, tuple[frozenset[str], frozenset[str]]]:
     from htask.ontology.objects import load_object_concepts
     from htask.ontology.wordnet_source import open_wordnet
 
     concepts = load_object_concepts()
     wn = open_wordnet()
-    out: dict[str, tuple[set[str], set[str]]] = {}
-    for skill, tree in recipes.items():
-        words = {skill} | set(tree.categories)
-        synsets = {concepts[c].synset for c in tree.categories if c in concepts and concepts[c].synset}
+    out: dict[str, tuple[frozenset[str], frozenset[str]]] = {}
+    for skill, categories in skills:
+        words = {skill} | set(categories)
+        synsets = {concepts[c].synset for c in categories if c in concepts and concepts[c].synset}
         own = wn.synsets(skill, pos="n")
         if own:
             synsets.add(own[0].name())
-        out[skill] = (words, {s for s in synsets if s})
+        out[skill] = (frozenset(words), frozenset(s for s in synsets if s))
     return out
 
 

@@ -60,7 +60,7 @@ def utterance_ms(memory, measure: str) -> list[float]:  # noqa: ANN001
 
 
 def decision_ms(memory, remarks: int = 40) -> tuple[list[float], list[float]]:  # noqa: ANN001
-    """(understand only, understand + calibrated decision) per remark, ms: the paper's six statements and
+    """(understand, understand + calibrated decision) per remark, ms, in one pass: the paper's six statements and
     the first ``remarks`` development remarks at table-1, item walks warm, each remark's words cold."""
     from bench.remarks import development
     from htask.agent.decision import decide, load_model
@@ -81,16 +81,16 @@ def decision_ms(memory, remarks: int = 40) -> tuple[list[float], list[float]]:  
     decide(understand("warm up", scene, memory, scorer=warm, uses=uses), scene, recipes, thresholds, model)
     only, full = [], []
     for text in texts:
-        for out, with_decision in ((only, False), (full, True)):
-            scorer = Scorer(memory, "ppr")
-            columns = [scorer.item_term(i) for i in scene.categories]
-            scorer.preload(columns=columns)
-            scorer.item_baselines(columns)
-            t = time.perf_counter()
-            u = understand(text, scene, memory, scorer=scorer, uses=uses)
-            if with_decision:
-                decide(u, scene, recipes, thresholds, model)
-            out.append((time.perf_counter() - t) * 1000)
+        scorer = Scorer(memory, "ppr")
+        columns = [scorer.item_term(i) for i in scene.categories]
+        scorer.preload(columns=columns)
+        scorer.item_baselines(columns)
+        t = time.perf_counter()
+        u = understand(text, scene, memory, scorer=scorer, uses=uses)
+        t_understood = time.perf_counter()
+        decide(u, scene, recipes, thresholds, model)
+        only.append((t_understood - t) * 1000)
+        full.append((time.perf_counter() - t) * 1000)
     return only, full
 
 
@@ -127,7 +127,7 @@ def main(argv: list[str]) -> None:
     store = str(resolve(args.store))
     only, full = decision_ms(memory)
     print(f"analysis + scoring + calibrated decision (ppr, {len(full)} remarks): median {statistics.median(full):.1f} ms, "
-          f"max {max(full):.1f} ms (target 10 ms); the same run without the decision: median "
+          f"max {max(full):.1f} ms (target 10 ms); of which analysis + scoring: median "
           f"{statistics.median(only):.1f} ms", flush=True)
     if args.decision_only:
         return
