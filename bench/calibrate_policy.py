@@ -103,7 +103,9 @@ def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> di
         row = scorer.score_terms(term, item_terms)
         rows.append(None if all(v is None for v in row.values()) else row)
         scorer.forget_row(term)
-    uses = {s: tuple(c for c in cats if c in items) for s, cats in skill_uses().items()}
+    from htask.recipes.loader import load_builtin_recipes
+
+    uses = {s: tuple(c for c in cats if c in items) for s, cats in skill_uses(load_builtin_recipes()).items()}
     uses = {s: c for s, c in uses.items() if c}
     null = policy.null_statistics(rows, uses)
     min_score, max_ratio = policy.thresholds_from_null(null)
@@ -171,6 +173,7 @@ def write(entry: dict[str, Any], path: Path) -> None:
 
 
 def main(argv: list[str]) -> None:
+    from htask.ontology.objects import skill_uses
     from htask.ontology.pipeline import understand
     from htask.ontology.policy import decide, policy_path, thresholds_of
     from htask.ontology.similarity import DEFAULT_MEASURE
@@ -199,7 +202,7 @@ def main(argv: list[str]) -> None:
     recipes = load_builtin_recipes()
     print(f"{'statement':<28} {'proposed':<9} {'decision':<16} {'best':>8} {'lift':>6} {'ratio':>6}")
     for text in STATEMENTS:
-        u = understand(text, scene, memory, measure=args.measure)
+        u = understand(text, scene, memory, measure=args.measure, uses=skill_uses(recipes))
         d = decide(u, scene, recipes, thresholds)
         best = d.skill_scores.get(d.proposed or "", 0.0)
         ratio = "-" if d.ratio is None else f"{d.ratio:.2f}"

@@ -64,13 +64,16 @@ def checks(memory, measure: str) -> tuple[int, int, list[str]]:  # noqa: ANN001
     from htask.ontology.similarity import Scorer
     from htask.recipes.scene import resolve_scene
 
-    owner = skill_of(skill_uses())
+    from htask.recipes.loader import load_builtin_recipes
+
+    uses = skill_uses(load_builtin_recipes())
+    owner = skill_of(uses)
     items = ["bread", "cheese", "cup", "lettuce", "meat", "sugar", "tea", "teapot"]
     table = Scorer(memory, measure).table(list(PAPER_ROWS), items)
     misses = [r.word for r in table.rows if owner.get(r.best) != PAPER_ROWS[r.word]]
     scene = resolve_scene("table-1")
     scorer = Scorer(memory, measure)
-    wrong = [u for u, skill in STATEMENTS.items() if understand(u, scene, memory, scorer=scorer).skill != skill]
+    wrong = [u for u, skill in STATEMENTS.items() if understand(u, scene, memory, scorer=scorer, uses=uses).skill != skill]
     return len(PAPER_ROWS) - len(misses), len(STATEMENTS) - len(wrong), misses + wrong
 
 

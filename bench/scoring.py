@@ -44,8 +44,12 @@ def utterance_ms(memory, measure: str) -> list[float]:  # noqa: ANN001
     from htask.ontology.similarity import Scorer
     from htask.recipes.scene import resolve_scene
 
+    from htask.ontology.objects import skill_uses
+    from htask.recipes.loader import load_builtin_recipes
+
     scene = resolve_scene("table-1")
-    understand("warm up", scene, memory, measure=measure)  # loads NLTK, tagger, WordNet reader
+    uses = skill_uses(load_builtin_recipes())
+    understand("warm up", scene, memory, measure=measure, uses=uses)  # loads NLTK, tagger, WordNet reader
     times = []
     for u in STATEMENTS:
         scorer = Scorer(memory, measure)
@@ -54,7 +58,7 @@ def utterance_ms(memory, measure: str) -> list[float]:  # noqa: ANN001
         if measure == "ppr":
             scorer.item_baselines(columns)  # ...and their margins of the policy's lift
         t = time.perf_counter()
-        understand(u, scene, memory, scorer=scorer)
+        understand(u, scene, memory, scorer=scorer, uses=uses)
         times.append((time.perf_counter() - t) * 1000)
     return times
 

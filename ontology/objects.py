@@ -14,6 +14,9 @@ imported when a store is open, so the score path pays nothing extra.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
@@ -75,16 +78,16 @@ def load_object_concepts(path: str | None = None) -> dict[str, ObjectConcept]:
     return result
 
 
-def skill_uses(recipes: dict | None = None) -> dict[str, tuple[str, ...]]:
-    """Skill id -> the object categories its recipe lists, in recipe order."""
-    if recipes is None:
-        from htask.recipes.loader import load_builtin_recipes
+def skill_uses(recipes: Mapping[str, Any]) -> dict[str, tuple[str, ...]]:
+    """Skill id -> the object categories its recipe lists, in recipe order.
 
-        recipes = load_builtin_recipes()
+    The caller loads the recipes (``htask.recipes.loader``): the semantic
+    memory reads skills, it does not import the layer that defines them.
+    """
     return {skill: tuple(dict.fromkeys(tree.categories)) for skill, tree in sorted(recipes.items())}
 
 
-def skill_use_triples(recipes: dict | None = None) -> list[tuple[str, str, str]]:
+def skill_use_triples(recipes: Mapping[str, Any]) -> list[tuple[str, str, str]]:
     """``skill hs:uses object`` triples generated from the recipes."""
     return [
         (SKILL + skill, P_USES, object_iri(category))

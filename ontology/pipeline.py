@@ -6,9 +6,11 @@ the chosen skill to the robot.  Nothing here prints.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
+from htask.core.errors import UsageError
 from htask.ontology.analysis import Analysis, analyze
 from htask.ontology.choice import Choice, ScoredPair, choose, shares
 from htask.ontology.similarity import DEFAULT_MEASURE, Scorer
@@ -70,19 +72,20 @@ def understand(
     *,
     measure: str = DEFAULT_MEASURE,
     scorer: Scorer | None = None,
-    uses: dict[str, tuple[str, ...]] | None = None,
+    uses: Mapping[str, Sequence[str]] | None = None,
 ) -> Understanding:
     """Analyse ``utterance``, score its content words against ``scene``'s items, choose a skill.
 
     A content word with several terms (``thirsty`` and ``thirst``) is scored by
     each term and keeps, per item, the best; the term that gave the word's top
-    score is reported in ``terms``.  ``uses`` (skill -> categories) defaults to
-    the built-in recipes.  With ``ppr`` the choice uses one walk seeded by
+    score is reported in ``terms``.  ``uses`` (skill -> categories,
+    :func:`htask.ontology.objects.skill_uses` of the recipes) is required for a
+    choice: the ontology does not load recipes itself.  With ``ppr`` the choice uses one walk seeded by
     all content words together (reported as the word ``(utterance)``); the
     set measures choose over the per-word pairs, as the paper's Algorithm 1.
     """
-    from htask.ontology.objects import skill_uses
-
+    if uses is None:
+        raise UsageError("understand() needs uses: skill_uses(recipes) of the recipes the robot knows")
     analysis = analyze(utterance)
     scorer = scorer or Scorer(memory, measure)
     items = tuple(scene.categories)
@@ -130,5 +133,5 @@ def understand(
         # How much more related than chance: what the policy weighs (htask.ontology.background).
         by_term = scorer.lifts(walk, item_terms, cosines=row)
         lifts = {name: by_term[term.text] for name, term in zip(items, item_terms)}
-    choice = choose(choice_pairs, uses if uses is not None else skill_uses())
+    choice = choose(choice_pairs, uses)
     return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, choice, tuple(unknown), lifts)

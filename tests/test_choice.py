@@ -52,12 +52,15 @@ def test_ties_keep_column_order() -> None:
 
 
 def test_skill_uses_come_from_the_recipes() -> None:
-    uses = skill_uses()
+    from htask.recipes.loader import load_builtin_recipes
+
+    recipes = load_builtin_recipes()
+    uses = skill_uses(recipes)
     assert set(uses["tea"]) == {"cup", "tea", "sugar"}
     assert set(uses["sandwich"]) == {"bread", "meat", "lettuce", "cheese"}
     assert "teapot" not in skill_of(uses)
     assert ("http://htask.invalid/skill/tea", "http://htask.invalid/schema#uses",
-            "http://htask.invalid/object/cup") in skill_use_triples()
+            "http://htask.invalid/object/cup") in skill_use_triples(recipes)
 
 
 def test_every_scene_category_has_a_concept() -> None:

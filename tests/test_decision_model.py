@@ -70,3 +70,20 @@ def test_a_model_fitted_on_other_features_is_refused() -> None:
              "act_at": 0.9, "offer_at": 0.5}
     with pytest.raises(InvalidInput, match="calibrate_decision"):
         model_of(entry)
+
+
+def test_layers_ontology_imports_no_recipes_and_bench_no_cli() -> None:
+    """ontology/ never loads recipes/ (nor agent/, cli/); bench/ never loads cli/."""
+    import subprocess
+    import sys
+
+    code = ("import sys, importlib, pkgutil, htask.ontology as o, bench\n"
+            "for m in pkgutil.iter_modules(o.__path__): importlib.import_module('htask.ontology.' + m.name)\n"
+            "bad = sorted(k for k in sys.modules if k.split('.')[:2] in (['htask','recipes'], ['htask','agent'], "
+            "['htask','cli']))\n"
+            "for m in ('calibrate_decision', 'policy_eval', 'remarks', 'scoring', 'say_e2e', 'tagger_eval'):\n"
+            "    importlib.import_module('bench.' + m)\n"
+            "bad += sorted(k for k in sys.modules if k.startswith('htask.cli'))\n"
+            "print(bad)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]", out.stdout + out.stderr

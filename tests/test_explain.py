@@ -95,7 +95,10 @@ def test_explain_on_the_real_store(request) -> None:
     from htask.recipes.scene import resolve_scene
 
     memory = open_memory(store_location(request, "wordnet"), build_if_missing=False)
-    u = understand("I need some food", resolve_scene("table-1"), memory)
+    from htask.ontology.objects import skill_uses
+    from htask.recipes.loader import load_builtin_recipes
+
+    u = understand("I need some food", resolve_scene("table-1"), memory, uses=skill_uses(load_builtin_recipes()))
     result = explain(memory, u, item="bread")
     food = [p for p in result.paths if p.word == "food"]
     assert food, result.notes

@@ -76,7 +76,11 @@ def test_statement_chooses_the_papers_skill(request, kind: str, measure: str, st
     from htask.recipes.scene import resolve_scene
 
     memory = open_memory(store_location(request, kind), build_if_missing=False)
-    u = understand(statement, resolve_scene("table-1"), memory, measure=measure)
+    from htask.ontology.objects import skill_uses
+    from htask.recipes.loader import load_builtin_recipes
+
+    u = understand(statement, resolve_scene("table-1"), memory, measure=measure,
+                   uses=skill_uses(load_builtin_recipes()))
     _check(kind, measure, statement, u.skill == STATEMENTS[statement])
 
 
