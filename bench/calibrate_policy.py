@@ -46,17 +46,22 @@ TABLE_SIZES = tuple(range(1, 25))
 TABLE_DRAWS = 20
 
 
-def population(exclude: set[str]) -> list[str]:
-    """Every eligible WordNet lemma, sorted, so a seed always draws the same sample."""
+def population(exclude: set[str]) -> list[tuple[str, str]]:
+    """Every eligible (WordNet lemma, part of speech), sorted, so a seed always draws the same sample.
+
+    A remark's content word is walked from its senses of the part of speech its
+    sentence gives it (``Scorer.seeds``), so a null word is too: each lemma is
+    drawn with one of its parts of speech, as a tagger would have given it.
+    """
     from htask.ontology.wordnet_source import open_wordnet
 
     wn = open_wordnet()
-    names: set[str] = set()
+    pairs: set[tuple[str, str]] = set()
     for pos in ("n", "v", "a"):
         for name in wn.all_lemma_names(pos=pos):
             if name.isalpha() and name.islower() and len(name) >= 3 and name not in exclude:
-                names.add(name)
-    return sorted(names)
+                pairs.add((name, pos))
+    return sorted(pairs)
 
 
 def lift_null(memory: Any, scorer: Any, word_terms: list[Any]) -> Any:
@@ -96,7 +101,7 @@ def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> di
     sample = random.Random(seed).sample(words, min(size, len(words)))
     scorer = Scorer(memory, measure)
     item_terms = [scorer.item_term(i) for i in items]
-    word_terms = [scorer.word_term(w) for w in sample]
+    word_terms = [scorer.word_term(w, pos) for w, pos in sample]
     scorer.preload(columns=item_terms)
     rows = []
     for term in word_terms:
@@ -138,7 +143,8 @@ def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> di
         "rule": rule,
         "sample": {
             "size": len(sample), "seed": seed, "population_size": len(words),
-            "population": "WordNet 3.0 lemmas (n, v, a), alphabetic, lower case, >= 3 letters, not an item name",
+            "population": "WordNet 3.0 (lemma, part of speech) pairs (n, v, a), alphabetic, lower case, >= 3 letters, "
+                          "not an item name; each walked from its senses of that part of speech",
             "unknown": null.unknown, "relating_to_a_skill": len(null.ratios),
             "scoring_zero": sum(1 for b in null.best if b <= 0),
         },

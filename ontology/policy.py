@@ -1,5 +1,9 @@
 """Knowing when not to act: a skill is started only when the evidence for it is clear.
 
+This is the ``lift`` policy; the default decision is the calibrated one of
+:mod:`htask.agent.decision` (docs/decision.md), which reads the ``min_lift``
+bars below as one of its features.
+
 Algorithm 1 always names a skill when any object scores above zero.  A robot
 that acts on every faint overlap would make tea for "The car backed up and
 hit the tree".
@@ -23,7 +27,8 @@ and the decision's ``skill`` is None.
 **Where the thresholds come from.**  Not from the test sentences.  They are
 percentiles of *null distributions*, made by ``python -m bench.calibrate_policy``
 from a fixed, seeded sample of random WordNet lemmas (nouns, verbs and
-adjectives; single words):
+adjectives; single words), each walked from its senses of one part of speech
+as a remark's content words are (``Scorer.seeds``):
 
 * ``min_lift`` (``ppr``): the lemmas, as remarks, against random objects
   (nouns made into objects as ``objects.ttl`` makes them).  For a table of

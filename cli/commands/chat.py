@@ -31,6 +31,7 @@ def chat_command(
     measure: str = measure_option(),
     store: str | None = store_option(),
     as_json: bool = json_option("At the end, print the whole conversation as one JSON document."),
+    policy: str = typer.Option("calibrated", "--policy", help="calibrated (default), paper or lift: as for htask say."),
 ) -> None:
     """Talk to the robot: requests, its questions and your answers, several requests per session."""
     from htask.cli.commands.language import open_store
@@ -42,8 +43,12 @@ def chat_command(
 
     check_choice("robot", robot, ROBOTS)
     check_measure(measure)
+    from htask.agent.decision import check_policy
+
+    check_policy(policy)
     the_scene = resolve_scene(scene)
-    assistant = Assistant(the_scene, open_store(store), robot=robot, robots=robots, seed=seed, measure=measure)
+    assistant = Assistant(the_scene, open_store(store), robot=robot, robots=robots, seed=seed, measure=measure,
+                          policy=policy)
     talk = Conversation(assistant, confirm=confirm)
     interactive = sys.stdin.isatty()
     if interactive and not as_json:

@@ -1,0 +1,54 @@
+"""``htask say`` with the five outcomes (issue 11): offer and --yes, decline, missing by name, --policy paper."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from _store_access import store_location
+
+
+def say(cli, request, *args: str) -> dict:
+    result = cli("say", *args, "--robot", "none", "--store", store_location(request, "conceptnet"), "--json")
+    assert result.code == 0, result.stderr
+    return json.loads(result.stdout)
+
+
+@pytest.mark.slow
+def test_an_offer_starts_nothing_and_yes_accepts_it(cli, request) -> None:
+    doc = say(cli, request, "My fingers are freezing")
+    kind = doc["decision"]["kind"]
+    assert kind in ("act", "offer", "ask_low_score"), doc["decision"]
+    if kind == "offer":
+        assert doc["skill"] is None and "Shall I" in doc["reply"]
+        assert doc["reply_kind"] == "offer"
+        accepted = say(cli, request, "My fingers are freezing", "--yes")
+        assert accepted["skill"] == doc["decision"]["proposed"] and accepted["reply_kind"] == "accept"
+    elif kind == "act":
+        assert doc["skill"] == doc["decision"]["skill"]
+
+
+@pytest.mark.slow
+def test_a_request_for_another_action_is_declined(cli, request) -> None:
+    doc = say(cli, request, "Please mow the lawn")
+    assert doc["decision"]["kind"] == "decline" and doc["skill"] is None
+    assert "make tea" in doc["reply"] and "make a sandwich" in doc["reply"]
+
+
+@pytest.mark.slow
+def test_naming_a_skill_this_table_cannot_serve_says_what_is_missing(cli, request) -> None:
+    doc = say(cli, request, "An espresso, please")
+    assert doc["decision"]["kind"] == "missing_objects" and doc["skill"] is None
+    assert doc["reply"].startswith("I have no coffee here.") and "I can make" in doc["reply"]
+
+
+@pytest.mark.slow
+def test_policy_paper_always_acts_on_the_best_object(cli, request) -> None:
+    doc = say(cli, request, "The bicycle is in the shed", "--policy", "paper")
+    assert doc["decision"]["policy"] == "paper"
+    assert doc["decision"]["kind"] == "act" and doc["skill"] in ("tea", "sandwich")
+
+
+def test_an_unknown_policy_is_a_usage_error(cli) -> None:
+    assert cli("say", "I am thirsty", "--policy", "always", "--store", "/nonexistent/never-built").code == 2
