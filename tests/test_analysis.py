@@ -136,3 +136,14 @@ def test_seeds_keep_the_sentences_part_of_speech(request: pytest.FixtureRequest)
     assert concept in every and verb.get(concept, 0.0) < every[concept]
     # a part of speech WordNet does not have for the word: the tagger is wrong, every sense counts
     assert scorer.seeds(scorer.word_term("jam", "a")) == every
+
+
+def test_the_grammar_rules_beat_the_raw_tagger_on_the_hand_tagged_words() -> None:
+    """tests/data/pos-gold.tsv (bench.tagger_eval): the rules must keep their measured gain (docs/tagger.md)."""
+    from bench.tagger_eval import pipeline_accuracy, read_gold
+
+    gold = read_gold()
+    assert sum(len(words) for _, words in gold) >= 150
+    before, after = pipeline_accuracy(gold, grammar=False), pipeline_accuracy(gold, grammar=True)
+    assert after["accuracy"] >= 0.9 and after["accuracy"] > before["accuracy"] + 0.1
+    assert after["spurious"] < before["spurious"]

@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
-ROOTS = ("cli", "core", "recipes", "ontology", "robot")
+ROOTS = ("agent", "cli", "core", "recipes", "ontology", "robot")
 
 
 def _declared() -> tuple[set[str], dict[str, str]]:
