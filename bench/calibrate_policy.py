@@ -46,17 +46,22 @@ TABLE_SIZES = tuple(range(1, 25))
 TABLE_DRAWS = 20
 
 
-def population(exclude: set[str]) -> list[str]:
-    """Every eligible WordNet lemma, sorted, so a seed always draws the same sample."""
+def population(exclude: set[str]) -> list[tuple[str, str]]:
+    """Every eligible (WordNet lemma, part of speech), sorted, so a seed always draws the same sample.
+
+    A remark's content word is walked from its senses of the part of speech its
+    sentence gives it (``Scorer.seeds``), so a null word is too: each lemma is
+    drawn with one of its parts of speech, as a tagger would have given it.
+    """
     from htask.ontology.wordnet_source import open_wordnet
 
     wn = open_wordnet()
-    names: set[str] = set()
+    pairs: set[tuple[str, str]] = set()
     for pos in ("n", "v", "a"):
         for name in wn.all_lemma_names(pos=pos):
             if name.isalpha() and name.islower() and len(name) >= 3 and name not in exclude:
-                names.add(name)
-    return sorted(names)
+                pairs.add((name, pos))
+    return sorted(pairs)
 
 
 def lift_null(memory: Any, scorer: Any, word_terms: list[Any]) -> Any:
@@ -96,14 +101,16 @@ def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> di
     sample = random.Random(seed).sample(words, min(size, len(words)))
     scorer = Scorer(memory, measure)
     item_terms = [scorer.item_term(i) for i in items]
-    word_terms = [scorer.word_term(w) for w in sample]
+    word_terms = [scorer.word_term(w, pos) for w, pos in sample]
     scorer.preload(columns=item_terms)
     rows = []
     for term in word_terms:
         row = scorer.score_terms(term, item_terms)
         rows.append(None if all(v is None for v in row.values()) else row)
         scorer.forget_row(term)
-    uses = {s: tuple(c for c in cats if c in items) for s, cats in skill_uses().items()}
+    from htask.recipes.loader import load_builtin_recipes
+
+    uses = {s: tuple(c for c in cats if c in items) for s, cats in skill_uses(load_builtin_recipes()).items()}
     uses = {s: c for s, c in uses.items() if c}
     null = policy.null_statistics(rows, uses)
     min_score, max_ratio = policy.thresholds_from_null(null)
@@ -136,7 +143,8 @@ def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> di
         "rule": rule,
         "sample": {
             "size": len(sample), "seed": seed, "population_size": len(words),
-            "population": "WordNet 3.0 lemmas (n, v, a), alphabetic, lower case, >= 3 letters, not an item name",
+            "population": "WordNet 3.0 (lemma, part of speech) pairs (n, v, a), alphabetic, lower case, >= 3 letters, "
+                          "not an item name; each walked from its senses of that part of speech",
             "unknown": null.unknown, "relating_to_a_skill": len(null.ratios),
             "scoring_zero": sum(1 for b in null.best if b <= 0),
         },
@@ -171,6 +179,7 @@ def write(entry: dict[str, Any], path: Path) -> None:
 
 
 def main(argv: list[str]) -> None:
+    from htask.ontology.objects import skill_uses
     from htask.ontology.pipeline import understand
     from htask.ontology.policy import decide, policy_path, thresholds_of
     from htask.ontology.similarity import DEFAULT_MEASURE
@@ -199,7 +208,7 @@ def main(argv: list[str]) -> None:
     recipes = load_builtin_recipes()
     print(f"{'statement':<28} {'proposed':<9} {'decision':<16} {'best':>8} {'lift':>6} {'ratio':>6}")
     for text in STATEMENTS:
-        u = understand(text, scene, memory, measure=args.measure)
+        u = understand(text, scene, memory, measure=args.measure, uses=skill_uses(recipes))
         d = decide(u, scene, recipes, thresholds)
         best = d.skill_scores.get(d.proposed or "", 0.0)
         ratio = "-" if d.ratio is None else f"{d.ratio:.2f}"

@@ -7,9 +7,10 @@ ends the session.  A bad line (control characters, too long, undecodable) is
 answered with one error line on stderr and the conversation goes on; lines
 are read with a bound (:func:`htask.core.reading.read_user_line`).  With
 ``--json`` every turn is printed as it happens, one JSON document per line
-(JSON Lines: a ``session`` line, then ``turn`` and ``error`` lines).  The dialogue itself is
-:class:`htask.ontology.conversation.Conversation`; understanding and acting
-are :class:`htask.cli.interaction.Assistant`, the same as ``htask say``.
+(JSON Lines: a ``session`` line, then ``turn`` and ``error`` lines).  The prompt
+is shown only on a terminal.  The dialogue itself is
+:class:`htask.agent.conversation.Conversation`; understanding, deciding and acting
+are :class:`htask.agent.assistant.Assistant`, the same as ``htask say``.
 """
 
 from __future__ import annotations
@@ -37,21 +38,26 @@ def chat_command(
     measure: str = measure_option(),
     store: str | None = store_option(),
     as_json: bool = json_option("Print each turn as it happens, one JSON document per line (JSON Lines)."),
+    policy: str = typer.Option("calibrated", "--policy", help="calibrated (default), paper or lift: as for htask say."),
 ) -> None:
     """Talk to the robot: requests, its questions and your answers, several requests per session."""
     from htask.cli.commands.language import open_store
     from htask.cli.interaction import ROBOTS, Assistant
     from htask.cli.output import stderr, stdout
-    from htask.ontology.conversation import Conversation
+    from htask.agent.conversation import Conversation
     from htask.recipes.report import render_summary
     from htask.recipes.scene import resolve_scene
 
     check_choice("robot", robot, ROBOTS)
     check_measure(measure)
+    from htask.agent.decision import check_policy
+
+    check_policy(policy)
     if sys.stdin is None:
         raise InvalidInput("standard input is closed: pipe the lines in, or run chat in a terminal")
     the_scene = resolve_scene(scene)
-    assistant = Assistant(the_scene, open_store(store), robot=robot, robots=robots, seed=seed, measure=measure)
+    assistant = Assistant(the_scene, open_store(store), robot=robot, robots=robots, seed=seed, measure=measure,
+                          policy=policy)
     talk = Conversation(assistant, confirm=confirm)
     interactive = sys.stdin.isatty()
     if interactive and not as_json:
@@ -59,14 +65,14 @@ def chat_command(
     if as_json:
         emit_json_line({"kind": "session", "scene": the_scene.name, "robot": robot, "confirm": confirm})
     while not talk.finished:
-        if not as_json:
+        if interactive and not as_json:  # a prompt in a pipe would only garble the output
             stderr.print(PROMPT, end="", markup=False)
         try:
             line, problem = read_user_line(sys.stdin)
         except (OSError, ValueError) as exc:
             raise InvalidInput(f"cannot read standard input: {getattr(exc, 'strerror', None) or exc}") from None
         if line is None:
-            if not as_json:
+            if interactive and not as_json:
                 stderr.print("", markup=False)
             break
         if problem is not None:
