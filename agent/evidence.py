@@ -72,19 +72,19 @@ class Evidence:
 
 @lru_cache(maxsize=64)
 def _synset_closure(name: str) -> frozenset[str]:
-    from htask.ontology.wordnet_source import open_wordnet
+    from htask.ontology.lexicon import wordnet
 
-    synset = open_wordnet().synset(name)
+    synset = wordnet().synset(name)
     return frozenset({synset.name()} | {h.name() for h in synset.closure(lambda s: s.hypernyms() + s.instance_hypernyms())})
 
 
 @lru_cache(maxsize=8192)
 def _noun_senses_closure(lemma: str) -> frozenset[str]:
     """Every synset that the first senses of the noun ``lemma`` are, or are kinds of."""
-    from htask.ontology.wordnet_source import open_wordnet
+    from htask.ontology.lexicon import wordnet
 
     out: set[str] = set()
-    for synset in open_wordnet().synsets(lemma, pos="n")[:SENSE_DEPTH]:
+    for synset in wordnet().synsets(lemma, pos="n")[:SENSE_DEPTH]:
         out |= _synset_closure(synset.name())
     return frozenset(out)
 
@@ -97,10 +97,10 @@ def skill_names(recipes: Mapping[str, SkillTree]) -> dict[str, tuple[frozenset[s
 @lru_cache(maxsize=16)
 def _skill_names(skills: tuple[tuple[str, tuple[str, ...]], ...]) -> dict[str, tuple[frozenset[str], frozenset[str]]]:
     from htask.ontology.objects import load_object_concepts
-    from htask.ontology.wordnet_source import open_wordnet
+    from htask.ontology.lexicon import wordnet
 
     concepts = load_object_concepts()
-    wn = open_wordnet()
+    wn = wordnet()
     out: dict[str, tuple[frozenset[str], frozenset[str]]] = {}
     for skill, categories in skills:
         words = {skill} | set(categories)

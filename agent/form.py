@@ -49,9 +49,9 @@ class Form:
 @lru_cache(maxsize=4096)
 def is_desire_verb(lemma: str) -> bool:
     """Whether one of the verb's first WordNet senses is, or falls under, a sense of wanting or needing."""
-    from htask.ontology.wordnet_source import open_wordnet
+    from htask.ontology.lexicon import wordnet
 
-    wn = open_wordnet()
+    wn = wordnet()
     for synset in wn.synsets(lemma, pos="v")[:DESIRE_SENSE_DEPTH]:
         names = {synset.name()} | {h.name() for h in synset.closure(lambda s: s.hypernyms())}
         if names & DESIRE_SENSES:

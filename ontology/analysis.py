@@ -51,7 +51,6 @@ CONTENT_TAG_PREFIXES = {"NN": "n", "VB": "v", "JJ": "a"}
 STEM_LETTERS = 4
 MAX_DERIVED_TERMS = 2
 
-_SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
 _HAS_LETTER = re.compile(r"[^\W\d_]")
 
 
@@ -130,55 +129,32 @@ def clean_utterance(utterance: str) -> str:
     return text
 
 
-def _nltk_has(resource: str) -> bool:
-    import nltk
-
-    try:
-        nltk.data.find(resource)
-    except (LookupError, OSError, ValueError):
-        return False
-    return True
-
-
 @lru_cache(maxsize=1)
 def _tokenizer() -> tuple[str, Callable[[str], list[str]]]:
-    if _nltk_has("tokenizers/punkt_tab/english/"):
-        from nltk.tokenize import word_tokenize
+    from htask.ontology.tokens import tokenize
 
-        return "nltk.word_tokenize", word_tokenize
-    from nltk.tokenize import TreebankWordTokenizer
-
-    treebank = TreebankWordTokenizer()
-
-    def tokenize(text: str) -> list[str]:
-        return [tok for sentence in _SENTENCE_END.split(text) for tok in treebank.tokenize(sentence)]
-
-    return "nltk.TreebankWordTokenizer", tokenize
+    return "treebank (htask.ontology.tokens)", tokenize
 
 
 @lru_cache(maxsize=1)
 def _tagger() -> tuple[str, Callable[[list[str]], list[tuple[str, str]]]]:
-    if _nltk_has("taggers/averaged_perceptron_tagger_eng/"):
-        from nltk.tag import PerceptronTagger
-
-        perceptron = PerceptronTagger()
-        return "nltk.PerceptronTagger", perceptron.tag
-    from textblob.en import parser
-
-    def tag(tokens: list[str]) -> list[tuple[str, str]]:
-        return [(str(t), str(p)) for t, p in parser.find_tags(tokens)] if tokens else []
+    from htask.ontology.pattern_tagger import tag
 
     return "textblob.PatternTagger", tag
 
 
 class Morphology:
-    """WordNet lemmas and derivational relatives, read through the store helper's WordNet reader."""
+    """WordNet lemmas and derivational relatives: from the open store's lexicon, else NLTK's reader.
+
+    :func:`htask.ontology.lexicon.wordnet` gives a view over the store a command
+    opened (microseconds a word) or, with none open, NLTK's reader (seconds to open).
+    """
 
     def __init__(self, reader: Any | None = None) -> None:
         if reader is None:
-            from htask.ontology.wordnet_source import open_wordnet
+            from htask.ontology.lexicon import wordnet
 
-            reader = open_wordnet()
+            reader = wordnet()
         self._wn = reader
 
     def lemma(self, word: str, pos: str) -> str:
@@ -390,6 +366,5 @@ def analyze(utterance: str, morphology: Morphology | None = None, *, grammar: bo
     return Analysis(utterance, text, tokens, tuple(words), tokenizer_name, tagger_name, notes)
 
 
-@lru_cache(maxsize=1)
 def _default_morphology() -> Morphology:
-    return Morphology()
+    return Morphology()  # per call: the store a command opens may come after the first analysis

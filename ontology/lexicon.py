@@ -150,9 +150,9 @@ class Lexicon:
 
     def __init__(self, memory: SemanticMemory, exceptions: dict[str, dict[str, tuple[str, ...]]] | None = None) -> None:
         self._memory = memory
-        folder = exceptions_folder(memory)
-        self._exceptions = exceptions if exceptions is not None else read_exceptions(str(folder))
-        self._index = SortedIndex(folder)
+        self._folder = exceptions_folder(memory)
+        self._given_exceptions = exceptions
+        self._index = SortedIndex(self._folder)
         self._senses: dict[str, tuple[Sense, ...]] = {}
         self._objects: dict[tuple[str, str], tuple[str, ...]] = {}
 
@@ -243,6 +243,12 @@ class Lexicon:
 
     # ------------------------------------------------------------------ morphology
 
+    @property
+    def _exceptions(self) -> dict[str, dict[str, tuple[str, ...]]]:
+        if self._given_exceptions is None:
+            self._given_exceptions = read_exceptions(str(self._folder))
+        return self._given_exceptions
+
     def base_forms(self, word: str, pos: str) -> list[str]:
         """WordNet's base forms of ``word`` in ``pos`` (morphy), the word itself first when it is a lemma."""
         form = word.lower()
@@ -281,3 +287,121 @@ class Lexicon:
                         seen.add(name)
                         todo.append(parent)
         return frozenset(seen)
+
+
+# --------------------------------------------------------------------------- the reader's API, over the store
+#
+# Code written against NLTK's reader (``wn.synsets(w, pos)``, ``synset.lemmas()``,
+# ``synset.closure(lambda s: s.hypernyms())``, ``wn._morphy``) runs unchanged on
+# these views.  Every local store holds the same WordNet 3.0, so the lexicon of
+# the store a command opened answers for all of them.
+
+
+class SynsetView:
+    """One synset, as much of NLTK's ``Synset`` as htask uses."""
+
+    def __init__(self, lexicon: Lexicon, name: str) -> None:
+        self._lexicon, self._name = lexicon, name
+
+    def name(self) -> str:
+        return self._name
+
+    def pos(self) -> str:
+        values = self._lexicon._targets(vocab.synset(self._name), vocab.P_POS)
+        return values[0] if values else self._name.rsplit(".", 2)[1]
+
+    def lemmas(self) -> list[LemmaView]:
+        senses = (self._lexicon._sense(iri) for iri in self._lexicon._subjects(vocab.P_SYNSET, vocab.synset(self._name)))
+        return [LemmaView(self._lexicon, s) for s in sorted((s for s in senses if s is not None), key=_lemma_order)]
+
+    def _related(self, key: str) -> list[SynsetView]:
+        targets = self._lexicon._targets(vocab.synset(self._name), vocab.wordnet_relation(key))
+        return [SynsetView(self._lexicon, vocab.synset_name(t)) for t in targets]
+
+    def hypernyms(self) -> list[SynsetView]:
+        return self._related("hypernym")
+
+    def instance_hypernyms(self) -> list[SynsetView]:
+        return self._related("instance_hypernym")
+
+    def closure(self, relatives, depth: int = -1):  # noqa: ANN001, ANN201 - NLTK's signature
+        """Every synset reachable by ``relatives`` (breadth first, each once, ``self`` excluded)."""
+        seen, queue, out = {self._name}, [(self, 0)], []
+        while queue:
+            node, level = queue.pop(0)
+            if depth != -1 and level >= depth:
+                continue
+            for other in relatives(node):
+                if other.name() not in seen:
+                    seen.add(other.name())
+                    out.append(other)
+                    queue.append((other, level + 1))
+        return out
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, SynsetView) and other._name == self._name
+
+    def __hash__(self) -> int:
+        return hash(self._name)
+
+    def __repr__(self) -> str:
+        return f"Synset('{self._name}')"
+
+
+class LemmaView:
+    """One sense (a lemma of a synset), as much of NLTK's ``Lemma`` as htask uses."""
+
+    def __init__(self, lexicon: Lexicon, sense: Sense) -> None:
+        self._lexicon, self._sense = lexicon, sense
+
+    def name(self) -> str:
+        return self._sense.lemma
+
+    def synset(self) -> SynsetView:
+        return SynsetView(self._lexicon, self._sense.synset)
+
+    def derivationally_related_forms(self) -> list[LemmaView]:
+        return [LemmaView(self._lexicon, s) for s in self._lexicon.derived(self._sense)]
+
+
+def _lemma_order(sense: Sense) -> tuple[int, str]:
+    # NLTK lists a synset's lemmas in the data file's order, which the store does not keep; the
+    # synset's own name is its first lemma, then alphabetical.
+    return (0 if sense.synset.rsplit(".", 2)[0] == sense.lemma.lower() else 1, sense.lemma)
+
+
+class WordNetView:
+    """NLTK's reader API (``synsets``, ``synset``, ``_morphy``) over a :class:`Lexicon`."""
+
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lexicon = lexicon
+
+    def synsets(self, lemma: str, pos: str | None = None) -> list[SynsetView]:
+        letters = (pos,) if pos else POS_LETTERS
+        names = [name for p in letters for name in self.lexicon.synsets(lemma, p)]
+        return [SynsetView(self.lexicon, n) for n in dict.fromkeys(names)]
+
+    def synset(self, name: str) -> SynsetView:
+        return SynsetView(self.lexicon, name)
+
+    def _morphy(self, form: str, pos: str) -> list[str]:
+        return self.lexicon.base_forms(form, pos)
+
+
+_shared: Lexicon | None = None
+
+
+def share(memory: SemanticMemory) -> None:
+    """Let WordNet questions in this process be answered from ``memory`` (a local store)."""
+    global _shared
+    if memory.db is not None and (_shared is None or _shared._memory is not memory):
+        _shared = Lexicon(memory)
+
+
+def wordnet() -> WordNetView | object:
+    """WordNet for this process: a view over the store a command opened, else NLTK's reader (seconds to open)."""
+    if _shared is not None:
+        return WordNetView(_shared)
+    from htask.ontology.wordnet_source import open_wordnet
+
+    return open_wordnet()

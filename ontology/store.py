@@ -493,7 +493,11 @@ def open_local(store_dir: Path) -> SemanticMemory:
         raise damaged(store_dir, str(exc)) from exc
     # The default graph's identifier, so rdflib's queries run on the data, not on an empty named graph.
     graph = rdflib.Graph(store=OxigraphStore(store=db), identifier=DATASET_DEFAULT_GRAPH_ID)
-    return SemanticMemory(graph=graph, location=str(store_dir), manifest=manifest, db=db)
+    memory = SemanticMemory(graph=graph, location=str(store_dir), manifest=manifest, db=db)
+    from htask.ontology import lexicon
+
+    lexicon.share(memory)  # WordNet questions of this process are answered from the store from now on
+    return memory
 
 
 def build_default(

@@ -165,7 +165,7 @@ def test_chat_asks_then_acts_on_the_answer(chat) -> None:
     assert len(said) == 2
     assert "make tea (tea)" in said[0] and "make a sandwich (sandwich)" in said[0]
     assert said[1] == "I'll make you a cup of tea."
-    assert "you> " in result.stderr and "you> " not in result.stdout
+    assert "you> " not in result.stderr + result.stdout  # piped in: no prompts (they are for a terminal)
 
 
 @pytest.mark.slow

@@ -90,11 +90,14 @@ def render_table(table: "ScoreTable") -> None:
 
 def analyze_command(
     text: str = typer.Argument(..., help="The utterance, e.g. \"I am thirsty\"."),
+    store: str | None = store_option(),
     as_json: bool = json_option(),
 ) -> None:
     """Tokens, part-of-speech tags, content words and lemmas of an utterance."""
-    from htask.ontology.analysis import analyze
+    from htask.ontology.analysis import analyze, clean_utterance
 
+    clean_utterance(text)  # an empty or over-long remark is refused before a store is opened
+    open_store(store)  # lemmas and senses come from the store's WordNet (NLTK's reader takes seconds to open)
     result = analyze(text)
     if as_json:
         emit_json(result.to_json())
