@@ -8,7 +8,7 @@ runs - lives in :mod:`htask.agent.assistant`; this module only renders
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -163,21 +163,27 @@ def run_say(
     policy: str | None = None,
     accept_offers: bool = False,
     runner: Callable[..., Execution] | None = None,
+    recipe_dirs: Sequence[Path] = (),
 ) -> Turn:
-    """The whole of ``htask say``: understand, decide, reply, act, and print; raises TaskFailed if the run fails."""
+    """The whole of ``htask say``: understand, decide, reply, act, and print; raises TaskFailed if the run fails.
+
+    Skills and scenes come from ``recipe_dirs``, ``$HTASK_RECIPES`` and the user's
+    config folder before the built-in ones (:mod:`htask.recipes.library`).
+    """
     from htask.cli.commands.language import open_store
     from htask.cli.output import emit_json, note, stdout
     from htask.core.errors import TaskFailed
     from htask.ontology.analysis import clean_utterance
-    from htask.recipes.scene import resolve_scene
+    from htask.recipes.library import load_library
 
     check_choice("robot", robot, ROBOTS)
     if robot == "none" and (gui or record is not None):
         raise UsageError("--gui and --record need --robot sim")
     clean_utterance(text)  # a bad utterance fails before the store is opened
-    the_scene = resolve_scene(scene)
-    assistant = Assistant(the_scene, open_store(store), robot=robot, robots=robots, gui=gui, record=record,
-                          seed=seed, measure=measure, policy=policy, runner=runner)
+    library = load_library(recipe_dirs, notify=note)
+    the_scene = library.resolve_scene(scene)
+    assistant = Assistant(the_scene, open_store(store), recipes=library.recipes, robot=robot, robots=robots, gui=gui,
+                          record=record, seed=seed, measure=measure, policy=policy, runner=runner)
     if robot == "sim":
         note(f"the simulated Baxter ({'GUI' if gui else 'DIRECT'}) acts in scene {the_scene.name} if a skill is chosen")
     turn = assistant.say(text, explain=explain, accept_offers=accept_offers)

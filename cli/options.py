@@ -20,11 +20,19 @@ from htask.core.errors import check_choice
 from htask.ontology.similarity import DEFAULT_MEASURE, MEASURE_HELP, check_measure
 
 __all__ = ["check_choice", "check_measure", "json_option", "measure_option", "robot_option", "robots_option",
-           "scene_option", "seed_option", "store_option", "DEFAULT_MEASURE", "MEASURE_HELP", "STORE_HELP"]
+           "recipes_option", "scene_option", "seed_option", "store_option", "DEFAULT_MEASURE", "MEASURE_HELP", "STORE_HELP"]
 
 STORE_HELP = "Store directory or SPARQL endpoint URL (default: $HTASK_STORE, else the user cache dir)."
 SCENE_HELP = "Scene file or built-in scene name (default table-1)."
 ROBOT_HELP = "sim: the simulated Baxter does it, in PyBullet DIRECT mode (default); none: stop after choosing."
+
+
+RECIPES_HELP = ("A folder of your own recipes (and scenes/), searched before $HTASK_RECIPES, the config folder "
+                "and the built-in skills; repeatable.")
+
+
+def recipes_option() -> Any:
+    return typer.Option(None, "--recipes", help=RECIPES_HELP, file_okay=False)
 
 
 def store_option() -> Any:

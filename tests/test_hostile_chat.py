@@ -66,7 +66,8 @@ BAD_LINES = {
 @pytest.mark.slow
 @pytest.mark.parametrize("case", sorted(BAD_LINES))
 def test_a_bad_line_is_answered_and_the_next_line_too(chat_bytes, case):
-    result = chat_bytes(BAD_LINES[case] + b"\nI want to make a sandwich\n")
+    # --policy paper always acts on the best object, so the answer to the next line does not hang on calibration
+    result = chat_bytes(BAD_LINES[case] + b"\nI want to make a sandwich\n", "--policy", "paper")
     assert result.code == 0, result.stderr
     assert "Traceback" not in result.stderr
     errors = [line for line in result.stderr.splitlines() if "htask: error:" in line]

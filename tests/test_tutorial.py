@@ -60,3 +60,40 @@ def test_chat_says_what_is_missing_for_coffee_on_table_1(cli, request, monkeypat
     said = [line for line in result.stdout.splitlines() if line.startswith("robot> ")]
     assert "coffee" not in said[0]  # not offered: table-1 has none of its things
     assert "mug (for Mug)" in said[1] and "won't start" in said[1]
+
+
+def _yaml_blocks_after(text: str, marker: str) -> list[str]:
+    """The ```yaml blocks of the tutorial section that starts at ``marker``."""
+    section = text[text.index(marker):]
+    blocks, rest = [], section
+    while "```yaml\n" in rest:
+        rest = rest[rest.index("```yaml\n") + len("```yaml\n"):]
+        blocks.append(rest[:rest.index("```")])
+        rest = rest[rest.index("```") + 3:]
+    return blocks
+
+
+@pytest.mark.slow
+def test_a_skill_from_a_folder_outside_the_checkout(cli, request, tmp_path, monkeypatch) -> None:
+    """Section 7: the tutorial's own recipe and scene, in a user folder, and `htask say` picks the skill."""
+    from _store_access import store_location
+
+    recipe, scene = _yaml_blocks_after(TUTORIAL.read_text(encoding="utf-8"), "## 7. A skill of your own")
+    folder = tmp_path / "my-skills"
+    (folder / "scenes").mkdir(parents=True)
+    (folder / "juice.yaml").write_text(recipe, encoding="utf-8")
+    (folder / "scenes" / "breakfast.yaml").write_text(scene, encoding="utf-8")
+    assert REPO not in folder.parents
+    assert cli("validate-recipe", folder / "juice.yaml").code == 0
+    infix = cli("tree", "juice", "--recipes", folder, "--format", "infix")
+    assert infix.code == 0 and infix.stdout.strip() == "((PicknPlace Glass) THEN (PicknPlace Juice))"
+    location = store_location(request, "conceptnet")
+    result = cli("say", "I am thirsty", "--recipes", folder, "--scene", "breakfast", "--robot", "none",
+                 "--store", location, "--json")
+    assert result.code == 0, result.stderr
+    doc = json.loads(result.stdout)
+    assert doc["skill"] == "juice" and doc["chosen_object"] in ("glass", "juice")
+    # The same folder through $HTASK_RECIPES, without --recipes.
+    monkeypatch.setenv("HTASK_RECIPES", str(folder))
+    again = cli("say", "I am thirsty", "--scene", "breakfast", "--robot", "none", "--store", location, "--json")
+    assert again.code == 0 and json.loads(again.stdout)["skill"] == "juice"

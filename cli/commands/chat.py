@@ -16,12 +16,13 @@ are :class:`htask.agent.assistant.Assistant`, the same as ``htask say``.
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import typer
 
 from htask.cli.options import (check_choice, check_measure, json_option, measure_option, robots_option,
-                               scene_option, seed_option, store_option)
-from htask.cli.output import emit_json_line, error_line
+                               recipes_option, scene_option, seed_option, store_option)
+from htask.cli.output import emit_json_line, error_line, note
 from htask.core.errors import HtaskError, InvalidInput
 from htask.core.reading import read_user_line
 
@@ -39,6 +40,7 @@ def chat_command(
     store: str | None = store_option(),
     as_json: bool = json_option("Print each turn as it happens, one JSON document per line (JSON Lines)."),
     policy: str = typer.Option("calibrated", "--policy", help="calibrated (default), paper or lift: as for htask say."),
+    recipes: list[Path] | None = recipes_option(),
 ) -> None:
     """Talk to the robot: requests, its questions and your answers, several requests per session."""
     from htask.cli.commands.language import open_store
@@ -46,7 +48,7 @@ def chat_command(
     from htask.cli.output import stderr, stdout
     from htask.agent.conversation import Conversation
     from htask.recipes.report import render_summary
-    from htask.recipes.scene import resolve_scene
+    from htask.recipes.library import load_library
 
     check_choice("robot", robot, ROBOTS)
     check_measure(measure)
@@ -55,9 +57,10 @@ def chat_command(
     check_policy(policy)
     if sys.stdin is None:
         raise InvalidInput("standard input is closed: pipe the lines in, or run chat in a terminal")
-    the_scene = resolve_scene(scene)
-    assistant = Assistant(the_scene, open_store(store), robot=robot, robots=robots, seed=seed, measure=measure,
-                          policy=policy)
+    library = load_library(recipes or [], notify=note)
+    the_scene = library.resolve_scene(scene)
+    assistant = Assistant(the_scene, open_store(store), recipes=library.recipes, robot=robot, robots=robots, seed=seed,
+                          measure=measure, policy=policy)
     talk = Conversation(assistant, confirm=confirm)
     interactive = sys.stdin.isatty()
     if interactive and not as_json:
@@ -91,8 +94,8 @@ def chat_command(
             continue
         if as_json:
             if len(talk.history) > heard:
-                note = {"note": problem} if problem else {}
-                emit_json_line({"kind": "turn", **talk.history[-1], **note})
+                extra = {"note": problem} if problem else {}
+                emit_json_line({"kind": "turn", **talk.history[-1], **extra})
             continue
         for reply in replies:
             stdout.print(ROBOT + reply.text, markup=False)

@@ -8,11 +8,12 @@ nor SciPy unless ``--measure ppr`` needs them.
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import typer
 
-from htask.cli.options import check_measure, json_option, measure_option, scene_option, store_option
+from htask.cli.options import check_measure, json_option, measure_option, recipes_option, scene_option, store_option
 from htask.cli.output import emit_json, note
 from htask.core.errors import InvalidInput
 from htask.core.reading import clean_text
@@ -119,6 +120,7 @@ def score_command(
     measure: str = measure_option(),
     store: str | None = store_option(),
     as_json: bool = json_option(),
+    recipes: list[Path] | None = recipes_option(),
 ) -> None:
     """The paper's similarity table: words x scene items, best item of each row marked."""
     from htask.ontology.similarity import Scorer
@@ -128,9 +130,9 @@ def score_command(
     columns = split_list(items, "--items")
     if columns is None:
         if scene is not None:
-            from htask.recipes.scene import resolve_scene
+            from htask.recipes.library import load_library
 
-            columns = resolve_scene(scene).categories
+            columns = load_library(recipes or []).resolve_scene(scene).categories
         else:
             columns = list(DEFAULT_ITEMS)
     memory = open_store(store)

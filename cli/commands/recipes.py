@@ -15,7 +15,7 @@ from typing import Any
 
 import typer
 
-from htask.cli.options import json_option
+from htask.cli.options import json_option, recipes_option
 from htask.cli.output import emit_json, note
 from htask.core.errors import InvalidInput
 
@@ -92,12 +92,13 @@ def tree(
     recipe: str = typer.Argument(..., help="A built-in skill id (tea) or a recipe file path."),
     fmt: TreeFormat = typer.Option(TreeFormat.text, "--format", "-f", help="How to draw the tree."),
     as_json: bool = json_option("Same as --format json."),
+    recipes: list[Path] | None = recipes_option(),
 ) -> None:
     """Show a recipe's task tree: text, the paper's infix notation, Graphviz dot, Mermaid, or JSON."""
-    from htask.recipes.loader import find_recipe
+    from htask.recipes.library import load_library
     from htask.recipes.render import RENDERERS
 
-    skill_tree = find_recipe(recipe)
+    skill_tree = load_library(recipes or [], notify=note).find_recipe(recipe)
     chosen = TreeFormat.json if as_json else fmt
     sys.stdout.write(RENDERERS[chosen.value](skill_tree))
     sys.stdout.flush()

@@ -16,7 +16,7 @@ from pathlib import Path
 import typer
 
 from htask.cli.options import (check_measure, json_option, measure_option, robot_option,
-                               robots_option, scene_option, seed_option, store_option)
+                               recipes_option, robots_option, scene_option, seed_option, store_option)
 
 
 def say_command(
@@ -35,6 +35,7 @@ def say_command(
                                help="calibrated (default: act, offer, ask, decline or missing, by the calibrated model), "
                                     "paper (Algorithm 1 as published: always act on the best object) or lift."),
     yes: bool = typer.Option(False, "--yes", help="Accept an offer: start the skill the robot would offer."),
+    recipes: list[Path] | None = recipes_option(),
 ) -> None:
     """Understand a remark and act on it: content words, scores, the skill chosen, the reply, the robot's run."""
     from htask.cli.interaction import run_say
@@ -48,7 +49,7 @@ def say_command(
 
         check_output_path(record, "--record", (".gif",))  # before the run, not after it
     run_say(text, scene=scene, robot=robot, robots=robots, gui=gui, record=record, seed=seed, explain=explain,
-            measure=measure, store=store, as_json=as_json, policy=policy, accept_offers=yes)
+            measure=measure, store=store, as_json=as_json, policy=policy, accept_offers=yes, recipe_dirs=recipes or [])
 
 
 def register(app: typer.Typer) -> None:
