@@ -99,12 +99,14 @@ def _run_guarded(argv: list[str]) -> int:
             traceback.print_exc()
         if isinstance(exc, OutputError):
             drop_stdout(sys.stdout.inner if isinstance(sys.stdout, GuardedStdout) else sys.stdout)
-        if isinstance(exc, InvalidInput) and exc.diagnostics:
-            for line in exc.diagnostics:
-                _stderr_line(line)
+        diagnostics = exc.diagnostics if isinstance(exc, InvalidInput) else []
+        for line in diagnostics:
+            _stderr_line(line)
         message = str(exc)
         if message:
             error_line(message)
+        if not isinstance(exc, OutputError):
+            _json_error(argv, message, int(exc.exit_code), diagnostics)
         return int(exc.exit_code)
     except (typer.Abort, KeyboardInterrupt):
         _Interrupt.seen = False  # said here already
@@ -119,7 +121,9 @@ def _run_guarded(argv: list[str]) -> int:
             show()
         else:
             error_line(exc.format_message())
-        return int(getattr(exc, "exit_code", ExitCode.USAGE))
+        code = int(getattr(exc, "exit_code", ExitCode.USAGE))
+        _json_error(argv, exc.format_message(), code, [])
+        return code
     except BrokenPipeError:
         return int(ExitCode.OK)
     except RuntimeError as exc:
@@ -132,6 +136,24 @@ def _run_guarded(argv: list[str]) -> int:
     if isinstance(result, int):
         return result
     return int(ExitCode.OK)
+
+
+def _json_error(argv: list[str], message: str, code: int, diagnostics: list[str]) -> None:
+    """Under ``--json``, the error as a JSON document on stdout too, so a program reading it gets one.
+
+    The line on stderr stays for people; ``{"error": ..., "exit_code": ..., "diagnostics": [...]}``
+    is what a script parses (one JSON line after the turns of ``chat --json``).
+    """
+    options = argv[: argv.index("--")] if "--" in argv else argv
+    if "--json" not in options:
+        return
+    from htask.cli.output import emit_json, emit_json_line
+
+    doc = {"error": message, "exit_code": code, "diagnostics": list(diagnostics)}
+    try:
+        (emit_json_line if "chat" in options else emit_json)(doc)
+    except (OSError, ValueError, StdoutGone, OutputError):
+        pass  # stdout itself is the problem; stderr has said it
 
 
 def _stderr_line(line: str) -> None:

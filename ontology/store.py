@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from htask.core.errors import StoreError
+from htask.core.errors import StoreError, UsageError
 from htask.core.locking import ExclusiveLock
 from htask.ontology import vocab
 
@@ -80,6 +80,9 @@ def resolve(location: str | os.PathLike[str] | None) -> str | Path:
         return default_location()
     if is_endpoint(location):
         return str(location)
+    text = str(location)
+    if "://" in text:
+        raise UsageError(f"--store {text}: not a folder or an http(s) SPARQL endpoint URL")
     return Path(location).expanduser()
 
 

@@ -231,13 +231,13 @@ def test_a_reader_that_goes_away_is_a_quiet_exit():
 
 
 def test_ctrl_c_says_interrupted(cli, monkeypatch):
-    from htask.recipes import loader
+    from htask.recipes import library
 
-    def interrupted(name):  # noqa: ANN001 - as if Ctrl-C arrived while the recipe loads
+    def interrupted(self, name):  # noqa: ANN001 - as if Ctrl-C arrived while the recipe loads
         os.kill(os.getpid(), signal.SIGINT)
         raise AssertionError("SIGINT was not delivered")
 
-    monkeypatch.setattr(loader, "find_recipe", interrupted)
+    monkeypatch.setattr(library.Library, "find_recipe", interrupted)
     result = cli("tree", "tea")
     assert result.code == ExitCode.INTERRUPTED
     assert result.stderr.strip() == "htask: error: interrupted"

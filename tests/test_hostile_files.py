@@ -20,6 +20,12 @@ from htask.recipes.loader import builtin_recipe_paths
 from htask.recipes.scene import builtin_scene_path, load_scene
 
 TEA = next(p for p in builtin_recipe_paths() if p.name == "tea.yaml").read_text(encoding="utf-8")
+_LAST = TEA.count("\n")  # the shipped recipe's last line: what is appended starts on the next
+
+
+def _line_of(fragment: str) -> int:
+    """The 1-based line of the shipped tea recipe that holds ``fragment`` (positions follow the file, not a copy)."""
+    return next(n for n, line in enumerate(TEA.splitlines(), 1) if fragment in line)
 SCENE = builtin_scene_path("table-1").read_text(encoding="utf-8")
 
 
@@ -37,11 +43,12 @@ RECIPE_CASES = {
     "float_abc": (TEA.replace("htask_format: 1", "htask_format: !!float abc"), "2:15", "not a valid float"),
     "int_abc": (TEA.replace("htask_format: 1", "htask_format: !!int abc"), "2:15", "not a valid int"),
     "huge_int": (TEA.replace("htask_format: 1", "htask_format: " + "7" * 5000), "2:15", "5000 digits"),
-    "lone_surrogate": (TEA.replace('"Your tea is ready."', '"Your tea \\ud800 is ready."'), "16:9", "lone surrogate"),
+    "lone_surrogate": (TEA.replace('"Your tea is ready."', '"Your tea \\ud800 is ready."'), f"{_line_of('Your tea is ready')}:9",
+                       "lone surrogate"),
     "timestamp_tag": (TEA.replace("name: Make tea", "name: !!timestamp 2001-01-01"), "4:7", "not allowed"),
     "infinite": (TEA.replace("htask_format: 1", "htask_format: .inf"), "2:15", "not finite"),
-    "deep_nesting": (TEA + "extra: " + "[" * 10_000 + "]" * 10_000 + "\n", "24:72", "nested more than 64"),
-    "deep_mapping": (TEA + "extra: " + "{a: " * 10_000 + "1" + "}" * 10_000 + "\n", "24:", "nested more than 64"),
+    "deep_nesting": (TEA + "extra: " + "[" * 10_000 + "]" * 10_000 + "\n", f"{_LAST + 1}:72", "nested more than 64"),
+    "deep_mapping": (TEA + "extra: " + "{a: " * 10_000 + "1" + "}" * 10_000 + "\n", f"{_LAST + 1}:", "nested more than 64"),
     "bad_utf8": (None, "4:7", "not valid UTF-8"),
     "utf16": (None, "1:1", "UTF-16"),
     "stray_bom": (TEA.replace("name: Make tea", "name: Make\ufefftea"), "4:11", "byte-order mark"),

@@ -103,7 +103,9 @@ def test_bad_utterances_are_one_line_errors(cli, text: str) -> None:
     result = cli("say", text, "--robot", "none", "--store", "/nonexistent/never-built", "--json")
     assert result.code == 1
     assert result.stderr.startswith("htask: error: ") and result.stderr.count("\n") == 1
-    assert result.stdout == ""
+    # Under --json the error is a JSON document on stdout too, with the same message.
+    assert json.loads(result.stdout) == {"error": result.stderr[len("htask: error: "):].strip(), "exit_code": 1,
+                                         "diagnostics": []}
 
 
 def test_unknown_robot_is_a_usage_error(cli) -> None:

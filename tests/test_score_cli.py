@@ -82,4 +82,4 @@ def test_analyze_bad_utterances(cli, text: str) -> None:
     result = cli("analyze", text, "--json")
     assert result.code == 1
     assert result.stderr.count("\n") == 1 and result.stderr.startswith("htask: error: ")
-    assert result.stdout == ""
+    assert json.loads(result.stdout)["error"] == result.stderr[len("htask: error: "):].strip()

@@ -254,8 +254,11 @@ def fetch_command(
     json_out: bool = json_option("Print the file and its provenance as JSON."),
 ) -> None:
     """Download ConceptNet: resumable, cached, with progress and a checksum; then build with it."""
+    from htask.core.writing import check_output_path
     from htask.ontology import conceptnet4, fetch
 
+    if output is not None:
+        check_output_path(output, "--output")  # before anything is downloaded
     if source is ConceptNetSource.conceptnet4:
         if url is not None or sha256 is not None:
             raise UsageError("--url and --sha256 apply to --source conceptnet5; conceptnet4 is pinned")
@@ -318,6 +321,10 @@ def export_command(
 
     from htask.ontology.exchange import export
 
+    if output is not None:
+        from htask.core.writing import check_output_path
+
+        check_output_path(output, "--output")  # before the store is opened, or built
     build = _local_build(store)
     if output is None:
         sys.stdout.flush()
