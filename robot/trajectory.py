@@ -46,7 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from htask.core.errors import RobotError
-from htask.robot.limits_check import BAXTER_ARM_LIMITS, JointLimits
+from htask.robot.limits_check import BAXTER_ARM_LIMITS, JointLimits, check_samples
 
 CONTROL_RATE_HZ = 240.0
 PARAMETRIZER = "ParametrizeConstAccel"
@@ -55,6 +55,10 @@ GRID_MAX_ERROR = 5e-4
 """rad: largest 0.5 * |q''| * ds^2 on a grid interval (``TOPPRA``'s default: 1e-3, plus a 100-point floor)."""
 GRID_MAX_STEP = 0.15
 """Longest grid interval, in path length (joint-space chord, rad)."""
+GRID_MIN_INTERVALS = 4
+"""A grid that stays one interval is split into this many: on a single interval TOPP-RA's constant path
+acceleration cannot start and stop at rest, so a short straight move (under ``GRID_MAX_STEP``, no
+curvature to refine on) got an infinite duration.  Longer grids are left as they were."""
 _CONSTRAINTS: dict[tuple[int, float], tuple[JointLimits, list]] = {}
 
 
@@ -169,6 +173,8 @@ def gridpoints(path, max_error: float = GRID_MAX_ERROR, max_step: float = GRID_M
         if not split.any():
             break
         points = np.sort(np.concatenate([points, mids[split]]))
+    if len(points) == 2:
+        points = np.linspace(points[0], points[1], GRID_MIN_INTERVALS + 1)
     return points
 
 
@@ -211,27 +217,114 @@ def time_parametrize(waypoints: np.ndarray | list, limits: JointLimits = BAXTER_
 
     import toppra.algorithm as algo
 
-    path = _spline(pts, limits)
+    try:
+        path = _spline(pts, limits)
+    except TrajectoryFailed:
+        if len(pts) == 2:
+            raise
+        return _stop_and_go(pts, limits, rate_hz, margin, library_grid, started)
     grid = None if library_grid else gridpoints(path)
     # The solver named: toppra otherwise probes for optional solver packages on every call.
     instance = algo.TOPPRA(_constraints(limits, margin), path, gridpoints=grid, solver_wrapper="seidel",
                            parametrizer=PARAMETRIZER)
-    timed = instance.compute_trajectory(0.0, 0.0)
-    if timed is None:
-        raise TrajectoryFailed("TOPP-RA found no feasible time parametrisation")
-    duration = float(timed.duration)
+    try:
+        timed = instance.compute_trajectory(0.0, 0.0)
+    except (ArithmeticError, ValueError):
+        timed = None
+    duration = float(timed.duration) if timed is not None else float("nan")
+    if np.isfinite(duration) and duration > 0.0:
+        t = _sample_times(duration, rate_hz)
+        q, qd, qdd = _sample(timed, path, t)
+        if not _within(q, qd, qdd, limits):
+            duration = float("nan")
+    if not (np.isfinite(duration) and duration > 0.0):
+        # Never fail a path that lies in the joint range: the uniform-speed timing (half the acceleration
+        # budget each for ramps and curvature) is feasible, and stopping at every waypoint is the last resort.
+        duration, t, q, qd, qdd = _uniform_timing(path, limits, rate_hz)
+        if not _within(q, qd, qdd, limits):
+            if len(pts) > 2:
+                return _stop_and_go(pts, limits, rate_hz, margin, library_grid, started)
+            raise TrajectoryFailed("no timing within the limits for a straight move (should not happen)")
+    # Pin the ends exactly: rest at the given start and goal.
+    q[0], q[-1] = pts[0], pts[-1]
+    qd[0] = qd[-1] = 0.0
+    return SampledTrajectory(t, q, qd, qdd, rate_hz, duration, time.perf_counter() - started,
+                             len(instance.problem_data.gridpoints), pts)
+
+
+def _stop_and_go(pts: np.ndarray, limits: JointLimits, rate_hz: float, margin: float, library_grid: bool,
+                 started: float) -> SampledTrajectory:
+    """Each straight piece of the polyline timed rest-to-rest, back to back.
+
+    The fallback when no spline through the waypoints stays inside the joint range (waypoints on a
+    joint's limit): a straight piece between two in-range points is in range, and stopping at
+    every corner keeps the joint velocities continuous.
+    """
+    parts = [time_parametrize(pts[i:i + 2], limits, rate_hz=rate_hz, margin=margin, library_grid=library_grid)
+             for i in range(len(pts) - 1)]
+    parts = [p for p in parts if not p.empty]
+    t, q, qd, qdd = [parts[0].t], [parts[0].q], [parts[0].qd], [parts[0].qdd]
+    offset = parts[0].duration_s
+    for part in parts[1:]:
+        t.append(part.t[1:] + offset)
+        q.append(part.q[1:])
+        qd.append(part.qd[1:])
+        qdd.append(part.qdd[1:])
+        offset += part.duration_s
+    return SampledTrajectory(np.concatenate(t), np.vstack(q), np.vstack(qd), np.vstack(qdd), rate_hz,
+                             sum(p.optimal_duration_s for p in parts), time.perf_counter() - started,
+                             sum(p.gridpoints for p in parts), pts)
+
+
+def _within(q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, limits: JointLimits) -> bool:
+    """Every sample finite and within the position, velocity and acceleration limits."""
+    if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd)) and np.all(np.isfinite(qdd))):
+        return False
+    return check_samples(q, qd, qdd, limits).total == 0
+
+
+def _sample_times(duration: float, rate_hz: float) -> np.ndarray:
+    """0, 1/rate, ... and the end exactly (a last short interval rather than overshooting it)."""
     n = int(np.floor(duration * rate_hz + 1e-9))
     t = np.arange(n + 1) / rate_hz
     if t[-1] < duration - 1e-9:
         t = np.append(t, duration)
     else:
         t[-1] = duration
-    q, qd, qdd = _sample(timed, path, t)
-    # Pin the ends exactly: rest at the given start and goal.
-    q[0], q[-1] = pts[0], pts[-1]
-    qd[0] = qd[-1] = 0.0
-    return SampledTrajectory(t, q, qd, qdd, rate_hz, duration, time.perf_counter() - started,
-                             len(instance.problem_data.gridpoints), pts)
+    return t
+
+
+def _uniform_timing(path, limits: JointLimits, rate_hz: float
+                    ) -> tuple[float, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """A trapezoidal path-speed timing of ``path``, within the limits by construction (the fallback).
+
+    Half the acceleration budget goes to the ramps (q' * s'') and half to the curvature (q'' * s'^2),
+    so their sum stays under the limit wherever both act at once.
+    """
+    length = float(path.path_interval[1] - path.path_interval[0])
+    probe = np.linspace(float(path.path_interval[0]), float(path.path_interval[1]), 200)
+    d1 = np.abs(np.atleast_2d(path(probe, 1))).max(axis=0)
+    d2 = np.abs(np.atleast_2d(path(probe, 2))).max(axis=0)
+    with np.errstate(divide="ignore"):
+        speed = float(min(np.min(limits.velocity / np.maximum(d1, 1e-12)),
+                          np.min(np.sqrt(0.5 * limits.acceleration / np.maximum(d2, 1e-12)))))
+        accel = float(np.min(0.5 * limits.acceleration / np.maximum(d1, 1e-12)))
+    if length >= speed * speed / accel:
+        ramp, cruise = speed / accel, length / speed - speed / accel
+    else:
+        ramp, cruise = float(np.sqrt(length / accel)), 0.0
+        speed = accel * ramp
+    duration = 2.0 * ramp + cruise
+    t = _sample_times(duration, rate_hz)
+    up, down = t < ramp, t > ramp + cruise
+    s = np.where(up, 0.5 * accel * t * t, speed * (t - 0.5 * ramp))
+    rest = duration - t
+    s = np.where(down, length - 0.5 * accel * rest * rest, s)
+    sd = np.where(up, accel * t, np.where(down, accel * rest, speed))
+    sdd = np.where(up, accel, np.where(down, -accel, 0.0))
+    s = np.clip(s + float(path.path_interval[0]), float(path.path_interval[0]), float(path.path_interval[1]))
+    d1s, d2s = np.atleast_2d(path(s, 1)), np.atleast_2d(path(s, 2))
+    return duration, t, np.atleast_2d(path(s)), d1s * sd[:, None], d2s * (sd * sd)[:, None] + d1s * sdd[:, None]
 
 
 def _sample(timed, path, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
