@@ -66,7 +66,7 @@ class RobotError(HtaskError):
 class ObjectNotFound(RobotError):
     """Perception did not see the object's tag (out of range, out of view, absent)."""
 
-    kind = "object_not_found"
+    kind = "not_found"
 
 
 class Unreachable(RobotError):
@@ -84,16 +84,16 @@ class IKFailed(RobotError):
 class GraspSlipped(RobotError):
     """The object left the gripper during the motion."""
 
-    kind = "slip"
+    kind = "slipped"
 
 
 class StepLimitExceeded(RobotError):
     """A motion did not finish within its simulation-step budget."""
 
-    kind = "step_limit"
+    kind = "timeout"
 
 
 class PlacementError(RobotError):
     """The object did not end within tolerance of its target, or disturbed others."""
 
-    kind = "placement"
+    kind = "slipped"

@@ -80,7 +80,7 @@ class Grasp:
 class NoGrasp(RobotError):
     """Closing the gripper did not produce a grasp (nothing between the fingers, or off target)."""
 
-    kind = "grasp_failed"
+    kind = "slipped"
 
 
 def _relative_pose(world: "World", side: str, body: int) -> tuple[np.ndarray, np.ndarray]:

@@ -34,7 +34,7 @@ ONLINE_MARGIN = 0.99
 class OnlineMoveFailed(RobotError):
     """Ruckig rejected the input (a target outside the limits, or an internal error)."""
 
-    kind = "trajectory_failed"
+    kind = "ik_failed"
 
 
 @dataclass(frozen=True)

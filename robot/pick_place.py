@@ -36,9 +36,10 @@ retreat) is checked against the world's geometry at sampled configurations
 must not dip below the lower of its two ends; a dipping segment gets more
 Cartesian waypoints, a colliding one is a typed failure.
 
-Success comes from the world, after the arm has let go and the scene settled:
-the object's centre within :data:`PLACE_TOLERANCE_M` (2.5 cm) of its target,
-and no other object moved more than :data:`DISTURB_TOLERANCE_M` (1 cm).
+Success is not decided here: after the arm has let go and the scene settled,
+:func:`htask.robot.oracle.judge` checks the true world state against the
+plan's :class:`~htask.robot.oracle.Expectation` (position error, upright,
+supported by the target, nothing else moved).
 """
 
 from __future__ import annotations
@@ -49,21 +50,21 @@ from typing import TYPE_CHECKING, Callable, Generator, Sequence
 
 import numpy as np
 
-from htask.core.errors import IKFailed, ObjectNotFound, PlacementError, RobotError, Unreachable
+from htask.core.errors import IKFailed, ObjectNotFound, RobotError, Unreachable
 from htask.recipes.scene import SceneObject
 from htask.robot import grasp as grasping
 from htask.robot import kinematics as kin
 from htask.robot.interface import ActionOutcome, PickAndPlace
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, LimitMonitor
 from htask.robot.online import OnlineMove, plan_point_to_point
+from htask.robot.oracle import DISTURB_TOLERANCE_M, PLACE_TOLERANCE_M, Expectation  # noqa: F401 (re-exported)
+from htask.robot.oracle import judge as oracle_judge
 from htask.robot.trajectory import SampledTrajectory, time_parametrize
 
 if TYPE_CHECKING:
     from htask.robot.ik import ArmIK
     from htask.robot.world import World
 
-PLACE_TOLERANCE_M = 0.025
-DISTURB_TOLERANCE_M = 0.01
 CLEARANCE_M = 0.05
 """Free-space segments keep the gripper (and the held object) this far above every object top."""
 HOVER_M = 0.10
@@ -94,7 +95,7 @@ COLLISION_MARGIN_M = 0.005
 class PlanningFailed(RobotError):
     """A free-space segment would hit the table or an object."""
 
-    kind = "collision"
+    kind = "unreachable"
 
 
 @dataclass(frozen=True)
@@ -122,6 +123,8 @@ class ArmContext:
     home: np.ndarray | None = None
     stacks: dict[str, str] = field(default_factory=dict)
     """support instance -> the instance this team put on it; a covered tag is found through what covers it."""
+    handled_since: Callable[[int], set[str]] = field(default=lambda step: set())
+    """Objects other arms have had in hand since a physics step (not 'disturbed' by this arm's action)."""
 
     def __post_init__(self) -> None:
         if self.home is None:
@@ -168,6 +171,8 @@ class ActionPlan:
     target_center: np.ndarray
     keep_still: tuple[str, ...]
     pour_segments: tuple[int, int] | None = None
+    expect: Expectation | None = None
+    """What the oracle checks afterwards (None: the object goes back where it was)."""
 
     @property
     def duration_s(self) -> float:
@@ -350,9 +355,15 @@ class Planner:
             segments.append(Segment("untilt", time_parametrize(np.array(tilt_path[::-1] + [q_above_cup])), True))
             target_xy, support_z = origin_center[:2], seen.top[2] - obj.height_m
             start_carry, q_start = above_cup, q_above_cup
+            expect = Expectation(obj)
         else:
-            target_xy, support_z, _ = self._destination(action, obj)
+            target_xy, support_z, support = self._destination(action, obj)
             start_carry, q_start = lift_point, q_lift[-1]
+            if support is None:
+                place = ctx.world.scene.places[action.destination]
+                expect = Expectation(obj, place_xy=(float(place[0]), float(place[1])))
+            else:
+                expect = Expectation(obj, support=ctx.knowledge[support])
         target_center = np.array([target_xy[0], target_xy[1], support_z + obj.height_m / 2])
         release_point = np.array([target_xy[0], target_xy[1], support_z + obj.height_m - depth + DROP_CLEARANCE_M])
         above_dest = np.array([target_xy[0], target_xy[1], max(carry_z, release_point[2] + HOVER_M)])
@@ -366,7 +377,8 @@ class Planner:
         after_release.append(self._segment("home", [q_up[-1], ctx.home]))
         others = tuple(n for n in ctx.knowledge if n != action.obj)
         return ActionPlan(action, ctx.side, obj, seen, grasp_point, yaw, q_hover, q_grasp, approach.duration_s,
-                          to_hover, descend, q_pregrasp, segments, after_release, target_center, others, pour)
+                          to_hover, descend, q_pregrasp, segments, after_release, target_center, others, pour,
+                          expect)
 
     def _carry(self, segments: list[Segment], start: np.ndarray, end: np.ndarray, yaw: float,
                q_start: np.ndarray, name: str) -> np.ndarray:
@@ -460,7 +472,7 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
     it answers False the arm holds still (the team's shared-zone lock).
     """
     world, side = ctx.world, ctx.side
-    before = _true_poses(world, plan.keep_still)
+    before = world.oracle.positions((plan.action.obj,) + plan.keep_still)
     start_steps = world.steps
     held: grasping.Grasp | None = None
 
@@ -543,31 +555,8 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
             grasping.restore_contacts(world, held)
         return ActionOutcome(False, (world.steps - start_steps) * world.time_step, exc.kind, str(exc))
     duration = (world.steps - start_steps) * world.time_step
-    return judge(world, plan, before, duration, plan_details)
-
-
-def _true_poses(world: "World", names: Sequence[str]) -> dict[str, np.ndarray]:
-    poses = {}
-    for name in names:
-        try:
-            poses[name] = world.oracle.object_pose(name)[0]
-        except KeyError:
-            continue
-    return poses
-
-
-def judge(world: "World", plan: ActionPlan, before: dict[str, np.ndarray], duration: float,
-          details: dict | None = None) -> ActionOutcome:
-    """Success from the simulated world: placement error and undisturbed neighbours (oracle, evaluation only)."""
-    final = world.oracle.object_pose(plan.action.obj)[0]
-    error = float(np.linalg.norm(final - plan.target_center))
-    moved = {name: float(np.linalg.norm(world.oracle.object_pose(name)[0] - pos)) for name, pos in before.items()}
-    disturbed = sorted(n for n, d in moved.items() if d > DISTURB_TOLERANCE_M)
-    info = {"placement_error_m": round(error, 4), "disturbed": disturbed, **(details or {})}
-    if error > PLACE_TOLERANCE_M:
-        exc = PlacementError(f"{plan.action.obj} ended {error * 100:.1f} cm from its target")
-        return ActionOutcome(False, duration, exc.kind, str(exc), info)
-    if disturbed:
-        exc = PlacementError(f"moving {plan.action.obj} disturbed {', '.join(disturbed)}")
-        return ActionOutcome(False, duration, exc.kind, str(exc), info)
-    return ActionOutcome(True, duration, None, "", info)
+    busy = ctx.handled_since(start_steps) - {plan.action.obj}
+    before = {name: pos for name, pos in before.items() if name not in busy}
+    outcome = oracle_judge(world, plan.expect or Expectation(plan.obj), before, duration, plan_details)
+    outcome.details["judged"] = True
+    return outcome

@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 
-from htask.robot.pick_place import DISTURB_TOLERANCE_M
+from htask.robot.oracle import DISTURB_TOLERANCE_M, moved_objects
 
 if TYPE_CHECKING:
     from htask.recipes.events import Event
@@ -48,7 +48,23 @@ class SimRun:
 
 
 def _poses(world: "World") -> dict[str, np.ndarray]:
-    return {name: pose[0] for name, pose in world.oracle.poses().items()}
+    return world.oracle.positions()
+
+
+def _jsonable(value: Any) -> Any:
+    """Details as plain JSON values (numpy scalars and arrays, tuples, infinities)."""
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _jsonable(value.tolist())
+    if isinstance(value, (np.floating, float)):
+        v = float(value)
+        return v if np.isfinite(v) else None
+    if isinstance(value, np.integer):
+        return int(value)
+    return value
 
 
 def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scene: "Scene", *, robots: int = 2,
@@ -92,8 +108,7 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         result = executor.run(consume)
         wall = time.perf_counter() - started
         after = _poses(world)
-        moved = sorted(name for name, pos in before.items()
-                       if name in after and float(np.linalg.norm(after[name] - pos)) > MOVED_TOLERANCE_M)
+        moved = sorted(moved_objects(before, after, MOVED_TOLERANCE_M))
         report = build_run_report(result, events)
         by_key = {(f.action.node_id, f.start_s): f for f in result.finished}
         for entry in report["actions"]:
@@ -103,6 +118,8 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
                 entry["placement_error_m"] = finished.outcome.details.get("placement_error_m")
                 entry["arm"] = robot_arm(finished.robot, finished.outcome)
                 entry["duration_s"] = round(finished.end_s - finished.start_s, 6)
+                entry["message"] = finished.outcome.message
+                entry["details"] = _jsonable(finished.outcome.details)
             else:
                 entry.setdefault("placement_error_m", None)
         report["moved_objects"] = moved

@@ -37,6 +37,7 @@ from typing import TYPE_CHECKING, Generator, Sequence
 import numpy as np
 
 from htask.core.errors import ObjectNotFound, RobotError, StepLimitExceeded
+from htask.core.failures import failure_kind
 from htask.robot import kinematics as kin
 from htask.robot.interface import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
 from htask.robot.limits_check import LimitMonitor
@@ -120,11 +121,13 @@ class SimTeam:
         self.stacks: dict[str, str] = {}
         self.contexts = {side: ArmContext(world, side, ArmIK(side, world.base_position), knowledge,
                                           make_perceive(self.perception, side), self.monitor,
-                                          stacks=self.stacks)
+                                          stacks=self.stacks, handled_since=self._handled_since)
                          for side in kin.SIDES}
         self.planners = {side: Planner(ctx) for side, ctx in self.contexts.items()}
         self._robots = ("left", "right") if robots == 2 else (SINGLE_ROBOT,)
         self._running: dict[str, _Running] = {}
+        self._handled: list[tuple[str, int, int | None]] = []
+        """(object, first step, last step or None while running) of every action begun."""
         self._plans: dict[tuple[str, str], tuple[tuple[float, ...], ActionPlan | RobotError]] = {}
         self._lock: str | None = None
         self._zone_cache: dict[int, tuple[SampledTrajectory, bool]] = {}
@@ -174,6 +177,7 @@ class SimTeam:
         self.plans_used.append(plan)
         program = execute(ctx, plan, self._gate)
         self._running[robot] = _Running(action, plan.side, now, step, budget, program)
+        self._handled.append((action.obj, step, None))
 
     def advance(self) -> list[Finished]:
         """Step the physics until at least one running action ends."""
@@ -205,11 +209,19 @@ class SimTeam:
             return stop.value
         return None
 
+    def _handled_since(self, step: int) -> set[str]:
+        """Objects some action had in hand at or after ``step`` (another arm's object is not 'disturbed')."""
+        return {obj for obj, _, end in self._handled if end is None or end >= step}
+
     def _finish(self, robot: str, run: _Running, outcome: ActionOutcome) -> Finished:
         del self._running[robot]
+        outcome.failure = failure_kind(outcome.failure)
+        for k, (obj, first, end) in enumerate(self._handled):
+            if obj == run.action.obj and end is None and first == run.start_step:
+                self._handled[k] = (obj, first, self.world.steps)
         if self._lock == run.side:
             self._lock = None
-        if run.program is not None and not outcome.success and outcome.failure != "placement":
+        if run.program is not None and not outcome.success and not outcome.details.get("judged"):
             self._go_home(run.side)
         outcome.details.setdefault("arm", run.side)
         knowledge = self.contexts[run.side].knowledge

@@ -65,7 +65,7 @@ _CONSTRAINTS: dict[tuple[int, float], tuple[JointLimits, list]] = {}
 class TrajectoryFailed(RobotError):
     """TOPP-RA found no feasible timing (should not happen for rest-to-rest paths within limits)."""
 
-    kind = "trajectory_failed"
+    kind = "ik_failed"
 
 
 @dataclass(frozen=True)

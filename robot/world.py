@@ -9,7 +9,7 @@ client id once, which keeps the per-call overhead of the hot control loop low.
 Separation of concerns (issue 4): the world *simulates*; it does not tell the
 task code where objects are.  The body -> tag map is private and used only by
 :mod:`htask.robot.perception`; the rest of the code finds objects through tag
-detections.  Ground truth for scoring lives in :class:`Oracle`
+detections.  Ground truth for scoring lives in :class:`htask.robot.oracle.Oracle`
 (``world.oracle``), which only evaluation code should read.
 
 Frames: world x, y equal Baxter's base x, y (the scene frame); Baxter's
@@ -98,6 +98,7 @@ from htask.recipes.scene import BASE_HEIGHT_M, Scene, SceneObject
 from htask.robot import kinematics as kin
 from htask.robot.limits_check import BAXTER_ARM_LIMITS
 from htask.robot.urdf_frames import merged_frames
+from htask.robot.oracle import Oracle
 
 URDF_PATH = Path(__file__).resolve().parent / "urdf" / "baxter.urdf"
 TIME_STEP = 1.0 / 240.0
@@ -193,27 +194,6 @@ class Proximity:
     other_link: int
     distance: float
     what: str
-
-
-class Oracle:
-    """Ground-truth object poses, for scoring only (never for deciding what to do)."""
-
-    def __init__(self, world: "World") -> None:
-        self._world = world
-
-    def object_pose(self, instance: str) -> tuple[np.ndarray, np.ndarray]:
-        """(position, quaternion xyzw) of an instance's body in the world frame."""
-        body = self._world._body_of_instance.get(instance)
-        if body is None:
-            raise KeyError(instance)
-        return self._world.object_pose(body)
-
-    def poses(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        return {name: self._world.object_pose(body) for name, body in self._world._body_of_instance.items()}
-
-    def body(self, instance: str) -> int:
-        """Body id of an instance (evaluation and tests only)."""
-        return self._world._body_of_instance[instance]
 
 
 class World:
