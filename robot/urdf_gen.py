@@ -13,8 +13,13 @@ Model choices (all numbers from ``../shared/baxter/FACTS.md``):
 * Arms: joint origins, axes, limits, damping and inertials of section 2 and 4;
   the URDF's own collision cylinders (r 0.06) including the two tube links
   ``*_upper_elbow_visual`` / ``*_upper_forearm_visual``.
-* Electric gripper, extended_narrow fingers in slot 2; paddle tips on the left,
-  half-round tips on the right (section 5).  Both fingers are prismatic; the
+* Electric gripper, extended_narrow fingers in slot 2 with **paddle tips on both
+  arms** (section 5).  Rethink ships half-round tips on the right; their faces
+  open to 48.2 mm, which left 2-4 mm a side around the recipes' 40-44 mm
+  cylinders, so the open right fingers landed on a cup's rim and tipped it (30
+  of 154 right-arm tea actions failed against 5 of 144 on the left).  Paddle
+  tips are the other published tip of the same finger (57.7 mm open, 16 mm
+  closed), so both arms now fit every shipped object (40-44 mm).  Both fingers are prismatic; the
   source's ``mimic`` is omitted because PyBullet ignores it; the world drives
   both fingers together (q_r = -q_l).  Finger and tip inertias are solid-box
   values instead of the source's non-physical 0.01 kg*m^2 placeholders.
@@ -38,6 +43,8 @@ RED = (0.62, 0.08, 0.08, 1.0)
 DARK = (0.15, 0.15, 0.15, 1.0)
 GREY = (0.6, 0.6, 0.62, 1.0)
 METAL = (0.75, 0.75, 0.78, 1.0)
+TIPS = {"left": "paddle", "right": "paddle"}
+"""Finger tip per arm: "paddle" or "half_round" (both published for extended_narrow fingers)."""
 
 # Section 4: mass, CoM, (ixx, iyy, izz), (ixy, ixz, iyz), collision cylinder (r, L, z offset).
 ARM_LINKS = {
@@ -184,7 +191,7 @@ def _finger(w: _Writer, side: str, which: str) -> None:
     w.joint(f"{tip}_joint", "fixed", name, tip, (0.0, sign * kin.FINGER_WIDTH, kin.FINGER_LENGTH))
     pad_xyz = (0.0, -sign * 0.0045, -0.015)
     tip_mass = 0.01
-    if side == "left":  # paddle tip: 0.042 x 0.0065 x 0.037 box
+    if TIPS[side] == "paddle":  # paddle tip: 0.042 x 0.0065 x 0.037 box
         pad = (0.042, 0.0065, 0.037)
         w.link(tip, mass=tip_mass, com=pad_xyz, diag=box_inertia(tip_mass, pad),
                shapes=((_box(pad), pad_xyz, (0.0, 0.0, 0.0)),), colour=DARK)

@@ -868,16 +868,16 @@
     <inertial>
       <origin xyz="0 -0.0045 -0.015" rpy="0 0 0"/>
       <mass value="0.01"/>
-      <inertia ixx="1.300833333e-06" ixy="0" ixz="0" iyy="1.300833333e-06" iyz="0" izz="3.2e-07"/>
+      <inertia ixx="1.176041667e-06" ixy="0" ixz="0" iyy="2.610833333e-06" iyz="0" izz="1.505208333e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 -0.0045 -0.015" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.008" length="0.037"/></geometry>
+      <geometry><box size="0.042 0.0065 0.037"/></geometry>
       <material name="baxter_dark"/>
     </visual>
     <collision>
       <origin xyz="0 -0.0045 -0.015" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.008" length="0.037"/></geometry>
+      <geometry><box size="0.042 0.0065 0.037"/></geometry>
     </collision>
   </link>
   <joint name="r_gripper_r_finger_joint" type="prismatic">
@@ -922,16 +922,16 @@
     <inertial>
       <origin xyz="0 0.0045 -0.015" rpy="0 0 0"/>
       <mass value="0.01"/>
-      <inertia ixx="1.300833333e-06" ixy="0" ixz="0" iyy="1.300833333e-06" iyz="0" izz="3.2e-07"/>
+      <inertia ixx="1.176041667e-06" ixy="0" ixz="0" iyy="2.610833333e-06" iyz="0" izz="1.505208333e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0.0045 -0.015" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.008" length="0.037"/></geometry>
+      <geometry><box size="0.042 0.0065 0.037"/></geometry>
       <material name="baxter_dark"/>
     </visual>
     <collision>
       <origin xyz="0 0.0045 -0.015" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.008" length="0.037"/></geometry>
+      <geometry><box size="0.042 0.0065 0.037"/></geometry>
     </collision>
   </link>
   <joint name="right_endpoint" type="fixed">
