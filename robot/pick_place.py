@@ -173,6 +173,10 @@ class ActionPlan:
     pour_segments: tuple[int, int] | None = None
     expect: Expectation | None = None
     """What the oracle checks afterwards (None: the object goes back where it was)."""
+    pour_point: np.ndarray | None = None
+    """Where the gripper tilts over the cup (pour only)."""
+    home_xy: np.ndarray | None = None
+    """The gripper's home position on the table plane (world x, y)."""
 
     @property
     def duration_s(self) -> float:
@@ -378,7 +382,8 @@ class Planner:
         others = tuple(n for n in ctx.knowledge if n != action.obj)
         return ActionPlan(action, ctx.side, obj, seen, grasp_point, yaw, q_hover, q_grasp, approach.duration_s,
                           to_hover, descend, q_pregrasp, segments, after_release, target_center, others, pour,
-                          expect)
+                          expect, above_cup if action.variant == "pour" else None,
+                          self._fk_endpoint(ctx.home)[:2])
 
     def _carry(self, segments: list[Segment], start: np.ndarray, end: np.ndarray, yaw: float,
                q_start: np.ndarray, name: str) -> np.ndarray:

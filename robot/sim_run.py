@@ -127,6 +127,8 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         report["sim_time_s"] = round((world.steps - start_steps) * world.time_step, 6)
         report["wall_time_s"] = round(wall, 3)
         report["arm_proximity_events"] = team.stats.proximity_events
+        report["min_arm_distance_m"] = (round(team.stats.min_arm_distance_m, 4)
+                                        if np.isfinite(team.stats.min_arm_distance_m) else None)
         frames = 0
         if recorder is not None:
             frames = recorder.save(record)

@@ -14,7 +14,10 @@ One clock: :meth:`advance` steps the physics at 240 Hz, feeding every running
 arm its next control sample, until at least one action ends.  Every action
 has a step budget (its planned steps times :data:`BUDGET_FACTOR` plus
 :data:`BUDGET_SLACK_STEPS`); past it the action fails with
-:class:`~htask.core.errors.StepLimitExceeded` and the arm goes home.
+:class:`~htask.core.errors.StepLimitExceeded` (kind ``timeout``) and the arm
+goes home.  Steps an arm holds still waiting for the shared-zone reservation
+are not charged to its budget: waiting for the other arm is not the waiting
+arm's failure (it was why two arms did worse than one on tea).
 
 The arms never collide:
 
@@ -22,11 +25,20 @@ The arms never collide:
    arm's own width) is one resource.  Before each segment the arm asks the
    team; a segment whose endpoint path enters the strip needs the lock, and
    the arm holds still until the other arm's segments leave the strip.
-2. **Closest-points watch.**  While both arms move, every
-   :data:`PROXIMITY_EVERY` steps PyBullet's closest points between the two
-   arms' links are queried; any pair under :data:`PROXIMITY_MARGIN_M` is
-   counted in :attr:`proximity_events` (a correct mutex keeps it at zero;
-   tests assert that).
+2. **Work-area reservation.**  An action's first segment waits while the other
+   arm runs an action whose gripper path on the table plane comes within
+   :data:`WORK_AREA_GAP_M` of its own; an arm that is not working is parked
+   (shoulder swung out, :data:`PARK_SWING_RAD`) while the working arm's path
+   comes near its home.  Waiting and parking are not charged to the waiting
+   action's step budget.
+3. **Clearance watch.**  At every physics step PyBullet's closest points
+   between the two arms' links are queried (link pairs whose bounding boxes
+   are near only); a step with any pair under :data:`PROXIMITY_MARGIN_M`
+   (5 cm) counts in ``proximity_events`` and fails the running actions
+   (``disturbed``): a run that breaks the clearance cannot succeed.
+
+No arm ever gets two samples in one physics step or skips one: when an action
+ends, the samples already commanded to the other arm are stepped first.
 """
 
 from __future__ import annotations
@@ -37,7 +49,7 @@ from typing import TYPE_CHECKING, Generator, Sequence
 import numpy as np
 
 from htask.core.errors import ObjectNotFound, RobotError, StepLimitExceeded
-from htask.core.failures import failure_kind
+from htask.core.failures import Disturbed, failure_kind
 from htask.robot import kinematics as kin
 from htask.robot.interface import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
 from htask.robot.limits_check import LimitMonitor
@@ -53,8 +65,8 @@ ARM_RADIUS_M = 0.08
 """Half-width of the wrist and gripper around the endpoint path, for zone tests."""
 BUDGET_FACTOR = 1.5
 BUDGET_SLACK_STEPS = 720
-PROXIMITY_EVERY = 8
-PROXIMITY_MARGIN_M = 0.03
+PROXIMITY_MARGIN_M = 0.05
+"""The documented clearance between the two arms' link geometries, checked every physics step."""
 SOLVER_ITERATIONS = 10
 """PyBullet's default is 50; 10 keeps grasps and stacks stable here at a third of the cost."""
 SINGLE_ROBOT = "baxter"
@@ -89,6 +101,13 @@ class _Running:
     budget_steps: int
     program: Generator[None, None, ActionOutcome] | None
     immediate: ActionOutcome | None = None
+    plan: ActionPlan | None = None
+    started: bool = False
+    """Past its first gate: it owns its working area until it ends (see :meth:`SimTeam._gate`)."""
+    clearance: float | None = None
+    """Set (to the distance) when the arms came closer than the clearance during this action."""
+    waited_steps: int = 0
+    """Steps spent holding still for the shared-zone reservation: not charged to the step budget."""
 
 
 @dataclass
@@ -117,6 +136,7 @@ class SimTeam:
         self.perception = perception or Perception(world, seed=seed)
         self.monitor = LimitMonitor()
         self._jumps_at_start = world.command_jumps
+        self._received_at_start = world.received_excursions
         knowledge = {o.instance: o for o in world.scene.objects}
         self.stacks: dict[str, str] = {}
         self.contexts = {side: ArmContext(world, side, ArmIK(side, world.base_position), knowledge,
@@ -134,11 +154,20 @@ class SimTeam:
         self.stats = TeamStats()
         self.history: list[Finished] = []
         self.plans_used: list[ActionPlan] = []
+        self._motions: dict[str, tuple[list, list, int]] = {}
+        """side -> (positions, velocities, next index) of a team-driven motion (park, unpark, go home)."""
+        self._parked: dict[str, bool] = {side: False for side in kin.SIDES}
+        self._ticked: set[str] = set()
+        """Robots and motions that already got this physics step's sample (none may get two)."""
+        self._home_xy = {side: world.base_to_world(kin.fk(side, ctx.home)[:3, 3])[:2]
+                         for side, ctx in self.contexts.items()}
 
     @property
     def limit_violations(self) -> int:
-        """Trajectory samples outside the limits, plus commanded jumps the world saw since this team began."""
-        return self.monitor.violations + self.world.command_jumps - self._jumps_at_start
+        """Trajectory samples outside the limits, plus commanded jumps and finite-difference excursions of
+        what the world received since this team began."""
+        return (self.monitor.violations + self.world.command_jumps - self._jumps_at_start
+                + self.world.received_excursions - self._received_at_start)
 
     # ------------------------------------------------------------------ protocol
     @property
@@ -176,7 +205,7 @@ class SimTeam:
         ctx = self.contexts[plan.side]
         self.plans_used.append(plan)
         program = execute(ctx, plan, self._gate)
-        self._running[robot] = _Running(action, plan.side, now, step, budget, program)
+        self._running[robot] = _Running(action, plan.side, now, step, budget, program, plan=plan)
         self._handled.append((action.obj, step, None))
 
     def advance(self) -> list[Finished]:
@@ -184,24 +213,49 @@ class SimTeam:
         finished: list[Finished] = []
         if not self._running:
             return finished
-        while not finished:
+        while True:
+            self._update_parking()
             for robot, run in list(self._running.items()):
+                if robot in self._ticked:
+                    continue  # it already has this step's sample (an action elsewhere ended last call)
+                self._ticked.add(robot)
                 outcome = self._tick(run)
                 if outcome is not None:
                     finished.append(self._finish(robot, run, outcome))
+            self._tick_motions()
             if finished:
-                break
+                # The samples just commanded are stepped at the next call: none is skipped or doubled.
+                return finished
+            if not self._running:
+                return finished
             self.world.step(1)
-            if len(self._running) == 2 and self.world.steps % PROXIMITY_EVERY == 0:
-                self._watch_arms()
-        return finished
+            self._ticked.clear()
+            self._watch_arms()
+
+    def settle_motions(self) -> None:
+        """Play the team-driven motions (go home, unpark) to their end (after the last action)."""
+        for _ in range(240 * 30):
+            if not self._motions:
+                return
+            self._tick_motions()
+            self.world.step(1)
+            self._ticked.clear()
+            self._watch_arms()
 
     # ------------------------------------------------------------------ internals
     def _tick(self, run: _Running) -> ActionOutcome | None:
         if run.program is None:
             return run.immediate
+        if run.side in self._motions or (self._parked[run.side] and not run.started):
+            run.waited_steps += 1  # parked, or on its way home or back: waiting is not the action's time
+            return None
         try:
-            if self.world.steps - run.start_step > run.budget_steps:
+            if run.clearance is not None:
+                distance, run.clearance = run.clearance, float("nan")
+                if distance == distance:
+                    run.program.throw(Disturbed(f"the arms came within {distance * 100:.1f} cm of each other "
+                                                f"(clearance {PROXIMITY_MARGIN_M * 100:.0f} cm)"))
+            if self.world.steps - run.start_step - run.waited_steps > run.budget_steps:
                 run.program.throw(StepLimitExceeded(
                     f"{run.side} arm: {run.action.obj} not done within {run.budget_steps} steps"))
             next(run.program)
@@ -215,6 +269,7 @@ class SimTeam:
 
     def _finish(self, robot: str, run: _Running, outcome: ActionOutcome) -> Finished:
         del self._running[robot]
+        self._ticked.discard(robot)
         outcome.failure = failure_kind(outcome.failure)
         for k, (obj, first, end) in enumerate(self._handled):
             if obj == run.action.obj and end is None and first == run.start_step:
@@ -239,16 +294,53 @@ class SimTeam:
         q = self.world.arm_command(side) if self.world.arm_control == "kinematic" else \
             self.world.arm_joint_states(side)[0]
         q = np.clip(q, ctx.ik.lower, ctx.ik.upper)
-        try:
-            traj = time_parametrize(np.array([q, ctx.home]))
-        except RobotError:
-            self.world.set_arm_joints(side, ctx.home)
+        self._parked[side] = False
+        self._start_motion(side, q, ctx.home)
+
+    # ------------------------------------------------------------------ team-driven motions
+    def _park_pose(self, side: str) -> np.ndarray:
+        """Home with the shoulder swung outward: the gripper leaves the middle of the table at the same height."""
+        q = np.array(self.contexts[side].home, dtype=float)
+        q[0] += PARK_SWING_RAD if side == "left" else -PARK_SWING_RAD
+        return q
+
+    def _start_motion(self, side: str, start: np.ndarray, goal: np.ndarray) -> None:
+        traj = time_parametrize(np.array([start, goal]))
+        if traj.empty:
             return
         self.monitor.check(traj.q, traj.qd, traj.qdd)
-        qs, qds = traj.q.tolist(), traj.qd.tolist()
-        for i in range(1, len(qs)):
+        self._motions[side] = (traj.q.tolist(), traj.qd.tolist(), 1)
+
+    def _tick_motions(self) -> None:
+        for side, (qs, qds, i) in list(self._motions.items()):
+            key = "motion:" + side
+            if key in self._ticked:
+                continue
+            self._ticked.add(key)
             self.world.set_arm_targets(side, qs[i], qds[i])
-            self.world.step(1)
+            if i + 1 >= len(qs):
+                del self._motions[side]
+            else:
+                self._motions[side] = (qs, qds, i + 1)
+
+    def _update_parking(self) -> None:
+        """Park an arm that is not working while the working arm's area comes near its home; bring it back
+        when it has an action and nothing works near its home any more."""
+        for side in kin.SIDES:
+            if side in self._motions:
+                continue
+            run = next((r for r in self._running.values() if r.side == side and r.program is not None), None)
+            if run is not None and run.started:
+                continue
+            near = any(r.started and r.side != side and r.plan is not None
+                       and _near_point(r.plan, self._home_xy[side]) for r in self._running.values())
+            ctx = self.contexts[side]
+            if near and not self._parked[side]:
+                self._parked[side] = True
+                self._start_motion(side, np.array(self.world.arm_command(side)), self._park_pose(side))
+            elif not near and self._parked[side] and run is not None:
+                self._parked[side] = False
+                self._start_motion(side, np.array(self.world.arm_command(side)), ctx.home)
 
     def _sides_for(self, action: PickAndPlace) -> list[str]:
         """For the single robot: the arm on the object's side first."""
@@ -361,37 +453,103 @@ class SimTeam:
         return hit
 
     def _gate(self, side: str, traj: SampledTrajectory) -> bool:
-        """May ``side`` start ``traj`` now?  Takes or frees the shared-zone lock."""
+        """May ``side`` start ``traj`` now?  Takes or frees the shared-zone lock.
+
+        Two reservations.  An action's first segment waits (at home) while the
+        other arm runs an action whose working area - the gripper's path home,
+        object, destination (the cup, for a pour), home, on the table plane -
+        comes within :data:`WORK_AREA_GAP_M` of this one's: the strip lock alone
+        let both arms work over the same cup.  Then each segment that enters
+        the middle strip needs the strip lock.
+        """
+        run = next((r for r in self._running.values() if r.side == side), None)
         if len(self._robots) == 1:
+            if run is not None:
+                run.started = True
             return True
+        if run is not None and not run.started:
+            others = [r for r in self._running.values() if r is not run and r.started and r.plan is not None]
+            if run.plan is not None and any(_areas_overlap(run.plan, o.plan) for o in others):
+                self.stats.lock_wait_steps += 1
+                run.waited_steps += 1
+                return False
+            run.started = True
         if self._enters_zone(side, traj):
             if self._lock in (None, side):
                 self._lock = side
                 return True
             self.stats.lock_wait_steps += 1
+            for run in self._running.values():
+                if run.side == side:
+                    run.waited_steps += 1
             return False
         if self._lock == side:
             self._lock = None
         return True
 
     def _watch_arms(self) -> None:
-        """Closest points between the arms' links, exact, but only for link pairs whose bounding boxes
-        (grown by the query distance) overlap: the arms are usually far apart, and 81 exact queries
-        every few steps cost more than the physics."""
+        """Clearance between the arms, every physics step: closest points between the arms' links, exact,
+        but only for link pairs whose bounding boxes (grown by the query distance) overlap: the arms are
+        usually far apart, and 81 exact queries every step cost more than the physics.  A step under
+        :data:`PROXIMITY_MARGIN_M` counts in ``proximity_events`` and fails the running actions (``disturbed``)."""
         c, robot = self.world.client, self.world.robot
         left, right = self.world.arm("left"), self.world.arm("right")
-        reach = PROXIMITY_MARGIN_M * 4
+        reach = PROXIMITY_MARGIN_M * 2
         links_l, links_r = left.link_indices, right.link_indices
         boxes = np.array([c.getAABB(robot, link) for link in (*links_l, *links_r)])  # (n, 2, 3)
         lo_l, hi_l = boxes[:len(links_l), 0], boxes[:len(links_l), 1]
         lo_r, hi_r = boxes[len(links_l):, 0], boxes[len(links_l):, 1]
         near = np.all((lo_l[:, None] - reach <= hi_r[None]) & (lo_r[None] - reach <= hi_l[:, None]), axis=2)
+        violated = False
         for i, j in zip(*np.nonzero(near)):
             a, b = links_l[i], links_r[j]
             for cp in c.getClosestPoints(robot, robot, reach, linkIndexA=a, linkIndexB=b):
                 self.stats.min_arm_distance_m = min(self.stats.min_arm_distance_m, cp[8])
                 if cp[8] < PROXIMITY_MARGIN_M:
-                    self.stats.proximity_events += 1
+                    violated = True
+        if violated:
+            self.stats.proximity_events += 1
+            for run in self._running.values():
+                if run.program is not None and run.clearance is None:
+                    run.clearance = self.stats.min_arm_distance_m
+
+
+PARK_SWING_RAD = 0.6
+"""How far s0 swings an arm outward to park it (its gripper goes from y 0.18 to about 0.45 m)."""
+WORK_AREA_GAP_M = 0.22
+"""Two actions run at once only if their gripper paths on the table plane stay this far apart: the wrist
+and gripper links are 0.06 m in radius, so that leaves 10 cm between them."""
+
+
+def _work_area(plan: ActionPlan) -> np.ndarray:
+    """The gripper's path on the table plane: home, object, (cup), destination, home (as a polyline)."""
+    home = plan.home_xy if getattr(plan, "home_xy", None) is not None else None
+    points = [plan.grasp_point[:2]]
+    if plan.pour_point is not None:
+        points.append(plan.pour_point[:2])
+    points.append(plan.target_center[:2])
+    if home is not None:
+        points = [home] + points + [home]
+    return np.array(points, dtype=float)
+
+
+def _sample_polyline(points: np.ndarray, step: float = 0.02) -> np.ndarray:
+    out = [points[:1]]
+    for a, b in zip(points[:-1], points[1:]):
+        n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
+        out.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
+    return np.vstack(out)
+
+
+def _near_point(plan: ActionPlan, point: np.ndarray) -> bool:
+    path = _sample_polyline(_work_area(plan)[1:-1] if plan.home_xy is not None else _work_area(plan))
+    return bool(np.linalg.norm(path - point[None, :], axis=1).min() < WORK_AREA_GAP_M)
+
+
+def _areas_overlap(a: ActionPlan, b: ActionPlan) -> bool:
+    pa, pb = _sample_polyline(_work_area(a)), _sample_polyline(_work_area(b))
+    gaps = np.linalg.norm(pa[:, None, :] - pb[None, :, :], axis=2)
+    return bool(gaps.min() < WORK_AREA_GAP_M)
 
 
 REPLAN_DISTANCE_M = 0.015

@@ -54,7 +54,12 @@ Arm control (``arm_control``):
 In both modes a commanded arm sample that lies farther from the previous one
 than the joint velocity limits allow in one step is counted in
 :attr:`World.command_jumps` (a jump is a limit violation the trajectory
-monitor cannot see).
+monitor cannot see).  And at every physics step the position each arm
+receives is checked by finite differences against the last two steps'
+(velocity ``dq * 240``, acceleration ``d2q * 240**2``): a step over a limit
+counts in :attr:`World.received_excursions` with the worst excess in
+:attr:`World.received_worst`.  That is what the world was actually fed,
+action boundaries and the other arm's interleaving included.
 
 API summary
 -----------
@@ -114,6 +119,12 @@ ARM_CONTROL_MODES = ("kinematic", "dynamic")
 _JUMP_LIMIT = tuple((BAXTER_ARM_LIMITS.velocity * TIME_STEP + 0.5 * BAXTER_ARM_LIMITS.acceleration * TIME_STEP ** 2
                      + 1e-9).tolist())
 """Largest per-step change of a commanded arm joint that respects the velocity and acceleration limits."""
+_RATE = 1.0 / TIME_STEP
+_RATE2 = _RATE * _RATE
+RECEIVED_TOLERANCE = 1e-3
+"""Relative slack of the finite-difference check (float rounding of d2q * 240**2)."""
+_V_LIMIT = tuple((BAXTER_ARM_LIMITS.velocity * (1 + RECEIVED_TOLERANCE)).tolist())
+_A_LIMIT = tuple((BAXTER_ARM_LIMITS.acceleration * (1 + RECEIVED_TOLERANCE)).tolist())
 
 
 @contextlib.contextmanager
@@ -183,6 +194,8 @@ class _KinematicArm:
     qd: list[list[float]] = field(default_factory=lambda: _ZERO_RATES)
     last: list[float] = field(default_factory=lambda: [0.0] * 7)
     """The previous commanded positions (for the jump count)."""
+    received: list[list[float]] = field(default_factory=list)
+    """The positions the last two physics steps received (finite-difference check; empty after a teleport)."""
 
 
 @dataclass(frozen=True)
@@ -219,6 +232,8 @@ class World:
             raise ValueError(f"arm_control must be one of {ARM_CONTROL_MODES}")
         self.arm_control = arm_control
         self.command_jumps = 0
+        self.received_excursions = 0
+        self.received_worst = {"velocity": 0.0, "acceleration": 0.0}
         c = self.client
         c.setTimeStep(TIME_STEP)
         c.setGravity(0.0, 0.0, GRAVITY)
@@ -421,6 +436,8 @@ class World:
             for _ in range(n):
                 reset(robot, joints, left.q + right.q, targetVelocities=left.qd + right.qd)
                 left.qd = right.qd = _ZERO_RATES
+                self._check_received(left)
+                self._check_received(right)
                 step_simulation()
         elif self.gravity_compensation:
             get_states, apply_force = c.getLinkStates, c.applyExternalForce
@@ -434,6 +451,30 @@ class World:
             for _ in range(n):
                 step_simulation()
         self.steps += n
+
+    def _check_received(self, arm: "_KinematicArm") -> None:
+        """Finite differences of the positions this step and the last two received (see the module doc)."""
+        q = arm.last
+        history = arm.received
+        if len(history) == 2:
+            q1, q2 = history
+            for now, a, b, vmax, amax in zip(q, q1, q2, _V_LIMIT, _A_LIMIT):
+                v = abs(now - a) * _RATE
+                acc = abs(now - 2.0 * a + b) * _RATE2
+                if v > vmax or acc > amax:
+                    self._count_received(q, q1, q2)
+                    break
+            arm.received = [q, q1]
+        else:
+            arm.received = [q] + history[:1]
+
+    def _count_received(self, q: list[float], q1: list[float], q2: list[float]) -> None:
+        now, a, b = np.array(q), np.array(q1), np.array(q2)
+        v = (np.abs(now - a) * _RATE - BAXTER_ARM_LIMITS.velocity).max()
+        acc = (np.abs(now - 2 * a + b) * _RATE2 - BAXTER_ARM_LIMITS.acceleration).max()
+        self.received_excursions += 1
+        self.received_worst["velocity"] = max(self.received_worst["velocity"], float(v))
+        self.received_worst["acceleration"] = max(self.received_worst["acceleration"], float(acc))
 
     def settle(self, steps: int = 240) -> None:
         self.step(steps)
@@ -468,6 +509,7 @@ class World:
         arm.last = [float(v) for v in q]
         arm.q = [[v] for v in arm.last]
         arm.qd = _ZERO_RATES
+        arm.received = []  # a teleport, not a motion: the finite-difference history starts again
         self.client.resetJointStatesMultiDof(self.robot, arm.joints, arm.q, targetVelocities=arm.qd)
         if self.arm_control == "dynamic":
             self._motor_targets(side, q, None)
