@@ -120,6 +120,71 @@ def footprints_overlap(a: list[tuple[float, float]], b: list[tuple[float, float]
     return True
 
 
+GRIPPER_GAP_M = 0.016
+"""Free space the open gripper needs beside an object: Baxter's paddle-tip faces open to 57.7 mm
+(fact sheet section 5), 8.9 mm beyond each side of a 40 mm object, plus the 6.5 mm pad.  Two objects
+closer than this cannot be picked without the fingers landing on the neighbour."""
+
+
+def _segment_point_distance(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
+    dx, dy = bx - ax, by - ay
+    length2 = dx * dx + dy * dy
+    t = 0.0 if length2 == 0.0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / length2))
+    return math.hypot(px - ax - t * dx, py - ay - t * dy)
+
+
+def footprint_gap(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> float:
+    """Distance between two convex outlines on the table (0 when they overlap)."""
+    if footprints_overlap(a, b):
+        return 0.0
+    best = math.inf
+    for poly, other in ((a, b), (b, a)):
+        for i, (x1, y1) in enumerate(other):
+            x2, y2 = other[(i + 1) % len(other)]
+            for px, py in poly:
+                best = min(best, _segment_point_distance(px, py, x1, y1, x2, y2))
+    return best
+
+
+def bounding_radius(obj: "SceneObject") -> float:
+    """Radius of a circle around the object's footprint at any yaw."""
+    if obj.shape == "box":
+        return math.hypot(obj.size[0], obj.size[1]) / 2
+    return obj.size[0]
+
+
+def near_pairs(objects: "list[SceneObject]", reach: float) -> list[tuple[int, int]]:
+    """Index pairs (i < j) whose bounding circles come within ``reach``, sorted by (j, i).
+
+    Near-linear: every object goes into the cells of a uniform grid that its
+    bounding square (grown by ``reach``) covers, and only objects sharing a
+    cell are compared.  The cell is twice the median bounding radius plus
+    ``reach``, so a typical object covers one to four cells whatever the
+    scene's size (10,000 objects in well under a second; ``python -m
+    bench.scene_check``).  The old all-pairs loop was quadratic.
+    """
+    if len(objects) < 2:
+        return []
+    radii = [bounding_radius(o) for o in objects]
+    cell = 2.0 * sorted(radii)[len(radii) // 2] + reach
+    grid: dict[tuple[int, int], list[int]] = {}
+    for index, (obj, r) in enumerate(zip(objects, radii)):
+        x, y = obj.position
+        grow = r + reach / 2
+        for cx in range(math.floor((x - grow) / cell), math.floor((x + grow) / cell) + 1):
+            for cy in range(math.floor((y - grow) / cell), math.floor((y + grow) / cell) + 1):
+                grid.setdefault((cx, cy), []).append(index)
+    pairs: set[tuple[int, int]] = set()
+    for members in grid.values():
+        for k, i in enumerate(members):
+            xi, yi = objects[i].position
+            for j in members[k + 1:]:
+                xj, yj = objects[j].position
+                if math.hypot(xi - xj, yi - yj) <= radii[i] + radii[j] + reach:
+                    pairs.add((i, j) if i < j else (j, i))
+    return sorted(pairs, key=lambda p: (p[1], p[0]))
+
+
 def builtin_scene_path(name: str) -> Path:
     """Path of a scene shipped with htask, e.g. ``table-1``."""
     return Path(str(resources.files("htask.recipes").joinpath("scenes", f"{name}.yaml")))
@@ -215,6 +280,7 @@ class _SceneChecker:
                 self.err(("objects",), "expected a non-empty list of objects")
             return None
         result: list[SceneObject] = []
+        indices: list[int] = []
         seen_names: dict[str, int] = {}
         seen_tags: dict[int, int] = {}
         for index, raw in enumerate(value):
@@ -267,11 +333,28 @@ class _SceneChecker:
                 continue
             placed = SceneObject(instance, category, int(tag), (position[0], position[1]), float(yaw),
                                  shape, tuple(size), float(mass), COLOURS[colour_name])
-            for other in result:
-                if footprints_overlap(placed.footprint(), other.footprint()):
-                    self.err(ptr + ("pose", "position"), f"object '{instance}' overlaps '{other.instance}' on the table")
             result.append(placed)
+            indices.append(index)
+        self.neighbours(result, indices)
         return result
+
+    def neighbours(self, objects: list[SceneObject], indices: list[int]) -> None:
+        """Overlapping objects, and objects closer than the open gripper needs, at the second one's position."""
+        outlines: dict[int, list[tuple[float, float]]] = {}
+
+        def outline(i: int) -> list[tuple[float, float]]:
+            if i not in outlines:
+                outlines[i] = objects[i].footprint()
+            return outlines[i]
+
+        for i, j in near_pairs(objects, GRIPPER_GAP_M):
+            gap = footprint_gap(outline(j), outline(i))
+            ptr = ("objects", indices[j], "pose", "position")
+            if gap == 0.0:
+                self.err(ptr, f"object '{objects[j].instance}' overlaps '{objects[i].instance}' on the table")
+            elif gap < GRIPPER_GAP_M:
+                self.err(ptr, f"object '{objects[j].instance}' is {gap * 100:.1f} cm from '{objects[i].instance}'; "
+                              f"the open gripper needs {GRIPPER_GAP_M * 100:.1f} cm between objects")
 
 
 def load_scene(path: Path | str) -> Scene:

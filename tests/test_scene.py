@@ -129,3 +129,47 @@ def test_overlapping_objects_are_reported_at_the_second_position(tmp_path):
 def test_paper_scenes_have_no_overlaps():
     for name in builtin_scene_names():
         resolve_scene(name)  # raises InvalidInput on any overlap
+
+
+def test_a_neighbour_closer_than_the_gripper_needs_is_reported(tmp_path):
+    # Cup radius 2.2 cm: centres 5.4 cm apart leave a 1.0 cm gap, under the 1.6 cm the open fingers need.
+    second = CUP.replace("instance: Cup", "instance: Cup2").replace("tag: 1", "tag: 2").replace(
+        "[0.56, 0.30]", "[0.614, 0.30]")
+    problems = _problems(tmp_path, GOOD_HEAD + CUP + second)
+    assert len(problems) == 1
+    assert problems[0].startswith("scene.yaml:21:22: error: object 'Cup2' is 1.0 cm from 'Cup'")
+    wide = second.replace("[0.614, 0.30]", "[0.625, 0.30]")  # 2.1 cm: enough
+    path = tmp_path / "wide.yaml"
+    path.write_text(GOOD_HEAD + CUP + wide, encoding="utf-8")
+    assert len(load_scene(path).objects) == 2
+
+
+def test_grid_neighbour_search_finds_exactly_the_brute_force_pairs():
+    import random
+
+    from htask.recipes.scene import SceneObject, bounding_radius, near_pairs
+
+    rng = random.Random(3)
+    objects = [SceneObject(f"o{i}", "thing", i, (rng.uniform(0, 2), rng.uniform(0, 2)), rng.uniform(0, 90),
+                           rng.choice(["box", "cylinder"]), (rng.uniform(0.01, 0.08), rng.uniform(0.01, 0.08), 0.05),
+                           0.1, (1, 1, 1, 1)) for i in range(400)]
+    reach = 0.016
+    brute = sorted(((i, j) for i, j in itertools.combinations(range(len(objects)), 2)
+                    if math.dist(objects[i].position, objects[j].position)
+                    <= bounding_radius(objects[i]) + bounding_radius(objects[j]) + reach), key=lambda p: (p[1], p[0]))
+    assert brute and near_pairs(objects, reach) == brute
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [2, 19, 41])
+def test_random_scene_objects_are_seen_reached_and_apart(seed):
+    from htask.recipes.scene import GRIPPER_GAP_M, footprint_gap
+    from htask.robot.perception import Perception
+    from htask.robot.world import World
+
+    scene = random_scene(seed)
+    with World(scene) as world:
+        seen = Perception(world, seed=0).detect(["head"])
+    assert {o.tag for o in scene.objects} <= set(seen), "every object visible from the home pose"
+    for a, b in itertools.combinations(scene.objects, 2):
+        assert footprint_gap(a.footprint(), b.footprint()) >= GRIPPER_GAP_M
