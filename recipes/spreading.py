@@ -555,7 +555,8 @@ class Executor:
             assert action is not None
             if all(self._cost(r, action) == INFEASIBLE for r in self.robots):
                 team.status[i] = FAILED_STATUS
-                out.append(Event(self.flat.keys[i], None, STATUS, PENDING, FAILED_STATUS, now, cycle, "infeasible"))
+                out.append(Event(self.flat.keys[i], None, STATUS, PENDING, FAILED_STATUS, now, cycle,
+                                 self._infeasible_kind(action)))
                 changed = True
         return changed
 
@@ -589,15 +590,35 @@ class Executor:
                     raise AssertionError(f"OR {flat.keys[parent]} committed elsewhere")
             child, parent = parent, flat.parents[parent]
 
+    def _infeasible_kind(self, action: PickAndPlace) -> str:
+        """The team's failure kind for an action no robot can do (``infeasible`` if it gives none)."""
+        why = getattr(self.team, "infeasible_kind", None)
+        return str(why(action)) if why is not None else "infeasible"
+
+    def _unrecovered(self, i: int) -> bool:
+        """No OR above leaf ``i`` recovered from its failure (an OR that did is not why the run failed)."""
+        failed = self.spreader.copies[self.robots[0]].failed
+        parent = self.flat.parents[i]
+        while parent >= 0:
+            if self.flat.kinds[parent] == NodeKind.OR.value and not failed[parent]:
+                return False
+            parent = self.flat.parents[parent]
+        return True
+
     def _failure_reason(self) -> str:
-        failures = [f for f in self._finished if not f.outcome.success]
         team = self.spreader.team
-        infeasible = [self.flat.keys[i] for i in self.flat.leaves if team.status[i] == FAILED_STATUS and team.claimed[i] is None]
+        failures = [f for f in self._finished if not f.outcome.success]
+        failures = [f for f in failures if self._unrecovered(self.flat.index[f.action.node_id])] or failures
+        infeasible = [i for i in self.flat.leaves if team.status[i] == FAILED_STATUS and team.claimed[i] is None]
+        infeasible = [i for i in infeasible if self._unrecovered(i)] or infeasible
         if failures:
             last = failures[-1]
             return f"{last.action.node_id} (PicknPlace {last.action.obj}) failed: {last.outcome.failure or 'failed'}"
         if infeasible:
-            return f"no robot can do {infeasible[-1]} ({self.flat.labels[self.flat.index[infeasible[-1]]]})"
+            i = infeasible[-1]
+            action = self.flat.actions[i]
+            kind = self._infeasible_kind(action) if action is not None else "infeasible"
+            return f"no robot can do {self.flat.keys[i]} ({self.flat.labels[i]}): {kind}"
         return "failed"
 
     def _end(self, success: bool, reason: str | None, cycles: int, out: list[Event]) -> None:

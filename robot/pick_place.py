@@ -282,6 +282,35 @@ class Planner:
                 raise PlanningFailed(f"{self.ctx.side} arm: segment '{name}' would touch the {hits[0].what}")
 
     # the plan --------------------------------------------------------------
+    def check_grasp(self, action: PickAndPlace) -> None:
+        """Raise the typed error if this arm cannot see and reach ``action``'s object top-down (moves nothing).
+
+        The first half of :meth:`plan` (sighting, reach, IK at hover, pre-grasp and
+        grasp), without the destination, which may still change before the action runs.
+        """
+        ctx = self.ctx
+        obj = ctx.knowledge.get(action.obj)
+        if obj is None:
+            raise ObjectNotFound(f"the scene does not describe '{action.obj}' (no tag known)")
+        seen = ctx.perceive(obj.tag, "head")
+        grasp_point = _above_table(ctx, seen.top - np.array([0.0, 0.0, grasp_depth(obj)]))
+        hover = grasp_point.copy()
+        hover[2] = max(grasp_point[2] + HOVER_M, ctx.clear_z)
+        for point in (grasp_point, hover):
+            if not ctx.ik.reachable(point):
+                raise Unreachable(f"{ctx.side} arm cannot reach {action.obj} at {np.round(point, 3).tolist()}")
+        home = ctx.home
+        last: RobotError | None = None
+        for yaw in grasp_yaws(obj, seen.yaw, gripper_yaw(kin.fk(ctx.side, home)[:3, :3])):
+            try:
+                q_hover = self._ik(hover, yaw, home)
+                self._ik(grasp_point, yaw, q_hover)
+                return
+            except IKFailed as exc:
+                last = exc
+        assert last is not None
+        raise last
+
     def plan(self, action: PickAndPlace) -> ActionPlan:
         ctx = self.ctx
         obj = ctx.knowledge.get(action.obj)

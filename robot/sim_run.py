@@ -28,7 +28,9 @@ if TYPE_CHECKING:
     from htask.recipes.events import Event
     from htask.recipes.scene import Scene
     from htask.recipes.spreading import RunResult
-    from htask.recipes.tree import SkillTree
+    from htask.core.errors import RobotError
+    from htask.recipes.tree import SkillTree, TaskNode
+    from htask.robot.interface import PickAndPlace
     from htask.robot.sim_team import SimTeam
     from htask.robot.world import World
 
@@ -67,6 +69,26 @@ def _jsonable(value: Any) -> Any:
     return value
 
 
+def precheck(node: "TaskNode", team: "SimTeam") -> "tuple[PickAndPlace, RobotError] | None":
+    """The action (and why) that makes every way of doing ``node`` infeasible from the start, or None.
+
+    THEN and AND need every child, an OR one alternative (its first
+    alternative's blocker is reported when none works).  Asked before anything
+    moves, so a skill whose every plan needs an unreachable object fails
+    before it picks up anything else.  It checks the objects only (sighting,
+    reach and IK at the grasp, either arm): destinations may still move.
+    """
+    from htask.recipes.tree import NodeKind
+
+    if node.action is not None:
+        error = team.grasp_error(node.action)
+        return None if error is None else (node.action, error)
+    blockers = [precheck(child, team) for child in node.children]
+    if node.kind is NodeKind.OR:
+        return None if any(b is None for b in blockers) else next((b for b in blockers if b is not None), None)
+    return next((b for b in blockers if b is not None), None)
+
+
 def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scene: "Scene", *, robots: int = 2,
                      seed: int = 0, gui: bool = False, record: Path | None = None,
                      on_event: Callable[["Event"], None] | None = None,
@@ -97,6 +119,10 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         before = _poses(world)
         start_steps = world.steps
         started = time.perf_counter()
+        blocked = precheck(chosen.root, team)
+        if blocked is not None:
+            action, error = blocked
+            team.refuse(error.kind, f"before starting: {action.obj}: {error}")
         executor = Executor(forest or [chosen], team, skill=chosen.skill)
         events: list[Event] = []
 

@@ -148,8 +148,10 @@ class SimTeam:
         self._running: dict[str, _Running] = {}
         self._handled: list[tuple[str, int, int | None]] = []
         """(object, first step, last step or None while running) of every action begun."""
-        self._plans: dict[tuple[str, str], tuple[tuple[float, ...], ActionPlan | RobotError]] = {}
+        self._plans: dict[tuple[str, str], tuple[tuple[float, ...], ActionPlan | RobotError, str]] = {}
         self._lock: str | None = None
+        self._refused: tuple[str, str] | None = None
+        """(kind, message) once :meth:`precheck` found the skill infeasible: every action is refused."""
         self._zone_cache: dict[int, tuple[SampledTrajectory, bool]] = {}
         self.stats = TeamStats()
         self.history: list[Finished] = []
@@ -182,10 +184,46 @@ class SimTeam:
         return robot in self._running
 
     def estimate_cost(self, robot: str, action: PickAndPlace) -> float:
+        if self._refused is not None:
+            return INFEASIBLE
         try:
             return self._plan_for(robot, action).duration_s
         except RobotError:
             return INFEASIBLE
+
+    def infeasible_kind(self, action: PickAndPlace) -> str:
+        """Why no robot can do ``action``: a kind of :data:`htask.core.failures.FAILURE_KINDS`."""
+        return self.infeasible_reason(action)[0]
+
+    def infeasible_reason(self, action: PickAndPlace) -> tuple[str, str]:
+        """(kind, message) of the planning error that made ``action`` infeasible (the first robot's)."""
+        if self._refused is not None:
+            return self._refused
+        for robot in self._robots:
+            cached = self._plans.get((robot, action.node_id))
+            if cached is not None and isinstance(cached[1], RobotError):
+                return failure_kind(cached[1].kind) or "unreachable", str(cached[1])
+        return "unreachable", f"no arm can plan {action.obj}"
+
+    def grasp_error(self, action: PickAndPlace) -> RobotError | None:
+        """Why no arm can see and reach ``action``'s object from here (None: some arm can; moves nothing).
+
+        Either arm counts, whichever half of the table the object is in: the
+        destination (and so the arm that will do it) may change before the
+        action runs; an object no arm reaches stays out of reach.
+        """
+        first: RobotError | None = None
+        for side in kin.SIDES:
+            try:
+                self.planners[side].check_grasp(action)
+                return None
+            except RobotError as exc:
+                first = first or exc
+        return first
+
+    def refuse(self, kind: str, message: str) -> None:
+        """From now on every action is infeasible with this reason (the pre-start check failed)."""
+        self._refused = (failure_kind(kind) or "unreachable", message)
 
     def begin(self, robot: str, action: PickAndPlace) -> None:
         if robot not in self._robots:
@@ -354,6 +392,12 @@ class SimTeam:
                 y = obj.position[1]  # only decides which arm to try first
         return ["left", "right"] if y >= 0 else ["right", "left"]
 
+    def _support_of(self, destination: str, obj: str) -> str:
+        """What ``destination`` stands for now: the top of what this team stacked on it."""
+        while destination in self.stacks and self.stacks[destination] != obj:
+            destination = self.stacks[destination]
+        return destination
+
     def _where(self, action: PickAndPlace) -> tuple[float, ...]:
         """Perceived positions the plan depends on (object, destination object)."""
         ctx = self.contexts["left"]
@@ -378,8 +422,11 @@ class SimTeam:
         key = (robot, action.node_id)
         where = self._where(action)
         cached = self._plans.get(key)
-        if cached is None or not _same_place(cached[0], where):
-            cached = (where, self._plan_uncached(robot, action))
+        # A new support under the destination (something was stacked on it) is a new plan, however
+        # close its sighting is to the old one (a 2 cm layer is within a few noisy millimetres of it).
+        support = self._support_of(action.destination, action.obj)
+        if cached is None or not _same_place(cached[0], where) or cached[2] != support:
+            cached = (where, self._plan_uncached(robot, action), support)
             self._plans[key] = cached
         result = cached[1]
         if isinstance(result, RobotError):
