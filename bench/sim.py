@@ -9,7 +9,10 @@
    (physics, control, perception); and the bare physics step cost of the
    world for reference;
 2. TOPP-RA planning time per segment (all segments of those runs);
-3. each executed segment's duration against the TOPP-RA optimum and against
+3. each executed segment's duration against the optimum under the *full*
+   limits (margin 1.0 on toppra's own grid: the honest reference, since the
+   timing itself runs at 0.95 of the limits), against the TOPP-RA optimum of the
+   same scaled limits, and against
    a constant-path-speed baseline over the same spline (whole run totals), and
    the optimum on our coarser TOPP-RA grid against toppra's own finer grid;
 4. makespan with one arm at a time (``--robots 1``) and with two arms, on the
@@ -80,6 +83,7 @@ def main(argv: list[str]) -> None:
           f"{'RTF cpu':>9}{'RTF excl. plan':>16}{'violations':>12}")
     seg_times, executed, optimum, baseline = [], 0.0, 0.0, 0.0
     fine_total, grid_ratio, grids, fine_grids = 0.0, [], [], []
+    full_optimum = 0.0
     action_plan, action_real = 0.0, 0.0
     makespans: dict[tuple[str, str], dict[int, float]] = {}
     for scene_name in scenes:
@@ -105,6 +109,8 @@ def main(argv: list[str]) -> None:
                     baseline += constant_velocity_duration(traj.waypoints)
                     fine = time_parametrize(traj.waypoints, library_grid=True)
                     fine_total += fine.optimal_duration_s
+                    # The honest reference: the optimum under the *full* limits (the timing uses 0.95 of them).
+                    full_optimum += time_parametrize(traj.waypoints, margin=1.0, library_grid=True).optimal_duration_s
                     grid_ratio.append(traj.optimal_duration_s / fine.optimal_duration_s - 1)
                     grids.append(traj.gridpoints)
                     fine_grids.append(fine.gridpoints)
@@ -117,6 +123,10 @@ def main(argv: list[str]) -> None:
     print(f"segment durations, all runs: executed (240 Hz samples) {executed:.2f} s, TOPP-RA optimum "
           f"{optimum:.2f} s (+{(executed / optimum - 1) * 100:.2f} %), constant-speed baseline {baseline:.2f} s "
           f"(TOPP-RA optimum is {(1 - optimum / baseline) * 100:.0f} % shorter)")
+    if full_optimum:
+        print(f"executed against the optimum under the full limits (margin 1.0, toppra's own grid): "
+              f"{full_optimum:.2f} s, ratio {executed / full_optimum:.4f} (+{(executed / full_optimum - 1) * 100:.2f} %; "
+              f"the timing keeps 5 % of each limit for the samples between grid points)")
     if grids:
         print(f"TOPP-RA grid: median {statistics.median(grids):.0f} points per segment (toppra's own grid: "
               f"{statistics.median(fine_grids):.0f}); optimum on it {(optimum / fine_total - 1) * 100:+.2f} % in total, "

@@ -31,9 +31,11 @@ The arms never collide:
    (shoulder swung out, :data:`PARK_SWING_RAD`) while the working arm's path
    comes near its home.  Waiting and parking are not charged to the waiting
    action's step budget.
-3. **Clearance watch.**  At every physics step PyBullet's closest points
-   between the two arms' links are queried (link pairs whose bounding boxes
-   are near only); a step with any pair under :data:`PROXIMITY_MARGIN_M`
+3. **Clearance watch.**  Every physics step is covered: the arms' link
+   bounding boxes give a lower bound of their distance, which stays valid for
+   as many steps as the arms provably need to close it within their velocity
+   and acceleration limits (:data:`JOINT_LEVER_M`); near pairs get PyBullet's exact closest
+   points.  A step with any pair under :data:`PROXIMITY_MARGIN_M`
    (5 cm) counts in ``proximity_events`` and fails the running actions
    (``disturbed``): a run that breaks the clearance cannot succeed.
 
@@ -52,7 +54,7 @@ from htask.core.errors import ObjectNotFound, RobotError, StepLimitExceeded
 from htask.core.failures import Disturbed, failure_kind
 from htask.robot import kinematics as kin
 from htask.robot.interface import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
-from htask.robot.limits_check import LimitMonitor
+from htask.robot.limits_check import BAXTER_ARM_LIMITS, LimitMonitor
 from htask.robot.pick_place import ActionPlan, ArmContext, Planner, Sighting, execute
 from htask.robot.trajectory import SampledTrajectory, time_parametrize
 
@@ -151,6 +153,10 @@ class SimTeam:
         self._plans: dict[tuple[str, str], tuple[tuple[float, ...], ActionPlan | RobotError, str]] = {}
         self._lock: str | None = None
         self._refused: tuple[str, str] | None = None
+        self._watch_skip = 0
+        self._masks: list[np.ndarray] | None = None
+        self._teleports_seen = world.teleports
+        self._near_cache: dict[tuple[int, str], tuple[ActionPlan, bool]] = {}
         """(kind, message) once :meth:`precheck` found the skill infeasible: every action is refused."""
         self._zone_cache: dict[int, tuple[SampledTrajectory, bool]] = {}
         self.stats = TeamStats()
@@ -361,6 +367,15 @@ class SimTeam:
             else:
                 self._motions[side] = (qs, qds, i + 1)
 
+    def _near_home(self, plan: ActionPlan, side: str) -> bool:
+        """Does ``plan``'s work area come near ``side``'s home (cached per plan)?"""
+        key = (id(plan), side)
+        cached = self._near_cache.get(key)
+        if cached is None or cached[0] is not plan:
+            cached = (plan, _near_point(plan, self._home_xy[side]))
+            self._near_cache[key] = cached
+        return cached[1]
+
     def _update_parking(self) -> None:
         """Park an arm that is not working while the working arm's area comes near its home; bring it back
         when it has an action and nothing works near its home any more."""
@@ -371,7 +386,7 @@ class SimTeam:
             if run is not None and run.started:
                 continue
             near = any(r.started and r.side != side and r.plan is not None
-                       and _near_point(r.plan, self._home_xy[side]) for r in self._running.values())
+                       and self._near_home(r.plan, side) for r in self._running.values())
             ctx = self.contexts[side]
             if near and not self._parked[side]:
                 self._parked[side] = True
@@ -534,6 +549,53 @@ class SimTeam:
             self._lock = None
         return True
 
+    def _proximal(self) -> list[np.ndarray]:
+        """Per arm: (link, joint) -> whether the joint moves the link (computed once from the URDF tree)."""
+        if self._masks is None:
+            c, robot = self.world.client, self.world.robot
+            self._masks = []
+            for side in kin.SIDES:
+                arm = self.world.arm(side)
+                joints = list(arm.joint_indices)
+                mask = np.zeros((len(arm.link_indices), len(joints)))
+                for row, link in enumerate(arm.link_indices):
+                    j = link
+                    while j >= 0:
+                        if j in joints:
+                            mask[row, joints.index(j)] = 1.0
+                        j = c.getJointInfo(robot, j)[16]
+                self._masks.append(mask)
+        return self._masks
+
+    def _clear_steps(self, gaps: np.ndarray) -> int:
+        """How many coming steps provably keep every link pair's gap above the clearance.
+
+        Each joint keeps within its acceleration limit (the world checks what it receives), so in ``k``
+        steps it turns at most ``|qd| T + a T^2 / 2`` (``T = k / 240``, speed capped at its limit), and
+        moves any point of its arm at most that times :data:`JOINT_LEVER_M`; a pair closes at most the
+        sum of its two links' moves."""
+        masks = self._proximal()
+        rates = []
+        for side in kin.SIDES:
+            history = self.world._kinematic[side].received
+            if len(history) == 2:
+                rates.append(np.abs(np.array(history[0]) - np.array(history[1])) * 240.0)
+            else:
+                rates.append(BAXTER_ARM_LIMITS.velocity.copy())  # unknown: assume the worst
+        room = gaps - PROXIMITY_MARGIN_M
+        best = 0
+        for k in (2, 4, 8, 16, 32):
+            t = k / 240.0
+            moves = []
+            for mask, rate in zip(masks, rates):
+                turn = np.minimum(rate * t + 0.5 * BAXTER_ARM_LIMITS.acceleration * t * t,
+                                  BAXTER_ARM_LIMITS.velocity * t)
+                moves.append(mask @ (turn * JOINT_LEVER_M))
+            if np.any(moves[0][:, None] + moves[1][None, :] >= room):
+                break
+            best = k
+        return best
+
     def _watch_arms(self) -> None:
         """Clearance between the arms, every physics step: closest points between the arms' links, exact,
         but only for link pairs whose bounding boxes (grown by the query distance) overlap: the arms are
@@ -543,9 +605,20 @@ class SimTeam:
         left, right = self.world.arm("left"), self.world.arm("right")
         reach = PROXIMITY_MARGIN_M * 2
         links_l, links_r = left.link_indices, right.link_indices
+        if self.world.teleports != self._teleports_seen:
+            self._teleports_seen, self._watch_skip = self.world.teleports, 0
+        if self._watch_skip > 0:
+            # Still provably clear: the last check's gap minus the most the arms can close since.
+            self._watch_skip -= 1
+            return
         boxes = np.array([c.getAABB(robot, link) for link in (*links_l, *links_r)])  # (n, 2, 3)
         lo_l, hi_l = boxes[:len(links_l), 0], boxes[:len(links_l), 1]
         lo_r, hi_r = boxes[len(links_l):, 0], boxes[len(links_l):, 1]
+        apart = np.maximum(np.maximum(lo_r[None] - hi_l[:, None], lo_l[:, None] - hi_r[None]), 0.0)
+        gaps = np.sqrt((apart * apart).sum(axis=2))  # per link pair, a lower bound of the true distance
+        if gaps.min() > reach:
+            self._watch_skip = max(0, self._clear_steps(gaps) - 1)
+            return
         near = np.all((lo_l[:, None] - reach <= hi_r[None]) & (lo_r[None] - reach <= hi_l[:, None]), axis=2)
         violated = False
         for i, j in zip(*np.nonzero(near)):
@@ -561,6 +634,10 @@ class SimTeam:
                     run.clearance = self.stats.min_arm_distance_m
 
 
+JOINT_LEVER_M = np.array([1.56, 1.28, 1.18, 0.85, 0.75, 0.47, 0.35])
+"""Per joint (s0 ... w2), an upper bound of its distance to any point of the arm beyond it: the summed
+link lengths from it to the fingertips (fact sheet section 2, 0.27125 m wrist to endpoint, pads 3.5 mm
+further) plus the 0.06 m link radius."""
 PARK_SWING_RAD = 0.6
 """How far s0 swings an arm outward to park it (its gripper goes from y 0.18 to about 0.45 m)."""
 WORK_AREA_GAP_M = 0.22

@@ -231,13 +231,14 @@ def time_parametrize(waypoints: np.ndarray | list, limits: JointLimits = BAXTER_
         timed = instance.compute_trajectory(0.0, 0.0)
     except (ArithmeticError, ValueError):
         timed = None
-    duration = float(timed.duration) if timed is not None else float("nan")
-    if np.isfinite(duration) and duration > 0.0:
+    topp = float(timed.duration) if timed is not None else float("nan")
+    feasible = bool(np.isfinite(topp) and topp > 0.0)
+    if feasible:
+        duration = topp
         t = _sample_times(duration, rate_hz)
         q, qd, qdd = _sample(timed, path, t)
-        if not _within(q, qd, qdd, limits):
-            duration = float("nan")
-    if not (np.isfinite(duration) and duration > 0.0):
+        feasible = _within(q, qd, qdd, limits)
+    if not feasible:
         # Never fail a path that lies in the joint range: the uniform-speed timing (half the acceleration
         # budget each for ramps and curvature) is feasible, and stopping at every waypoint is the last resort.
         duration, t, q, qd, qdd = _uniform_timing(path, limits, rate_hz)
@@ -248,7 +249,9 @@ def time_parametrize(waypoints: np.ndarray | list, limits: JointLimits = BAXTER_
     # Pin the ends exactly: rest at the given start and goal.
     q[0], q[-1] = pts[0], pts[-1]
     qd[0] = qd[-1] = 0.0
-    return SampledTrajectory(t, q, qd, qdd, rate_hz, duration, time.perf_counter() - started,
+    # The optimum stays TOPP-RA's own where it had one, even when the samples come from the fallback.
+    optimum = topp if np.isfinite(topp) and topp > 0.0 else duration
+    return SampledTrajectory(t, q, qd, qdd, rate_hz, optimum, time.perf_counter() - started,
                              len(instance.problem_data.gridpoints), pts)
 
 

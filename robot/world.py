@@ -233,6 +233,8 @@ class World:
         self.arm_control = arm_control
         self.command_jumps = 0
         self.received_excursions = 0
+        self.teleports = 0
+        """Arm teleports (:meth:`set_arm_joints`): motion bounds computed before one no longer hold."""
         self.received_worst = {"velocity": 0.0, "acceleration": 0.0}
         c = self.client
         c.setTimeStep(TIME_STEP)
@@ -510,6 +512,7 @@ class World:
         arm.q = [[v] for v in arm.last]
         arm.qd = _ZERO_RATES
         arm.received = []  # a teleport, not a motion: the finite-difference history starts again
+        self.teleports += 1
         self.client.resetJointStatesMultiDof(self.robot, arm.joints, arm.q, targetVelocities=arm.qd)
         if self.arm_control == "dynamic":
             self._motor_targets(side, q, None)
