@@ -17,8 +17,9 @@ Kinds (what a person would say went wrong):
 * ``slipped``: the grasp did not hold the object, or it ended away from its
   target although upright (it slid in or out of the hand);
 * ``knocked_over``: the object ended tipped over (not upright) or off the table;
-* ``disturbed``: another object moved more than the tolerance, or the arms
-  came closer than their clearance;
+* ``disturbed``: the object moved away while the hand approached it (after the
+  second look), another object moved more than the tolerance, or the arms came
+  closer than their clearance;
 * ``timeout``: the action did not finish within its step budget.
 """
 
@@ -32,7 +33,7 @@ FAILURE_KINDS: dict[str, str] = {
     "ik_failed": "no joint configuration or timing within the limits realises the motion",
     "slipped": "the grasp did not hold the object, or it ended off its target while upright",
     "knocked_over": "the object ended tipped over or off the table",
-    "disturbed": "another object moved, or the arms came closer than their clearance",
+    "disturbed": "the object moved away during the approach, another object moved, or the arms came too close",
     "timeout": "the action did not finish within its step budget",
 }
 
@@ -75,3 +76,9 @@ class Misplaced(RobotError):
     """The object ended upright but away from its target, or not on its support."""
 
     kind = "slipped"
+
+
+class ObjectMoved(RobotError):
+    """The object moved farther than the approach can follow: look again and plan anew."""
+
+    kind = "disturbed"

@@ -132,6 +132,8 @@ def attach(world: "World", side: str, grasp_point: Sequence[float],
 
 def check_slip(world: "World", grasp: Grasp, tolerance_m: float = SLIP_TOLERANCE_M) -> float:
     """Drift (m) of the held object from its grasp-time pose in the hand; raise GraspSlipped beyond tolerance."""
+    if not world.has_body(grasp.body):
+        raise GraspSlipped(f"{grasp.side} gripper: the held object is gone (removed from the world)")
     rel_pos, _ = _relative_pose(world, grasp.side, grasp.body)
     drift = float(np.linalg.norm(rel_pos - grasp.offset_position))
     if drift > tolerance_m:

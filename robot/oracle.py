@@ -152,8 +152,9 @@ def judge(world: "World", expect: Expectation, before: dict[str, np.ndarray], du
     tilt = tilt_deg(quat)
     bottom_gap = float(center[2]) - obj.height_m / 2 - support_top
     offset_xy = float(np.linalg.norm(center[:2] - target[:2]))
-    moved = moved_objects({k: v for k, v in before.items() if k != obj.instance},
-                          oracle.positions(k for k in before if k != obj.instance))
+    present = oracle.positions(k for k in before if k != obj.instance)
+    # An object taken out of the world (a fault, not this arm's doing) is not 'disturbed' by the action.
+    moved = moved_objects({k: v for k, v in before.items() if k in present}, present)
     info.update(placement_error_m=round(error, 4), tilt_deg=round(tilt, 1),
                 support_gap_m=round(bottom_gap, 4),
                 disturbed=sorted(moved), disturbed_by_m={k: round(v, 4) for k, v in sorted(moved.items())})

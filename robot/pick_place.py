@@ -51,6 +51,7 @@ from typing import TYPE_CHECKING, Callable, Generator, Sequence
 import numpy as np
 
 from htask.core.errors import IKFailed, ObjectNotFound, RobotError, Unreachable
+from htask.core.failures import ObjectMoved
 from htask.recipes.scene import SceneObject
 from htask.robot import grasp as grasping
 from htask.robot import kinematics as kin
@@ -83,6 +84,9 @@ POUR_TILT_DEG = (30.0, 60.0, 85.0)
 POUR_HOLD_STEPS = 60
 REPERCEIVE_EVERY = 12
 RETARGET_THRESHOLD_M = 0.004
+FOLLOW_LIMIT_M = 0.03
+"""The approach follows a moved object this far from where it was planned; beyond, the arm stops, looks again
+from home and plans anew (:class:`htask.core.failures.ObjectMoved`): chasing it farther pushed it away."""
 MOVED_M = 0.015
 """A hand sighting this far from the running mean means the object was moved (noise is 1.5 mm)."""
 SETTLE_STEPS = 60
@@ -541,6 +545,9 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
                     sightings = []  # a jump, not noise: the object was moved
                 sightings.append(point)
                 estimate = np.mean(sightings, axis=0)
+                drift = float(np.linalg.norm(estimate[:2] - plan.grasp_point[:2]))
+                if drift > FOLLOW_LIMIT_M:
+                    raise ObjectMoved(f"{plan.obj.instance} moved {drift * 100:.1f} cm during the approach")
                 if np.linalg.norm(estimate[:2] - grasp_point[:2]) > RETARGET_THRESHOLD_M:
                     grasp_point = estimate
                     move.retarget(ctx.ik.solve_top_down(grasp_point, plan.yaw, seed=move.target,
@@ -584,10 +591,12 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
             yield from _play(ctx, seg.traj)
         yield from _hold(ctx, ctx.home, SETTLE_STEPS)
     except RobotError as exc:
+        was_held = held is not None
         if held is not None:
             grasping.release(world, held)
             grasping.restore_contacts(world, held)
-        return ActionOutcome(False, (world.steps - start_steps) * world.time_step, exc.kind, str(exc))
+        return ActionOutcome(False, (world.steps - start_steps) * world.time_step, exc.kind, str(exc),
+                             {"held": was_held})
     duration = (world.steps - start_steps) * world.time_step
     busy = ctx.handled_since(start_steps) - {plan.action.obj}
     before = {name: pos for name, pos in before.items() if name not in busy}

@@ -18,7 +18,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 import numpy as np
 
@@ -30,6 +30,7 @@ if TYPE_CHECKING:
     from htask.recipes.spreading import RunResult
     from htask.core.errors import RobotError
     from htask.recipes.tree import SkillTree, TaskNode
+    from htask.robot.faults import Fault
     from htask.robot.interface import PickAndPlace
     from htask.robot.sim_team import SimTeam
     from htask.robot.world import World
@@ -92,7 +93,7 @@ def precheck(node: "TaskNode", team: "SimTeam") -> "tuple[PickAndPlace, RobotErr
 def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scene: "Scene", *, robots: int = 2,
                      seed: int = 0, gui: bool = False, record: Path | None = None,
                      on_event: Callable[["Event"], None] | None = None,
-                     world: "World | None" = None) -> SimRun:
+                     world: "World | None" = None, faults: "Sequence[Fault]" = ()) -> SimRun:
     """Build a world for ``scene`` (or reuse ``world``, reset), run ``chosen`` and build the report.
 
     ``forest`` is every skill the executor's SkillNode sits over (None: just
@@ -110,7 +111,7 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         world.reset()
     recorder = None
     try:
-        team = SimTeam(world, robots, seed=seed)
+        team = SimTeam(world, robots, seed=seed, faults=faults)
         if record is not None:
             from htask.robot.gif import GifRecorder
 
@@ -153,6 +154,8 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         report["sim_time_s"] = round((world.steps - start_steps) * world.time_step, 6)
         report["wall_time_s"] = round(wall, 3)
         report["arm_proximity_events"] = team.stats.proximity_events
+        if faults:
+            report["faults"] = [{"fault": f.describe(), "fired_at_s": round(t, 6)} for f, t in team.faults.fired]
         report["min_arm_distance_m"] = (round(team.stats.min_arm_distance_m, 4)
                                         if np.isfinite(team.stats.min_arm_distance_m) else None)
         frames = 0

@@ -53,6 +53,7 @@ import numpy as np
 from htask.core.errors import ObjectNotFound, RobotError, StepLimitExceeded
 from htask.core.failures import Disturbed, failure_kind
 from htask.robot import kinematics as kin
+from htask.robot.faults import Fault, FaultSchedule
 from htask.robot.interface import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, LimitMonitor
 from htask.robot.pick_place import ActionPlan, ArmContext, Planner, Sighting, execute
@@ -108,6 +109,9 @@ class _Running:
     """Past its first gate: it owns its working area until it ends (see :meth:`SimTeam._gate`)."""
     clearance: float | None = None
     """Set (to the distance) when the arms came closer than the clearance during this action."""
+    retries: int = 0
+    """Second looks taken (:data:`MAX_RETRIES`)."""
+    first_failure: str | None = None
     waited_steps: int = 0
     """Steps spent holding still for the shared-zone reservation: not charged to the step budget."""
 
@@ -127,7 +131,7 @@ class SimTeam:
     """A :class:`RobotTeam` of Baxter arms in one :class:`~htask.robot.world.World`."""
 
     def __init__(self, world: "World", robots: int = 2, *, seed: int = 0,
-                 perception: "Perception | None" = None) -> None:
+                 perception: "Perception | None" = None, faults: "Sequence[Fault]" = ()) -> None:
         from htask.robot.ik import ArmIK
         from htask.robot.perception import Perception
 
@@ -160,6 +164,7 @@ class SimTeam:
         """(kind, message) once :meth:`precheck` found the skill infeasible: every action is refused."""
         self._zone_cache: dict[int, tuple[SampledTrajectory, bool]] = {}
         self.stats = TeamStats()
+        self.faults = FaultSchedule(faults)
         self.history: list[Finished] = []
         self.plans_used: list[ActionPlan] = []
         self._motions: dict[str, tuple[list, list, int]] = {}
@@ -272,6 +277,8 @@ class SimTeam:
                 return finished
             if not self._running:
                 return finished
+            if self.faults.pending:
+                self.faults.fire(self.world)
             self.world.step(1)
             self._ticked.clear()
             self._watch_arms()
@@ -304,8 +311,47 @@ class SimTeam:
                     f"{run.side} arm: {run.action.obj} not done within {run.budget_steps} steps"))
             next(run.program)
         except StopIteration as stop:
-            return stop.value
+            outcome = stop.value
+            if self._retry(run, outcome):
+                return None
+            return outcome
         return None
+
+    def _retry(self, run: _Running, outcome: ActionOutcome) -> bool:
+        """After a failure before the verdict (the object moved, was lost from view, slipped, or the arms
+        came too close): the arm goes home, looks again with the head camera and runs a new plan.
+
+        Not for a timeout (its budget is spent) nor after :data:`MAX_RETRIES` second looks.
+        """
+        if (outcome.success or outcome.details.get("judged") or outcome.failure == "timeout"
+                or run.retries >= MAX_RETRIES or self._refused is not None):
+            return False
+        run.retries += 1
+        run.first_failure = run.first_failure or f"{outcome.failure}: {outcome.message}"
+        self._go_home(run.side)
+        self._plans.pop((self._robot_of(run), run.action.node_id), None)
+        run.started = False
+        run.clearance = None
+        run.program = self._second_look(run)
+        return True
+
+    def _robot_of(self, run: _Running) -> str:
+        return next(robot for robot, r in self._running.items() if r is run)
+
+    def _second_look(self, run: _Running) -> Generator[None, None, ActionOutcome]:
+        """Plan again from a fresh sighting (once the arm is home), then run that plan."""
+        robot = self._robot_of(run)
+        plan = self._plan_uncached(robot, run.action)
+        if isinstance(plan, RobotError):
+            return ActionOutcome(False, 0.0, plan.kind, f"second look: {plan}",
+                                 {"retries": run.retries, "first_failure": run.first_failure})
+        run.plan = plan
+        self.plans_used.append(plan)
+        run.budget_steps += int(plan.duration_s * 240 * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
+        outcome = yield from execute(self.contexts[plan.side], plan, self._gate)
+        outcome.details["retries"] = run.retries
+        outcome.details["first_failure"] = run.first_failure
+        return outcome
 
     def _handled_since(self, step: int) -> set[str]:
         """Objects some action had in hand at or after ``step`` (another arm's object is not 'disturbed')."""
@@ -676,6 +722,8 @@ def _areas_overlap(a: ActionPlan, b: ActionPlan) -> bool:
     return bool(gaps.min() < WORK_AREA_GAP_M)
 
 
+MAX_RETRIES = 1
+"""Second looks (go home, look with the head, plan anew) an action gets after a failure before its verdict."""
 REPLAN_DISTANCE_M = 0.015
 """A cached plan is re-used while the objects it used are seen within this distance (head noise is 4 mm)."""
 

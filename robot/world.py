@@ -714,6 +714,15 @@ class World:
         yaw = c.getEulerFromQuaternion(quat)[2]
         return np.array(tag), float(yaw)
 
+    @property
+    def instances(self) -> tuple[str, ...]:
+        """Instances still in the world (evaluation, fault injection)."""
+        return tuple(self._body_of_instance)
+
+    def has_body(self, body: int) -> bool:
+        """Whether an object body is still in the world (it may have been removed mid-run)."""
+        return body in self._spec_of_body
+
     def remove_object(self, instance: str) -> None:
         """Take an object out of the world (tests of missing objects, dynamic scenes)."""
         body = self._body_of_instance.pop(instance)

@@ -51,7 +51,7 @@ def _run_dry(
 
 def _run_sim(
     chosen: "SkillTree", forest: list["SkillTree"], scene_name: str | None, seed: int | None, robots: int,
-    gui: bool, record: Path | None, as_json: bool,
+    gui: bool, record: Path | None, as_json: bool, perturb: list[str] = (), remove: list[str] = (),
 ) -> tuple["RunResult", list["Event"], dict]:
     """Run in PyBullet (DIRECT unless --gui): a scene file, or a random scene from --seed.
 
@@ -70,6 +70,10 @@ def _run_sim(
         scene = random_scene(seed or 0)
     else:
         scene = resolve_scene(scene_name)
+    from htask.robot.faults import check_instances, parse_perturb, parse_remove
+
+    faults = [parse_perturb(text) for text in perturb] + [parse_remove(text) for text in remove]
+    check_instances(faults, [o.instance for o in scene.objects])
     leaves = max(1, len(chosen.root.leaves()))
     with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
                   console=stderr, transient=True, disable=as_json and not stderr.is_terminal) as progress:
@@ -81,7 +85,7 @@ def _run_sim(
                                               f"{data.get('node')} {data.get('new', '')} {data.get('robot') or ''}")
 
         run = run_skill_in_sim(chosen, forest, scene, robots=robots, seed=seed or 0, gui=gui, record=record,
-                               on_event=on_event)
+                               on_event=on_event, faults=faults)
     if record is not None:
         note(f"wrote {run.frames} frames to {record}")
     return run.result, run.events, run.report
@@ -102,6 +106,9 @@ def _sim_table(report: dict) -> None:
         table.add_row(f"PicknPlace {a['object']} ({a['node']})", str(a.get("arm", a["robot"])),
                       f"{a.get('duration_s', a['end'] - a['start']):.2f}",
                       "yes" if a["success"] else f"no: {a['failure']}", "-" if err is None else f"{err * 100:.1f}")
+    for a in report["actions"]:
+        if not a["success"] and a.get("message"):
+            stdout.print(f"{a['node']} {a['object']}: {a['failure']}: {a['message']}", markup=False)
     stdout.print(table)
     stdout.print(f"moved objects: {', '.join(report['moved_objects']) or 'none'}", markup=False)
 
@@ -136,15 +143,21 @@ def run(
     seed: int | None = typer.Option(None, "--seed", help="Random scene from this seed (without --scene); perception noise seed."),
     gui: bool = typer.Option(False, "--gui", help="Show the PyBullet window."),
     record: Path | None = typer.Option(None, "--record", help="Write an animated GIF of the run (fixed camera)."),
+    perturb: list[str] = typer.Option(
+        [], "--perturb", help='Physics runs: move an object by DX,DY m at a time, e.g. "Cup:+0.05,0@1.3s" (repeatable).'
+    ),
+    remove: list[str] = typer.Option(
+        [], "--remove", help='Physics runs: take an object out of the world at a time, e.g. "Meat@5s" (repeatable).'
+    ),
 ) -> None:
     """Run a skill's task tree; prints every node's state per stage (the paper's Fig. 5), then a summary."""
     if not dry_run and scene is None and seed is None:
         raise UsageError("physics runs need --scene FILE or --dry-run for now")  # text pinned by test_run_dry_run
-    if dry_run and (scene is not None or gui or record is not None):
-        raise UsageError("--scene, --gui and --record are for physics runs, not --dry-run")
+    if dry_run and (scene is not None or gui or record is not None or perturb or remove):
+        raise UsageError("--scene, --gui, --record, --perturb and --remove are for physics runs, not --dry-run")
     chosen, forest = _load_forest(skill)
     if not dry_run:
-        result, events, report = _run_sim(chosen, forest, scene, seed, robots, gui, record, as_json)
+        result, events, report = _run_sim(chosen, forest, scene, seed, robots, gui, record, as_json, perturb, remove)
         if trace is not None:
             from htask.recipes.events import write_trace
 
