@@ -304,16 +304,15 @@ class Planner:
             if not ctx.ik.reachable(point):
                 raise Unreachable(f"{ctx.side} arm cannot reach {action.obj} at {np.round(point, 3).tolist()}")
         home = ctx.home
-        last: RobotError | None = None
         for yaw in grasp_yaws(obj, seen.yaw, gripper_yaw(kin.fk(ctx.side, home)[:3, :3])):
             try:
                 q_hover = self._ik(hover, yaw, home)
                 self._ik(grasp_point, yaw, q_hover)
                 return
-            except IKFailed as exc:
-                last = exc
-        assert last is not None
-        raise last
+            except IKFailed:
+                continue
+        raise Unreachable(f"{ctx.side} arm: {action.obj} at {np.round(grasp_point, 3).tolist()} is outside its "
+                          f"top-down workspace (no IK at the grasp or above it at any grasp yaw)")
 
     def plan(self, action: PickAndPlace) -> ActionPlan:
         ctx = self.ctx
@@ -332,9 +331,12 @@ class Planner:
             if not ctx.ik.reachable(point):
                 raise Unreachable(f"{ctx.side} arm cannot reach {action.obj} at {np.round(point, 3).tolist()}")
         last: RobotError | None = None
+        posed = False  # some yaw has a top-down pose at the object (else it is outside the workspace)
         for yaw in grasp_yaws(obj, seen.yaw, gripper_yaw(home_rot)):
             try:
                 q_hover = self._ik(hover, yaw, home)
+                self._ik(grasp_point, yaw, q_hover)
+                posed = True
                 pregrasp = grasp_point.copy()
                 pregrasp[2] = min(hover[2], seen.top[2] + PREGRASP_ABOVE_TOP_M)
                 q_descend = self._line(hover, pregrasp, yaw, q_hover, 2)
@@ -343,6 +345,9 @@ class Planner:
             except (IKFailed, PlanningFailed) as exc:
                 last = exc
         assert last is not None
+        if not posed:
+            raise Unreachable(f"{ctx.side} arm: {action.obj} at {np.round(grasp_point, 3).tolist()} is outside its "
+                              f"top-down workspace (no IK at the grasp or above it at any grasp yaw)")
         raise last
 
     def _destination(self, action: PickAndPlace, obj: SceneObject) -> tuple[np.ndarray, float, str | None]:

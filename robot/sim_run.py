@@ -120,6 +120,7 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         before = _poses(world)
         start_steps = world.steps
         started = time.perf_counter()
+        team.faults.fire(world)  # faults at time 0 are part of the world the run starts from
         blocked = precheck(chosen.root, team)
         if blocked is not None:
             action, error = blocked

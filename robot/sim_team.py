@@ -73,13 +73,17 @@ PROXIMITY_MARGIN_M = 0.05
 SOLVER_ITERATIONS = 10
 """PyBullet's default is 50; 10 keeps grasps and stacks stable here at a third of the cost."""
 SINGLE_ROBOT = "baxter"
+LOOK_AROUND_PANS_RAD = (-0.25, 0.25, -0.5, 0.5)
+"""Head pans tried when no camera sees a tag (within head_pan's +-1.3963 rad).  The look-around is a
+perception step: the pan is set, read and put back at once (the head carries no load and touches nothing)."""
 
 
 def make_perceive(perception: "Perception", side: str):
     """A :data:`~htask.robot.pick_place.Perceive` over the tag cameras.
 
     The requested camera is tried first; if it does not see the tag (an arm in
-    the way), the other cameras are asked, nearest-arm hand camera first.
+    the way), the other cameras are asked, nearest-arm hand camera first, and
+    then the head camera again with the head turned (:data:`LOOK_AROUND_PANS_RAD`).
     """
     other = "right" if side == "left" else "left"
 
@@ -90,7 +94,19 @@ def make_perceive(perception: "Perception", side: str):
             if tag in seen:
                 det = seen[tag]
                 return Sighting(np.asarray(det.position, dtype=float), float(det.yaw))
-        raise ObjectNotFound(f"no camera sees tag {tag}")
+        # Look again: turn the head (the resting arms hide a strip of the table from the straight-ahead view).
+        world = perception.world
+        pan = world.head_pan
+        try:
+            for angle in LOOK_AROUND_PANS_RAD:
+                world.set_head_pan(angle, teleport=True)
+                seen = perception.detect(["head"])
+                if tag in seen:
+                    det = seen[tag]
+                    return Sighting(np.asarray(det.position, dtype=float), float(det.yaw))
+        finally:
+            world.set_head_pan(pan, teleport=True)
+        raise ObjectNotFound(f"no camera sees tag {tag}, not even with the head turned")
 
     return perceive
 
@@ -383,9 +399,39 @@ class SimTeam:
         # A kinematic arm is exactly at its last command; a dynamic one starts from where it really is.
         q = self.world.arm_command(side) if self.world.arm_control == "kinematic" else \
             self.world.arm_joint_states(side)[0]
+        if self.world.arm_control == "kinematic" and self.world._kinematic[side].received:
+            # From the last position the world received: a command issued this step and not yet stepped
+            # (the failing action's) is replaced, not followed.
+            q = np.asarray(self.world._kinematic[side].received[0], dtype=float)
         q = np.clip(q, ctx.ik.lower, ctx.ik.upper)
         self._parked[side] = False
-        self._start_motion(side, q, ctx.home)
+        brake_q, brake_qd = self._brake(side, q)
+        start = brake_q[-1] if brake_q else q
+        traj = time_parametrize(np.array([start, ctx.home]))
+        self.monitor.check(traj.q, traj.qd, traj.qdd)
+        qs = [q.tolist()] + brake_q + (traj.q[1:].tolist() if not traj.empty else [])
+        qds = [[0.0] * 7] + brake_qd + (traj.qd[1:].tolist() if not traj.empty else [])
+        if len(qs) > 1:
+            self._motions[side] = (qs, qds, 1)
+
+    def _brake(self, side: str, q: np.ndarray) -> tuple[list, list]:
+        """Samples that bring a moving arm to rest along its current joint velocity, within the
+        acceleration limits (a failure mid-segment must not stop the arm in one step)."""
+        if self.world.arm_control != "kinematic":
+            return [], []
+        history = self.world._kinematic[side].received
+        if len(history) < 2:
+            return [], []
+        v = (np.asarray(history[0], dtype=float) - np.asarray(history[1], dtype=float)) * 240.0
+        if float(np.abs(v).max()) < 1e-6:
+            return [], []
+        duration = float(np.max(np.abs(v) / (0.9 * BAXTER_ARM_LIMITS.acceleration)))
+        steps = max(1, int(np.ceil(duration * 240.0)))
+        t = np.minimum(np.arange(1, steps + 1) / 240.0, duration)[:, None]
+        qs = q[None, :] + v[None, :] * t - 0.5 * (v[None, :] / duration) * t * t
+        qs = np.clip(qs, BAXTER_ARM_LIMITS.lower, BAXTER_ARM_LIMITS.upper)
+        qds = v[None, :] * (1.0 - t / duration)
+        return qs.tolist(), qds.tolist()
 
     # ------------------------------------------------------------------ team-driven motions
     def _park_pose(self, side: str) -> np.ndarray:

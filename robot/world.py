@@ -583,6 +583,10 @@ class World:
         states = self.client.getJointStates(self.robot, list(self._arms[side].finger_joints))
         return float((states[0][0] - states[1][0]) / (2 * kin.FINGER_TRAVEL))
 
+    @property
+    def head_pan(self) -> float:
+        return float(self.client.getJointState(self.robot, self.head_pan_joint)[0])
+
     def set_head_pan(self, angle: float, teleport: bool = False) -> None:
         angle = float(np.clip(angle, *kin.HEAD_PAN_LIMITS))
         if teleport:

@@ -83,10 +83,11 @@ def test_unreachable_object_is_a_typed_failure() -> None:
     report = run.report
     assert not report["success"]
     assert report["moved_objects"] == []
-    # Either the executor saw it as infeasible for every arm (no action started), or an arm tried and failed typed.
-    kinds = {a["failure"] for a in report["actions"]}
-    assert kinds <= {"unreachable", "ik_failed"}
-    assert "Cup" in (run.result.reason or "") or kinds
+    # The pre-start check finds it before anything moves: no action starts, the Cup leaf fails typed.
+    assert report["actions"] == []
+    failed = [e for e in report["events"] if e["new"] == "failed" and e["node"] != "skill"]
+    assert failed and failed[0]["reason"] == "unreachable"
+    assert run.result.reason.endswith(": unreachable") and "Cup" in run.result.reason
 
 
 def test_object_moved_during_the_approach_is_followed() -> None:
