@@ -15,7 +15,9 @@
    same scaled limits, and against
    a constant-path-speed baseline over the same spline (whole run totals), and
    the optimum on our coarser TOPP-RA grid against toppra's own finer grid;
-4. makespan with one arm at a time (``--robots 1``) and with two arms, on the
+4. the cost of ``--record`` (GIF) against the same run unrecorded, and the
+   GIF's frame count and playing time against the simulated time;
+5. makespan with one arm at a time (``--robots 1``) and with two arms, on the
    paper scenes and on a variant of table-1 with the sugar moved to the
    right arm's half (where the AND of tea can run on both arms at once).
 
@@ -66,6 +68,32 @@ def _step_cost(scene) -> float:
         started = time.perf_counter()
         world.step(1200)
         return (time.perf_counter() - started) / 1200
+
+
+def _recording_cost(scene) -> None:
+    """Wall time of tea on ``scene`` recorded to a GIF against the same run unrecorded (same process)."""
+    import tempfile
+    from pathlib import Path
+
+    from htask.recipes.loader import find_recipe
+    from htask.robot.sim_run import run_skill_in_sim
+
+    plain = min(_timed_wall(lambda: _run("tea", scene, 2)) for _ in range(2))
+    with tempfile.TemporaryDirectory() as folder:
+        gif = Path(folder) / "tea.gif"
+        started = time.perf_counter()
+        run = run_skill_in_sim(find_recipe("tea"), None, scene, robots=2, seed=0, record=gif)
+        recorded = time.perf_counter() - started
+    rec = run.report.get("recording", {})
+    print(f"recording (--record, tea on {scene.name}): {recorded:.2f} s wall against {plain:.2f} s unrecorded "
+          f"= {recorded / plain:.2f}x; {rec.get('frames')} frames playing {rec.get('playing_time_s')} s for "
+          f"{run.report['sim_time_s']:.2f} s simulated")
+
+
+def _timed_wall(fn) -> float:
+    started = time.perf_counter()
+    fn()
+    return time.perf_counter() - started
 
 
 def main(argv: list[str]) -> None:
@@ -133,6 +161,7 @@ def main(argv: list[str]) -> None:
               f"worst segment {max(grid_ratio) * 100:+.2f} %")
     print(f"whole actions: planned {action_plan:.1f} s, executed {action_real:.1f} s "
           f"(includes lock waits; approach re-targets)")
+    _recording_cost(resolve_scene("table-1"))
     print()
     print(f"{'makespan':<10}{'scene':<15}{'1 arm s':>9}{'2 arms s':>10}{'speed-up':>10}")
     extra = [] if quick else [("tea", _split_scene())]

@@ -1,10 +1,22 @@
 """Record a simulation into an animated GIF from a fixed camera, in DIRECT mode.
 
 Rendering is the most expensive thing PyBullet does here (TinyRenderer is a
-software rasteriser), so frames are taken only every :data:`EVERY_STEPS`
-physics steps (30 Hz of simulated time) at a small size, and only when
-``--record`` asks for them.  The recorder wraps the world's ``step`` for the
-duration of the run, so the motion code does not know it is being filmed.
+software rasteriser: 40 ms a frame at 320x240, 20 ms at 200x150 on one core),
+so frames are taken only every :data:`EVERY_STEPS` physics steps at a small
+size, and only when ``--record`` asks for them.  The recorder wraps the
+world's ``step`` for the duration of the run, so the motion code does not know
+it is being filmed.
+
+**Real time.**  GIF frame durations are whole centiseconds, so the frame
+interval is chosen to be one exactly: 60 steps at 240 Hz is 250 ms (4 frames
+per simulated second).  The 8-step interval used before (33.3 ms) was stored
+as 30 ms and played 10 % fast.  :meth:`GifRecorder.save` returns the frame
+count of the written file (read back: the writer merges identical
+consecutive frames) and its playing time, which equals the simulated time.
+
+**Cost.**  Recording adds about 3.5 s of rendering per 35 s tea run: within 3
+times the unrecorded wall time (``python -m bench.sim`` measures it).  It used
+to be 11.5 times at 320x240 and 30 frames per second.
 """
 
 from __future__ import annotations
@@ -15,9 +27,11 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:
     from htask.robot.world import World
 
-EVERY_STEPS = 8
-WIDTH, HEIGHT = 320, 240
+EVERY_STEPS = 60
+"""Steps between frames: 60 / 240 Hz = 250 ms, a whole number of centiseconds (real-time playback)."""
+WIDTH, HEIGHT = 200, 150
 MAX_FRAMES = 3000
+"""At most 12.5 simulated minutes of frames; later steps are not filmed (the playing time then says so)."""
 CAMERA_TARGET = (0.45, 0.0, 0.95)
 CAMERA_DISTANCE = 2.3
 CAMERA_YAW = 120.0
@@ -71,10 +85,22 @@ class GifRecorder:
             self._original = None
 
     def save(self, path: Path | str) -> int:
-        """Write the GIF (frame duration = simulated time between frames); returns the frame count."""
+        """Write the GIF (frame duration = simulated time between frames); returns the file's frame count."""
+        return self.save_with_time(path)[0]
+
+    def save_with_time(self, path: Path | str) -> tuple[int, float]:
+        """Write the GIF; (frames in the written file, its playing time in s), both read back from it."""
         if not self.frames:
-            return 0
+            return 0, 0.0
+        from PIL import Image
+
         duration_ms = int(round(1000 * self.every * self.world.time_step))
         first, rest = self.frames[0], self.frames[1:]
         first.save(str(path), save_all=True, append_images=rest, duration=duration_ms, loop=0, optimize=False)
-        return len(self.frames)
+        with Image.open(str(path)) as written:
+            frames, total_ms = 0, 0
+            for index in range(getattr(written, "n_frames", 1)):
+                written.seek(index)
+                frames += 1
+                total_ms += int(written.info.get("duration", duration_ms))
+        return frames, total_ms / 1000.0

@@ -161,7 +161,8 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
                                         if np.isfinite(team.stats.min_arm_distance_m) else None)
         frames = 0
         if recorder is not None:
-            frames = recorder.save(record)
+            frames, playing_s = recorder.save_with_time(record)
+            report["recording"] = {"frames": frames, "playing_time_s": round(playing_s, 3)}
         return SimRun(result, events, report, team, frames,
                       {"final_positions": {name: pos.tolist() for name, pos in after.items()}})
     finally:

@@ -87,7 +87,10 @@ def _run_sim(
         run = run_skill_in_sim(chosen, forest, scene, robots=robots, seed=seed or 0, gui=gui, record=record,
                                on_event=on_event, faults=faults)
     if record is not None:
-        note(f"wrote {run.frames} frames to {record}")
+        playing = run.report.get("recording", {}).get("playing_time_s")
+        note(f"wrote {run.frames} frames to {record}" + (f" ({playing:.2f} s at real time, "
+                                                         f"{run.report['sim_time_s']:.2f} s simulated)"
+                                                         if playing is not None else ""))
     return run.result, run.events, run.report
 
 
