@@ -145,10 +145,11 @@ def release(world: "World", grasp: Grasp | None) -> None:
     """Remove the constraint (if any) and open the fingers; the caller gives them :data:`OPEN_STEPS` steps,
     then calls :func:`restore_contacts`."""
     if grasp is not None:
-        try:
-            world.client.removeConstraint(grasp.constraint)
-        except Exception:  # already removed by a reset
-            pass
+        if grasp.constraint not in world.removed_constraints:  # gone with its object otherwise
+            try:
+                world.client.removeConstraint(grasp.constraint)
+            except Exception:  # already removed by a reset
+                pass
         world.set_gripper(grasp.side, 1.0)
 
 

@@ -234,6 +234,8 @@ class World:
         self.command_jumps = 0
         self.received_excursions = 0
         self.teleports = 0
+        self.removed_constraints: set[int] = set()
+        """Constraints taken out with a removed object (a grasp must not remove them again)."""
         """Arm teleports (:meth:`set_arm_joints`): motion bounds computed before one no longer hold."""
         self.received_worst = {"velocity": 0.0, "acceleration": 0.0}
         c = self.client
@@ -729,11 +731,22 @@ class World:
 
     def remove_object(self, instance: str) -> None:
         """Take an object out of the world (tests of missing objects, dynamic scenes)."""
-        body = self._body_of_instance.pop(instance)
+        body = self._body_of_instance[instance]
+        c = self.client
+        # Nothing may still point at the body when it goes: a grasp constraint or a finger contact filter
+        # left on a removed body made the next stepSimulation crash (segfault) once in a few runs.
+        for uid in [c.getConstraintUniqueId(i) for i in range(c.getNumConstraints())]:
+            info = c.getConstraintInfo(uid)
+            if body in (info[0], info[2]):
+                c.removeConstraint(uid)
+                self.removed_constraints.add(uid)
+        for side in kin.SIDES:
+            self.set_finger_contacts(side, body, True)
+        del self._body_of_instance[instance]
         self._tag_of_body.pop(body)
         self._spec_of_body.pop(body)
         self._tag_offset.pop(body)
-        self.client.removeBody(body)
+        c.removeBody(body)
 
     def move_object(self, instance: str, position: Sequence[float], yaw: float = 0.0) -> None:
         """Teleport an object (the 'someone moved it' event of the dynamic environment)."""

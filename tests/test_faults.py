@@ -115,3 +115,16 @@ def test_touching_neighbour_is_judged_on_the_true_state() -> None:
         if action["success"]:
             assert action["details"]["disturbed"] == []
     assert _node_states(report)["skill"] == ("succeeded" if report["success"] else "failed")
+
+
+def test_cli_faults_give_typed_json_and_bad_ones_one_line(cli) -> None:  # noqa: ANN001
+    import json
+
+    result = cli("run", "sandwich", "--scene", "table-1", "--remove", "Bread1@5s", "--json")
+    assert result.code == 1
+    report = json.loads(result.stdout)  # stdout is the JSON document alone, even with a body removed mid-grasp
+    first = report["actions"][0]
+    assert first["failure"] in FAILURE_KINDS and first["message"] and isinstance(first["details"], dict)
+    assert report["faults"] == [{"fault": "Bread1 removed at 5 s", "fired_at_s": 5.0}]
+    bad = cli("run", "tea", "--scene", "table-1", "--perturb", "Cup@1s")
+    assert bad.code == 2 and bad.stdout == "" and bad.stderr.count("\n") == 1 and "--perturb" in bad.stderr
