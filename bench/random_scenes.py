@@ -20,8 +20,9 @@ reproducible ones.  For every (skill, arms) population this runs ``N`` seeds
 * each failure kind with the seeds that reproduce it
   (``htask run SKILL --seed S --robots A``).
 
-A measurement to report, never a pass/fail test.  Runs are sequential
-(``--jobs`` spreads them over processes on a machine with idle cores).
+A measurement to report, never a pass/fail test.  Runs go through worker
+processes (one by default; ``--jobs`` on a machine with idle cores), so a run
+that kills its process counts as a crash of its seed.
 """
 
 from __future__ import annotations
@@ -68,6 +69,33 @@ def run_one(skill: str, robots: int, seed: int) -> dict[str, Any]:
         reason=run.result.reason,
     )
     return out
+
+
+def run_all(tasks: list[tuple[str, int, int]], jobs: int) -> list[dict[str, Any]]:
+    """Every task in worker processes, so that a run that kills its process (a segfault in the physics)
+    is counted as a crash of that seed instead of ending the benchmark.  When a worker dies the pool
+    breaks for every task it had; those are run again one process each, and one that dies again is
+    the crash."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    results: dict[int, dict[str, Any]] = {}
+    broken: list[int] = []
+    with ProcessPoolExecutor(jobs) as pool:
+        futures = [pool.submit(run_one, *task) for task in tasks]
+        for index, future in enumerate(futures):
+            try:
+                results[index] = future.result()
+            except BrokenProcessPool:
+                broken.append(index)
+    for index in broken:
+        skill, robots, seed = tasks[index]
+        try:
+            with ProcessPoolExecutor(1) as pool:
+                results[index] = pool.submit(run_one, skill, robots, seed).result()
+        except BrokenProcessPool:
+            results[index] = {"skill": skill, "robots": robots, "seed": seed, "success": False, "failures": [],
+                              "crash": "ProcessDied: the run killed its process (signal)", "trace": "", "wall_s": 0.0}
+    return [results[i] for i in range(len(tasks))]
 
 
 def _run_kind(r: dict[str, Any]) -> str:
@@ -134,11 +162,7 @@ def main(argv: list[str]) -> None:
     tasks = [(skill, int(arms), seed) for skill in args.skills.split(",") for arms in args.arms.split(",")
              for seed in range(args.first, args.first + args.seeds)]
     started = time.perf_counter()
-    if args.jobs > 1:
-        with ProcessPoolExecutor(args.jobs) as pool:
-            results = list(pool.map(run_one, *zip(*tasks)))
-    else:
-        results = [run_one(*task) for task in tasks]
+    results = run_all(tasks, max(1, args.jobs))
     rows = summarize(results)
     _print(rows)
     for r in results:
