@@ -59,7 +59,6 @@ from htask.robot.interface import ActionOutcome, PickAndPlace
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, LimitMonitor
 from htask.robot.online import OnlineMove, plan_point_to_point
 from htask.robot.oracle import DISTURB_TOLERANCE_M, PLACE_TOLERANCE_M, Expectation  # noqa: F401 (re-exported)
-from htask.robot.oracle import judge as oracle_judge
 from htask.robot.trajectory import SampledTrajectory, time_parametrize
 
 if TYPE_CHECKING:
@@ -83,6 +82,8 @@ DROP_CLEARANCE_M = 0.005
 POUR_TILT_DEG = (30.0, 60.0, 85.0)
 POUR_HOLD_STEPS = 60
 REPERCEIVE_EVERY = 12
+CLOSE_LOOK_STEPS = 12
+"""Still frames (50 ms) the hand camera takes at the pre-grasp point before the approach."""
 RETARGET_THRESHOLD_M = 0.004
 FOLLOW_LIMIT_M = 0.03
 """The approach follows a moved object this far from where it was planned; beyond, the arm stops, looks again
@@ -127,8 +128,6 @@ class ArmContext:
     home: np.ndarray | None = None
     stacks: dict[str, str] = field(default_factory=dict)
     """support instance -> the instance this team put on it; a covered tag is found through what covers it."""
-    handled_since: Callable[[int], set[str]] = field(default=lambda step: set())
-    """Objects other arms have had in hand since a physics step (not 'disturbed' by this arm's action)."""
 
     def __post_init__(self) -> None:
         if self.home is None:
@@ -177,6 +176,8 @@ class ActionPlan:
     pour_segments: tuple[int, int] | None = None
     expect: Expectation | None = None
     """What the oracle checks afterwards (None: the object goes back where it was)."""
+    q_pregrasp_height: float = 0.0
+    """World z of the endpoint at the pre-grasp point."""
     pour_point: np.ndarray | None = None
     """Where the gripper tilts over the cup (pour only)."""
     home_xy: np.ndarray | None = None
@@ -431,8 +432,9 @@ class Planner:
         others = tuple(n for n in ctx.knowledge if n != action.obj)
         return ActionPlan(action, ctx.side, obj, seen, grasp_point, yaw, q_hover, q_grasp, approach.duration_s,
                           to_hover, descend, q_pregrasp, segments, after_release, target_center, others, pour,
-                          expect, above_cup if action.variant == "pour" else None,
-                          self._fk_endpoint(ctx.home)[:2])
+                          expect, pour_point=above_cup if action.variant == "pour" else None,
+                          home_xy=self._fk_endpoint(ctx.home)[:2],
+                          q_pregrasp_height=float(self._fk_endpoint(q_pregrasp)[2]))
 
     def _aligned_yaw(self, obj: SceneObject, seen: Sighting, grasp_yaw: float, support: SceneObject) -> float:
         """Gripper yaw that lays a box along the box it is stacked on (same yaw, up to a half turn).
@@ -538,13 +540,16 @@ def _hold(ctx: ArmContext, q: np.ndarray, steps: int) -> Generator[None, None, N
 
 def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTrajectory], bool] | None = None
             ) -> Generator[None, None, ActionOutcome]:
-    """Run a plan one physics step per ``next()``; returns the outcome judged from the world.
+    """Run a plan one physics step per ``next()``; returns how the program ended, not whether it worked.
+
+    A program that ran to its end returns ``success=True`` with ``details["completed"]``: the verdict is
+    the oracle's (:func:`htask.robot.oracle.judge`, asked by the team, which holds the true state the
+    program never reads).  A program that stopped returns the typed failure.
 
     ``gate(side, trajectory)`` (optional) is asked before each segment; while
     it answers False the arm holds still (the team's shared-zone lock).
     """
     world, side = ctx.world, ctx.side
-    before = world.oracle.positions((plan.action.obj,) + plan.keep_still)
     start_steps = world.steps
     held: grasping.Grasp | None = None
 
@@ -565,12 +570,34 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
         zero = np.zeros((2, 7))
         yield from wait(SampledTrajectory(np.zeros(2), np.array([plan.q_pregrasp, plan.q_grasp]), zero, zero),
                         plan.q_pregrasp)
-        move = OnlineMove(plan.q_pregrasp, plan.q_grasp)
-        grasp_point = plan.grasp_point.copy()
+        depth = grasp_depth(plan.obj)
+        # A close look first: the hand camera (1.5 mm noise) over CLOSE_LOOK_STEPS still frames, and the hand
+        # re-aimed above where it sees the object.  The head's sighting (4 mm a axis, more at the table's
+        # sides) left the open fingers up to a centimetre off, onto a cup's rim.
+        look: list[np.ndarray] = []
+        hold = plan.q_pregrasp.tolist()
+        for _ in range(CLOSE_LOOK_STEPS):
+            seen = ctx.perceive(plan.obj.tag, f"{side}_hand")
+            look.append(_above_table(ctx, seen.top - np.array([0.0, 0.0, depth])))
+            world.set_arm_targets(side, hold)
+            yield
+        close = np.mean(look, axis=0)
+        drift = float(np.linalg.norm(close[:2] - plan.grasp_point[:2]))
+        if drift > FOLLOW_LIMIT_M:
+            raise ObjectMoved(f"{plan.obj.instance} is {drift * 100:.1f} cm from where the head saw it")
+        q_start = plan.q_pregrasp
+        if drift > RETARGET_THRESHOLD_M:
+            above = close.copy()
+            above[2] = plan.q_pregrasp_height
+            q_start = ctx.ik.solve_top_down(above, plan.yaw, seed=plan.q_pregrasp, allow_flip=False).q
+            yield from _play(ctx, time_parametrize(np.array([plan.q_pregrasp, q_start])))
+        q_goal = plan.q_grasp if drift <= RETARGET_THRESHOLD_M else \
+            ctx.ik.solve_top_down(close, plan.yaw, seed=q_start, allow_flip=False).q
+        move = OnlineMove(q_start, q_goal)
+        grasp_point = close if drift > RETARGET_THRESHOLD_M else plan.grasp_point.copy()
         qs, qds, qdds = [], [], []
         steps = 0
-        depth = grasp_depth(plan.obj)
-        sightings: list[np.ndarray] = []
+        sightings: list[np.ndarray] = list(look)
         while True:
             if steps % REPERCEIVE_EVERY == 0:
                 seen = ctx.perceive(plan.obj.tag, f"{side}_hand")
@@ -601,7 +628,7 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
         world.set_gripper(side, 0.0, force=grasping.GRIP_FORCE_N)
         yield from _hold(ctx, q_now, grasping.CLOSE_STEPS)
         held = grasping.attach(world, side, grasp_point)
-        plan_details = {"retargets": move.retargets}
+        plan_details = {"retargets": move.retargets + (1 if drift > RETARGET_THRESHOLD_M else 0)}
         for index, seg in enumerate(plan.after_grasp):
             if index == 0:
                 seg = _from_here(seg, q_now)
@@ -632,8 +659,4 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
         return ActionOutcome(False, (world.steps - start_steps) * world.time_step, exc.kind, str(exc),
                              {"held": was_held})
     duration = (world.steps - start_steps) * world.time_step
-    busy = ctx.handled_since(start_steps) - {plan.action.obj}
-    before = {name: pos for name, pos in before.items() if name not in busy}
-    outcome = oracle_judge(world, plan.expect or Expectation(plan.obj), before, duration, plan_details)
-    outcome.details["judged"] = True
-    return outcome
+    return ActionOutcome(True, duration, None, "", {**plan_details, "completed": True})

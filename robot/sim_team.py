@@ -125,6 +125,8 @@ class _Running:
     """Past its first gate: it owns its working area until it ends (see :meth:`SimTeam._gate`)."""
     clearance: float | None = None
     """Set (to the distance) when the arms came closer than the clearance during this action."""
+    before: dict[str, np.ndarray] = field(default_factory=dict)
+    """True object positions when the (latest) plan started: what the oracle compares against."""
     retries: int = 0
     """Second looks taken (:data:`MAX_RETRIES`)."""
     first_failure: str | None = None
@@ -163,7 +165,7 @@ class SimTeam:
         self.stacks: dict[str, str] = {}
         self.contexts = {side: ArmContext(world, side, ArmIK(side, world.base_position), knowledge,
                                           make_perceive(self.perception, side), self.monitor,
-                                          stacks=self.stacks, handled_since=self._handled_since)
+                                          stacks=self.stacks)
                          for side in kin.SIDES}
         self.planners = {side: Planner(ctx) for side, ctx in self.contexts.items()}
         self._robots = ("left", "right") if robots == 2 else (SINGLE_ROBOT,)
@@ -270,7 +272,8 @@ class SimTeam:
         ctx = self.contexts[plan.side]
         self.plans_used.append(plan)
         program = execute(ctx, plan, self._gate)
-        self._running[robot] = _Running(action, plan.side, now, step, budget, program, plan=plan)
+        self._running[robot] = _Running(action, plan.side, now, step, budget, program, plan=plan,
+                                        before=self.world.oracle.positions((action.obj,) + plan.keep_still))
         self._handled.append((action.obj, step, None))
 
     def advance(self) -> list[Finished]:
@@ -328,10 +331,42 @@ class SimTeam:
             next(run.program)
         except StopIteration as stop:
             outcome = stop.value
+            if outcome.success and outcome.details.get("completed"):
+                return self._judge(run, outcome)
             if self._retry(run, outcome):
                 return None
-            return outcome
+            return self._refine(run, outcome)
         return None
+
+    def _judge(self, run: _Running, outcome: ActionOutcome) -> ActionOutcome:
+        """The oracle's verdict on a program that ran to its end (true state; another arm's objects excluded)."""
+        from htask.robot.oracle import Expectation, judge
+
+        busy = self._handled_since(run.start_step) - {run.action.obj}
+        before = {name: pos for name, pos in run.before.items() if name not in busy}
+        plan = run.plan
+        assert plan is not None
+        details = {k: v for k, v in outcome.details.items() if k != "completed"}
+        verdict = judge(self.world, plan.expect or Expectation(plan.obj), before, outcome.duration_s, details)
+        verdict.details["judged"] = True
+        return verdict
+
+    def _refine(self, run: _Running, outcome: ActionOutcome) -> ActionOutcome:
+        """A failure the arm reported, with the oracle's word when the object ended tipped over or off the
+        table (the arm saw only that it lost it)."""
+        from htask.robot.oracle import UPRIGHT_TOLERANCE_DEG, tilt_deg
+
+        pose = self.world.oracle.pose_or_none(run.action.obj)
+        if pose is None or outcome.failure in ("timeout", "knocked_over"):
+            return outcome
+        tilt = tilt_deg(pose[1])
+        off = float(pose[0][2]) < self.world.scene.table.top_height_m
+        if tilt > UPRIGHT_TOLERANCE_DEG or off:
+            outcome.details["arm_reported"] = f"{outcome.failure}: {outcome.message}"
+            outcome.failure = "knocked_over"
+            outcome.message = (f"{run.action.obj} fell off the table" if off else
+                               f"{run.action.obj} ended tilted {tilt:.0f} degrees") + f" ({outcome.message})"
+        return outcome
 
     def _retry(self, run: _Running, outcome: ActionOutcome) -> bool:
         """After a failure before the verdict (the object moved, was lost from view, slipped, or the arms
@@ -362,6 +397,7 @@ class SimTeam:
             return ActionOutcome(False, 0.0, plan.kind, f"second look: {plan}",
                                  {"retries": run.retries, "first_failure": run.first_failure})
         run.plan = plan
+        run.before = self.world.oracle.positions((run.action.obj,) + plan.keep_still)
         self.plans_used.append(plan)
         run.budget_steps += int(plan.duration_s * 240 * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
         outcome = yield from execute(self.contexts[plan.side], plan, self._gate)
