@@ -85,6 +85,9 @@ def run_all(tasks: list[tuple[str, int, int]], jobs: int) -> list[dict[str, Any]
         for index, future in enumerate(futures):
             try:
                 results[index] = future.result()
+                r = results[index]
+                print(f"{r['skill']} x{r['robots']} seed {r['seed']}: "
+                      f"{'ok' if r['success'] else 'FAILED ' + _run_kind(r)}", file=sys.stderr, flush=True)
             except BrokenProcessPool:
                 broken.append(index)
     for index in broken:
