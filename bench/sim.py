@@ -108,7 +108,7 @@ def main(argv: list[str]) -> None:
     import toppra  # noqa: F401  (the one-off toppra/scipy import is not part of any run)
 
     print(f"{'skill':<9}{'scene':<10}{'ok':<4}{'sim s':>7}{'wall s':>8}{'cpu s':>7}{'plan s':>8}{'RTF':>7}"
-          f"{'RTF cpu':>9}{'RTF excl. plan':>16}{'violations':>12}")
+          f"{'RTF cpu':>9}{'RTF excl. plan':>16}{'bare-step ceiling':>19}{'violations':>12}")
     seg_times, executed, optimum, baseline = [], 0.0, 0.0, 0.0
     fine_total, grid_ratio, grids, fine_grids = 0.0, [], [], []
     full_optimum = 0.0
@@ -123,7 +123,7 @@ def main(argv: list[str]) -> None:
             sim, wall = r["sim_time_s"], r["wall_time_s"]
             print(f"{skill:<9}{scene_name:<10}{'yes' if r['success'] else 'NO':<4}{sim:>7.1f}{wall:>8.1f}{cpu:>7.1f}"
                   f"{plan_s:>8.1f}{sim / wall:>7.1f}{sim / cpu:>9.1f}{sim / max(1e-9, wall - plan_s):>16.1f}"
-                  f"{r['limit_violations']:>12}")
+                  f"{1 / 240 / step:>19.1f}{r['limit_violations']:>12}")
             makespans.setdefault((skill, scene_name), {})[2] = sim
             for plan in run.team.plans_used:
                 action_plan += plan.duration_s
