@@ -332,11 +332,10 @@ class Planner:
             if not ctx.ik.reachable(point):
                 raise Unreachable(f"{ctx.side} arm cannot reach {action.obj} at {np.round(point, 3).tolist()}")
         last: RobotError | None = None
-        posed = False  # some yaw has a top-down pose at the object (else it is outside the workspace)
+        posed = False  # some yaw has a top-down pose above the object (else it is outside the workspace)
         for yaw in grasp_yaws(obj, seen.yaw, gripper_yaw(home_rot)):
             try:
                 q_hover = self._ik(hover, yaw, home)
-                self._ik(grasp_point, yaw, q_hover)
                 posed = True
                 pregrasp = grasp_point.copy()
                 pregrasp[2] = min(hover[2], seen.top[2] + PREGRASP_ABOVE_TOP_M)
@@ -348,7 +347,7 @@ class Planner:
         assert last is not None
         if not posed:
             raise Unreachable(f"{ctx.side} arm: {action.obj} at {np.round(grasp_point, 3).tolist()} is outside its "
-                              f"top-down workspace (no IK at the grasp or above it at any grasp yaw)")
+                              f"top-down workspace (no IK above it at any grasp yaw)")
         raise last
 
     def _destination(self, action: PickAndPlace, obj: SceneObject) -> tuple[np.ndarray, float, str | None]:
