@@ -242,7 +242,7 @@ class SimTeam:
         action runs; an object no arm reaches stays out of reach.
         """
         first: RobotError | None = None
-        for side in kin.SIDES:
+        for side in self._sides_for(action):  # the arm on the object's side first: a miss costs IK restarts
             try:
                 self.planners[side].check_grasp(action)
                 return None
