@@ -18,7 +18,16 @@ Robustness, because IK output is messy:
   spline rebuilt (a few rounds converge to the polyline, which lies inside
   the range because the waypoints do);
 * the limits given to TOPP-RA are scaled by ``margin`` (0.95) so that the
-  samples *between* its grid points still respect the real limits.
+  samples *between* its grid points still respect the real limits;
+* no path inside the joint range is refused a timing (issue 13): a grid that
+  stays one interval is split (TOPP-RA cannot start and stop at rest on one
+  constant-acceleration interval: a straight move under 0.15 rad got an
+  infinite duration and an OverflowError), and if TOPP-RA still fails, or a
+  sample is not finite or over a limit, a uniform-speed timing (half the
+  acceleration budget each for the ramps and the curvature) replaces it, and
+  for a spline that leaves the joint range, each straight piece is timed
+  rest-to-rest.  ``optimal_duration_s`` stays TOPP-RA's own duration
+  whenever it had one.
 
 Cost: TOPP-RA's Python loops run once per grid point, so the grid is the
 price of a segment.  ``toppra``'s own proposal (through ``TOPPRA``: intervals
@@ -73,7 +82,8 @@ class SampledTrajectory:
     """A timed joint trajectory sampled every ``1/rate_hz`` s (last sample exactly at the end).
 
     ``optimal_duration_s`` is TOPP-RA's continuous duration; ``duration_s`` is
-    the time of the last sample, which equals it (the end is sampled exactly).
+    the time of the last sample, which equals it (the end is sampled exactly)
+    unless a fallback timing made the samples (then it is longer).
     An empty trajectory has no samples and zero duration.
     """
 
