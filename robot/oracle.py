@@ -20,6 +20,10 @@ one.
    before the action), within :data:`PLACE_TOLERANCE_M`;
 4. **nothing else moved** more than :data:`DISTURB_TOLERANCE_M`.
 
+For a pour, :func:`pour_check` is asked at the moment of pouring (the team
+relays the program's notice): the object tilted, its centre above the true
+cup and within the cup's radius plus the tolerance of it.
+
 Failures are typed from :mod:`htask.core.failures`: ``knocked_over`` (1),
 ``slipped`` (2, 3), ``disturbed`` (4).  An object removed from the world
 mid-run has no pose; it is reported, never raised (``KeyError`` used to end
@@ -173,6 +177,24 @@ def judge(world: "World", expect: Expectation, before: dict[str, np.ndarray], du
         exc = Disturbed(f"moving {obj.instance} disturbed {', '.join(sorted(moved))}")
         return ActionOutcome(False, duration_s, exc.kind, str(exc), info)
     return ActionOutcome(True, duration_s, None, "", info)
+
+
+POUR_TILT_MIN_DEG = 25.0
+"""A pour counts when the object is tilted at least this much (the program tilts to 85 degrees)."""
+
+
+def pour_check(world: "World", obj: str, cup: str) -> dict:
+    """At the pour: is ``obj`` tilted, with its centre over the true cup's opening (plus its own radius)?"""
+    oracle: Oracle = world.oracle
+    held, target = oracle.pose_or_none(obj), oracle.pose_or_none(cup)
+    if held is None or target is None:
+        return {"over_cup": False, "offset_m": None, "tilt_deg": None}
+    cup_spec = next((o for o in world.scene.objects if o.instance == cup), None)
+    reach = (cup_spec.size[0] if cup_spec is not None else 0.03) + PLACE_TOLERANCE_M
+    offset = float(np.linalg.norm(held[0][:2] - target[0][:2]))
+    tilt = tilt_deg(held[1])
+    return {"over_cup": bool(offset <= reach and tilt >= POUR_TILT_MIN_DEG and held[0][2] > target[0][2]),
+            "offset_m": round(offset, 4), "tilt_deg": round(tilt, 1)}
 
 
 def _footprint_half(obj: "SceneObject") -> float:

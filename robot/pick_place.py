@@ -537,15 +537,17 @@ def _hold(ctx: ArmContext, q: np.ndarray, steps: int) -> Generator[None, None, N
         yield
 
 
-def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTrajectory], bool] | None = None
-            ) -> Generator[None, None, ActionOutcome]:
+def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTrajectory], bool] | None = None,
+            notify: Callable[[str], None] | None = None) -> Generator[None, None, ActionOutcome]:
     """Run a plan one physics step per ``next()``; returns how the program ended, not whether it worked.
 
     A program that ran to its end returns ``success=True`` with ``details["completed"]``: the verdict is
     the oracle's (:func:`htask.robot.oracle.judge`, asked by the team, which holds the true state the
     program never reads).  A program that stopped returns the typed failure.
 
-    ``gate(side, trajectory)`` (optional) is asked before each segment; while
+    ``notify(moment)`` (optional) is told ``"pouring"`` at the end of the pour's
+    hold, while the object is tilted over the cup.  ``gate(side, trajectory)``
+    (optional) is asked before each segment; while
     it answers False the arm holds still (the team's shared-zone lock).
     """
     world, side = ctx.world, ctx.side
@@ -640,6 +642,8 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
             yield from _play(ctx, seg.traj, slip_check)
             if plan.pour_segments and index == plan.pour_segments[0]:
                 yield from _hold(ctx, seg.traj.q[-1], POUR_HOLD_STEPS)
+                if notify is not None:
+                    notify("pouring")  # fully tilted over the cup: the team's oracle may look now
             grasping.check_slip(world, held)
         grasping.release(world, held)
         q_release = plan.after_grasp[-1].traj.q[-1]

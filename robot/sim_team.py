@@ -127,6 +127,8 @@ class _Running:
     """Set (to the distance) when the arms came closer than the clearance during this action."""
     before: dict[str, np.ndarray] = field(default_factory=dict)
     """True object positions when the (latest) plan started: what the oracle compares against."""
+    pour: dict | None = None
+    """The oracle's look at the pour (see :func:`htask.robot.oracle.pour_check`)."""
     retries: int = 0
     """Second looks taken (:data:`MAX_RETRIES`)."""
     first_failure: str | None = None
@@ -271,7 +273,7 @@ class SimTeam:
         budget = int(plan.duration_s * 240 * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
         ctx = self.contexts[plan.side]
         self.plans_used.append(plan)
-        program = execute(ctx, plan, self._gate)
+        program = execute(ctx, plan, self._gate, self._notifier(action))
         self._running[robot] = _Running(action, plan.side, now, step, budget, program, plan=plan,
                                         before=self.world.oracle.positions((action.obj,) + plan.keep_still))
         self._handled.append((action.obj, step, None))
@@ -338,6 +340,18 @@ class SimTeam:
             return self._refine(run, outcome)
         return None
 
+    def _notifier(self, action: PickAndPlace):
+        """The program's ``notify``: at the pour, the oracle checks the object is tilted over the true cup."""
+        def notify(moment: str) -> None:
+            if moment != "pouring":
+                return
+            from htask.robot.oracle import pour_check
+
+            run = next((r for r in self._running.values() if r.action is action), None)
+            if run is not None:
+                run.pour = pour_check(self.world, action.obj, action.destination)
+        return notify
+
     def _judge(self, run: _Running, outcome: ActionOutcome) -> ActionOutcome:
         """The oracle's verdict on a program that ran to its end (true state; another arm's objects excluded)."""
         from htask.robot.oracle import Expectation, judge
@@ -349,6 +363,14 @@ class SimTeam:
         details = {k: v for k, v in outcome.details.items() if k != "completed"}
         verdict = judge(self.world, plan.expect or Expectation(plan.obj), before, outcome.duration_s, details)
         verdict.details["judged"] = True
+        if run.action.variant == "pour":
+            verdict.details["pour"] = run.pour
+            if verdict.success and (run.pour is None or not run.pour["over_cup"]):
+                from htask.core.failures import Misplaced
+
+                exc = Misplaced(f"{run.action.obj} was not tilted over {run.action.destination} when it poured"
+                                if run.pour is not None else f"{run.action.obj} never reached the pour")
+                verdict.success, verdict.failure, verdict.message = False, exc.kind, str(exc)
         return verdict
 
     def _refine(self, run: _Running, outcome: ActionOutcome) -> ActionOutcome:
@@ -400,7 +422,7 @@ class SimTeam:
         run.before = self.world.oracle.positions((run.action.obj,) + plan.keep_still)
         self.plans_used.append(plan)
         run.budget_steps += int(plan.duration_s * 240 * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
-        outcome = yield from execute(self.contexts[plan.side], plan, self._gate)
+        outcome = yield from execute(self.contexts[plan.side], plan, self._gate, self._notifier(run.action))
         outcome.details["retries"] = run.retries
         outcome.details["first_failure"] = run.first_failure
         return outcome

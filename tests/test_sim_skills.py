@@ -55,6 +55,8 @@ def test_skill_completes_and_only_its_objects_move(runs, skill: str, scene: str)
         assert len(report["moved_objects"]) == 3
     else:
         assert "Cup" in report["moved_objects"]  # tea and sugar are poured and put back
+        pours = [a for a in report["actions"] if a["object"] in ("Tea", "Sugar")]
+        assert pours and all(a["details"]["pour"]["over_cup"] for a in pours), "tilted over the true cup"
     assert report["sim_time_s"] > 0 and report["wall_time_s"] > 0
 
 
