@@ -412,17 +412,6 @@ class Planner:
         if not ctx.ik.reachable(release_point):
             raise Unreachable(f"{ctx.side} arm cannot reach the destination {np.round(release_point, 3).tolist()}")
         q_above_dest = self._carry(segments, start_carry, above_dest, yaw, q_start, "carry")
-        place_yaw = yaw
-        if expect.support is not None:
-            place_yaw = self._aligned_yaw(obj, seen, yaw, expect.support)
-            if abs(place_yaw - yaw) > 1e-6:
-                try:
-                    q_turned = self._ik(above_dest, place_yaw, q_above_dest)
-                    segments.append(Segment("align", time_parametrize(np.array([q_above_dest, q_turned])), True))
-                    q_above_dest = q_turned
-                except IKFailed:
-                    place_yaw = yaw  # keep the carried yaw: an overhang beats no placement at all
-        yaw = place_yaw
         q_release = self._line(above_dest, release_point, yaw, q_above_dest, 3)
         segments.append(Segment("lower", time_parametrize(np.array([q_above_dest] + q_release)), True))
         q_up = self._line(release_point, above_dest, yaw, q_release[-1], 2)
@@ -434,24 +423,6 @@ class Planner:
                           expect, pour_point=above_cup if action.variant == "pour" else None,
                           home_xy=self._fk_endpoint(ctx.home)[:2],
                           q_pregrasp_height=float(self._fk_endpoint(q_pregrasp)[2]))
-
-    def _aligned_yaw(self, obj: SceneObject, seen: Sighting, grasp_yaw: float, support: SceneObject) -> float:
-        """Gripper yaw that lays a box along the box it is stacked on (same yaw, up to a half turn).
-
-        Why: a 0.08 m slice crossing a 0.04 m-wide layer at a random angle overhangs and tips off.  The
-        object keeps its yaw relative to the gripper while carried, so turning the gripper by the
-        difference between the support's sighted yaw and the object's turns the object onto it; of the
-        equivalent half turns, the one nearest the grasp yaw (least wrist travel) is taken.
-        """
-        if obj.shape != "box" or support.shape != "box":
-            return grasp_yaw
-        try:
-            support_yaw = self.ctx.perceive(support.tag, "head").yaw
-        except RobotError:
-            return grasp_yaw
-        target = grasp_yaw + (support_yaw - seen.yaw)
-        k = round((grasp_yaw - target) / math.pi)
-        return target + k * math.pi
 
     def _carry(self, segments: list[Segment], start: np.ndarray, end: np.ndarray, yaw: float,
                q_start: np.ndarray, name: str) -> np.ndarray:

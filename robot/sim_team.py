@@ -322,15 +322,22 @@ class SimTeam:
             run.waited_steps += 1  # parked, or on its way home or back: waiting is not the action's time
             return None
         try:
+            error: RobotError | None = None
             if run.clearance is not None:
                 distance, run.clearance = run.clearance, float("nan")
                 if distance == distance:
-                    run.program.throw(Disturbed(f"the arms came within {distance * 100:.1f} cm of each other "
-                                                f"(clearance {PROXIMITY_MARGIN_M * 100:.0f} cm)"))
-            if self.world.steps - run.start_step - run.waited_steps > run.budget_steps:
-                run.program.throw(StepLimitExceeded(
-                    f"{run.side} arm: {run.action.obj} not done within {run.budget_steps} steps"))
-            next(run.program)
+                    error = Disturbed(f"the arms came within {distance * 100:.1f} cm of each other "
+                                      f"(clearance {PROXIMITY_MARGIN_M * 100:.0f} cm)")
+            if error is None and self.world.steps - run.start_step - run.waited_steps > run.budget_steps:
+                error = StepLimitExceeded(f"{run.side} arm: {run.action.obj} not done within {run.budget_steps} steps")
+            if error is not None:
+                try:
+                    run.program.throw(error)
+                except RobotError as exc:  # a program not yet started cannot catch it: the same failure
+                    return self._refine(run, ActionOutcome(False, (self.world.steps - run.start_step)
+                                                           * self.world.time_step, exc.kind, str(exc)))
+            else:
+                next(run.program)
         except StopIteration as stop:
             outcome = stop.value
             if outcome.success and outcome.details.get("completed"):
