@@ -1,7 +1,7 @@
 """Cost of the scene checker's neighbour checks (overlap, gripper gap) as the scene grows.
 
 ``python -m bench.scene_check [--objects 10000]`` builds scene YAML with N
-objects on a jittered grid (every object 1.65-2.85 cm from its neighbours, so the
+objects on a jittered grid (every object 1.4-2.6 cm from its neighbours: some pairs closer than the 1.6 cm the gripper needs, so the
 gap check has work to do but nothing overlaps), then times
 
 * parsing the YAML (with positions) and the whole scene check (every
@@ -27,7 +27,7 @@ import time
 def scene_text(n: int, seed: int = 0) -> str:
     rng = random.Random(seed)
     side = math.ceil(math.sqrt(n))
-    pitch = 0.0665
+    pitch = 0.064
     lines = ["htask_scene: 1", "name: big", "table:", "  top_height_m: 0.775",
              f"  center: [{side * pitch / 2:.3f}, {side * pitch / 2:.3f}]",
              f"  size: [{side * pitch + 0.2:.3f}, {side * pitch + 0.2:.3f}]", "objects:"]
@@ -66,8 +66,12 @@ def main(argv: list[str]) -> None:
         from htask.recipes.scene import SceneObject
 
         side = math.ceil(math.sqrt(n))
-        objects = [SceneObject(f"o{i}", "thing", i, ((i % side) * 0.0665, (i // side) * 0.0665), 0.0, "cylinder",
+        objects = [SceneObject(f"o{i}", "thing", i, ((i % side) * 0.064, (i // side) * 0.064), 0.0, "cylinder",
                                (0.022, 0.08), 0.1, (1, 1, 1, 1)) for i in range(n)]
+    del doc, checker  # the parsed document's million small objects make every GC pass slow
+    import gc
+
+    gc.collect()
     started = time.perf_counter()
     pairs = near_pairs(objects, GRIPPER_GAP_M)
     gaps = [footprint_gap(objects[i].footprint(), objects[j].footprint()) for i, j in pairs]
