@@ -80,7 +80,7 @@ class Grasp:
 class NoGrasp(RobotError):
     """Closing the gripper did not produce a grasp (nothing between the fingers, or off target)."""
 
-    kind = "grasp_failed"
+    kind = "slipped"
 
 
 def _relative_pose(world: "World", side: str, body: int) -> tuple[np.ndarray, np.ndarray]:
@@ -132,6 +132,8 @@ def attach(world: "World", side: str, grasp_point: Sequence[float],
 
 def check_slip(world: "World", grasp: Grasp, tolerance_m: float = SLIP_TOLERANCE_M) -> float:
     """Drift (m) of the held object from its grasp-time pose in the hand; raise GraspSlipped beyond tolerance."""
+    if not world.has_body(grasp.body):
+        raise GraspSlipped(f"{grasp.side} gripper: the held object is gone (removed from the world)")
     rel_pos, _ = _relative_pose(world, grasp.side, grasp.body)
     drift = float(np.linalg.norm(rel_pos - grasp.offset_position))
     if drift > tolerance_m:
@@ -143,10 +145,11 @@ def release(world: "World", grasp: Grasp | None) -> None:
     """Remove the constraint (if any) and open the fingers; the caller gives them :data:`OPEN_STEPS` steps,
     then calls :func:`restore_contacts`."""
     if grasp is not None:
-        try:
-            world.client.removeConstraint(grasp.constraint)
-        except Exception:  # already removed by a reset
-            pass
+        if grasp.constraint not in world.removed_constraints:  # gone with its object otherwise
+            try:
+                world.client.removeConstraint(grasp.constraint)
+            except Exception:  # already removed by a reset
+                pass
         world.set_gripper(grasp.side, 1.0)
 
 

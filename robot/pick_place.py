@@ -36,9 +36,10 @@ retreat) is checked against the world's geometry at sampled configurations
 must not dip below the lower of its two ends; a dipping segment gets more
 Cartesian waypoints, a colliding one is a typed failure.
 
-Success comes from the world, after the arm has let go and the scene settled:
-the object's centre within :data:`PLACE_TOLERANCE_M` (2.5 cm) of its target,
-and no other object moved more than :data:`DISTURB_TOLERANCE_M` (1 cm).
+Success is not decided here: after the arm has let go and the scene settled,
+:func:`htask.robot.oracle.judge` checks the true world state against the
+plan's :class:`~htask.robot.oracle.Expectation` (position error, upright,
+supported by the target, nothing else moved).
 """
 
 from __future__ import annotations
@@ -49,21 +50,21 @@ from typing import TYPE_CHECKING, Callable, Generator, Sequence
 
 import numpy as np
 
-from htask.core.errors import IKFailed, ObjectNotFound, PlacementError, RobotError, Unreachable
+from htask.core.errors import IKFailed, ObjectNotFound, RobotError, Unreachable
+from htask.core.failures import ObjectMoved
 from htask.recipes.scene import SceneObject
 from htask.robot import grasp as grasping
 from htask.robot import kinematics as kin
 from htask.robot.interface import ActionOutcome, PickAndPlace
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, LimitMonitor
 from htask.robot.online import OnlineMove, plan_point_to_point
+from htask.robot.oracle import DISTURB_TOLERANCE_M, PLACE_TOLERANCE_M, Expectation  # noqa: F401 (re-exported)
 from htask.robot.trajectory import SampledTrajectory, time_parametrize
 
 if TYPE_CHECKING:
     from htask.robot.ik import ArmIK
     from htask.robot.world import World
 
-PLACE_TOLERANCE_M = 0.025
-DISTURB_TOLERANCE_M = 0.01
 CLEARANCE_M = 0.05
 """Free-space segments keep the gripper (and the held object) this far above every object top."""
 HOVER_M = 0.10
@@ -81,7 +82,12 @@ DROP_CLEARANCE_M = 0.005
 POUR_TILT_DEG = (30.0, 60.0, 85.0)
 POUR_HOLD_STEPS = 60
 REPERCEIVE_EVERY = 12
+CLOSE_LOOK_STEPS = 12
+"""Still frames (50 ms) the hand camera takes at the pre-grasp point before the approach."""
 RETARGET_THRESHOLD_M = 0.004
+FOLLOW_LIMIT_M = 0.03
+"""The approach follows a moved object this far from where it was planned; beyond, the arm stops, looks again
+from home and plans anew (:class:`htask.core.failures.ObjectMoved`): chasing it farther pushed it away."""
 MOVED_M = 0.015
 """A hand sighting this far from the running mean means the object was moved (noise is 1.5 mm)."""
 SETTLE_STEPS = 60
@@ -94,7 +100,7 @@ COLLISION_MARGIN_M = 0.005
 class PlanningFailed(RobotError):
     """A free-space segment would hit the table or an object."""
 
-    kind = "collision"
+    kind = "unreachable"
 
 
 @dataclass(frozen=True)
@@ -168,6 +174,14 @@ class ActionPlan:
     target_center: np.ndarray
     keep_still: tuple[str, ...]
     pour_segments: tuple[int, int] | None = None
+    expect: Expectation | None = None
+    """What the oracle checks afterwards (None: the object goes back where it was)."""
+    q_pregrasp_height: float = 0.0
+    """World z of the endpoint at the pre-grasp point."""
+    pour_point: np.ndarray | None = None
+    """Where the gripper tilts over the cup (pour only)."""
+    home_xy: np.ndarray | None = None
+    """The gripper's home position on the table plane (world x, y)."""
 
     @property
     def duration_s(self) -> float:
@@ -273,6 +287,34 @@ class Planner:
                 raise PlanningFailed(f"{self.ctx.side} arm: segment '{name}' would touch the {hits[0].what}")
 
     # the plan --------------------------------------------------------------
+    def check_grasp(self, action: PickAndPlace) -> None:
+        """Raise the typed error if this arm cannot see and reach ``action``'s object top-down (moves nothing).
+
+        The first half of :meth:`plan` (sighting, reach, IK at hover, pre-grasp and
+        grasp), without the destination, which may still change before the action runs.
+        """
+        ctx = self.ctx
+        obj = ctx.knowledge.get(action.obj)
+        if obj is None:
+            raise ObjectNotFound(f"the scene does not describe '{action.obj}' (no tag known)")
+        seen = ctx.perceive(obj.tag, "head")
+        grasp_point = _above_table(ctx, seen.top - np.array([0.0, 0.0, grasp_depth(obj)]))
+        hover = grasp_point.copy()
+        hover[2] = max(grasp_point[2] + HOVER_M, ctx.clear_z)
+        for point in (grasp_point, hover):
+            if not ctx.ik.reachable(point):
+                raise Unreachable(f"{ctx.side} arm cannot reach {action.obj} at {np.round(point, 3).tolist()}")
+        home = ctx.home
+        for yaw in grasp_yaws(obj, seen.yaw, gripper_yaw(kin.fk(ctx.side, home)[:3, :3])):
+            try:
+                q_hover = self._ik(hover, yaw, home)
+                self._ik(grasp_point, yaw, q_hover)
+                return
+            except IKFailed:
+                continue
+        raise Unreachable(f"{ctx.side} arm: {action.obj} at {np.round(grasp_point, 3).tolist()} is outside its "
+                          f"top-down workspace (no IK at the grasp or above it at any grasp yaw)")
+
     def plan(self, action: PickAndPlace) -> ActionPlan:
         ctx = self.ctx
         obj = ctx.knowledge.get(action.obj)
@@ -290,9 +332,11 @@ class Planner:
             if not ctx.ik.reachable(point):
                 raise Unreachable(f"{ctx.side} arm cannot reach {action.obj} at {np.round(point, 3).tolist()}")
         last: RobotError | None = None
+        posed = False  # some yaw has a top-down pose above the object (else it is outside the workspace)
         for yaw in grasp_yaws(obj, seen.yaw, gripper_yaw(home_rot)):
             try:
                 q_hover = self._ik(hover, yaw, home)
+                posed = True
                 pregrasp = grasp_point.copy()
                 pregrasp[2] = min(hover[2], seen.top[2] + PREGRASP_ABOVE_TOP_M)
                 q_descend = self._line(hover, pregrasp, yaw, q_hover, 2)
@@ -301,6 +345,9 @@ class Planner:
             except (IKFailed, PlanningFailed) as exc:
                 last = exc
         assert last is not None
+        if not posed:
+            raise Unreachable(f"{ctx.side} arm: {action.obj} at {np.round(grasp_point, 3).tolist()} is outside its "
+                              f"top-down workspace (no IK above it at any grasp yaw)")
         raise last
 
     def _destination(self, action: PickAndPlace, obj: SceneObject) -> tuple[np.ndarray, float, str | None]:
@@ -350,9 +397,15 @@ class Planner:
             segments.append(Segment("untilt", time_parametrize(np.array(tilt_path[::-1] + [q_above_cup])), True))
             target_xy, support_z = origin_center[:2], seen.top[2] - obj.height_m
             start_carry, q_start = above_cup, q_above_cup
+            expect = Expectation(obj)
         else:
-            target_xy, support_z, _ = self._destination(action, obj)
+            target_xy, support_z, support = self._destination(action, obj)
             start_carry, q_start = lift_point, q_lift[-1]
+            if support is None:
+                place = ctx.world.scene.places[action.destination]
+                expect = Expectation(obj, place_xy=(float(place[0]), float(place[1])))
+            else:
+                expect = Expectation(obj, support=ctx.knowledge[support])
         target_center = np.array([target_xy[0], target_xy[1], support_z + obj.height_m / 2])
         release_point = np.array([target_xy[0], target_xy[1], support_z + obj.height_m - depth + DROP_CLEARANCE_M])
         above_dest = np.array([target_xy[0], target_xy[1], max(carry_z, release_point[2] + HOVER_M)])
@@ -366,7 +419,10 @@ class Planner:
         after_release.append(self._segment("home", [q_up[-1], ctx.home]))
         others = tuple(n for n in ctx.knowledge if n != action.obj)
         return ActionPlan(action, ctx.side, obj, seen, grasp_point, yaw, q_hover, q_grasp, approach.duration_s,
-                          to_hover, descend, q_pregrasp, segments, after_release, target_center, others, pour)
+                          to_hover, descend, q_pregrasp, segments, after_release, target_center, others, pour,
+                          expect, pour_point=above_cup if action.variant == "pour" else None,
+                          home_xy=self._fk_endpoint(ctx.home)[:2],
+                          q_pregrasp_height=float(self._fk_endpoint(q_pregrasp)[2]))
 
     def _carry(self, segments: list[Segment], start: np.ndarray, end: np.ndarray, yaw: float,
                q_start: np.ndarray, name: str) -> np.ndarray:
@@ -452,15 +508,20 @@ def _hold(ctx: ArmContext, q: np.ndarray, steps: int) -> Generator[None, None, N
         yield
 
 
-def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTrajectory], bool] | None = None
-            ) -> Generator[None, None, ActionOutcome]:
-    """Run a plan one physics step per ``next()``; returns the outcome judged from the world.
+def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTrajectory], bool] | None = None,
+            notify: Callable[[str], None] | None = None) -> Generator[None, None, ActionOutcome]:
+    """Run a plan one physics step per ``next()``; returns how the program ended, not whether it worked.
 
-    ``gate(side, trajectory)`` (optional) is asked before each segment; while
+    A program that ran to its end returns ``success=True`` with ``details["completed"]``: the verdict is
+    the oracle's (:func:`htask.robot.oracle.judge`, asked by the team, which holds the true state the
+    program never reads).  A program that stopped returns the typed failure.
+
+    ``notify(moment)`` (optional) is told ``"pouring"`` at the end of the pour's
+    hold, while the object is tilted over the cup.  ``gate(side, trajectory)``
+    (optional) is asked before each segment; while
     it answers False the arm holds still (the team's shared-zone lock).
     """
     world, side = ctx.world, ctx.side
-    before = _true_poses(world, plan.keep_still)
     start_steps = world.steps
     held: grasping.Grasp | None = None
 
@@ -481,12 +542,34 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
         zero = np.zeros((2, 7))
         yield from wait(SampledTrajectory(np.zeros(2), np.array([plan.q_pregrasp, plan.q_grasp]), zero, zero),
                         plan.q_pregrasp)
-        move = OnlineMove(plan.q_pregrasp, plan.q_grasp)
-        grasp_point = plan.grasp_point.copy()
+        depth = grasp_depth(plan.obj)
+        # A close look first: the hand camera (1.5 mm noise) over CLOSE_LOOK_STEPS still frames, and the hand
+        # re-aimed above where it sees the object.  The head's sighting (4 mm a axis, more at the table's
+        # sides) left the open fingers up to a centimetre off, onto a cup's rim.
+        look: list[np.ndarray] = []
+        hold = plan.q_pregrasp.tolist()
+        for _ in range(CLOSE_LOOK_STEPS):
+            seen = ctx.perceive(plan.obj.tag, f"{side}_hand")
+            look.append(_above_table(ctx, seen.top - np.array([0.0, 0.0, depth])))
+            world.set_arm_targets(side, hold)
+            yield
+        close = np.mean(look, axis=0)
+        drift = float(np.linalg.norm(close[:2] - plan.grasp_point[:2]))
+        if drift > FOLLOW_LIMIT_M:
+            raise ObjectMoved(f"{plan.obj.instance} is {drift * 100:.1f} cm from where the head saw it")
+        q_start = plan.q_pregrasp
+        if drift > RETARGET_THRESHOLD_M:
+            above = close.copy()
+            above[2] = plan.q_pregrasp_height
+            q_start = ctx.ik.solve_top_down(above, plan.yaw, seed=plan.q_pregrasp, allow_flip=False).q
+            yield from _play(ctx, time_parametrize(np.array([plan.q_pregrasp, q_start])))
+        q_goal = plan.q_grasp if drift <= RETARGET_THRESHOLD_M else \
+            ctx.ik.solve_top_down(close, plan.yaw, seed=q_start, allow_flip=False).q
+        move = OnlineMove(q_start, q_goal)
+        grasp_point = close if drift > RETARGET_THRESHOLD_M else plan.grasp_point.copy()
         qs, qds, qdds = [], [], []
         steps = 0
-        depth = grasp_depth(plan.obj)
-        sightings: list[np.ndarray] = []
+        sightings: list[np.ndarray] = list(look)
         while True:
             if steps % REPERCEIVE_EVERY == 0:
                 seen = ctx.perceive(plan.obj.tag, f"{side}_hand")
@@ -495,6 +578,9 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
                     sightings = []  # a jump, not noise: the object was moved
                 sightings.append(point)
                 estimate = np.mean(sightings, axis=0)
+                drift = float(np.linalg.norm(estimate[:2] - plan.grasp_point[:2]))
+                if drift > FOLLOW_LIMIT_M:
+                    raise ObjectMoved(f"{plan.obj.instance} moved {drift * 100:.1f} cm during the approach")
                 if np.linalg.norm(estimate[:2] - grasp_point[:2]) > RETARGET_THRESHOLD_M:
                     grasp_point = estimate
                     move.retarget(ctx.ik.solve_top_down(grasp_point, plan.yaw, seed=move.target,
@@ -514,7 +600,7 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
         world.set_gripper(side, 0.0, force=grasping.GRIP_FORCE_N)
         yield from _hold(ctx, q_now, grasping.CLOSE_STEPS)
         held = grasping.attach(world, side, grasp_point)
-        plan_details = {"retargets": move.retargets}
+        plan_details = {"retargets": move.retargets + (1 if drift > RETARGET_THRESHOLD_M else 0)}
         for index, seg in enumerate(plan.after_grasp):
             if index == 0:
                 seg = _from_here(seg, q_now)
@@ -527,6 +613,8 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
             yield from _play(ctx, seg.traj, slip_check)
             if plan.pour_segments and index == plan.pour_segments[0]:
                 yield from _hold(ctx, seg.traj.q[-1], POUR_HOLD_STEPS)
+                if notify is not None:
+                    notify("pouring")  # fully tilted over the cup: the team's oracle may look now
             grasping.check_slip(world, held)
         grasping.release(world, held)
         q_release = plan.after_grasp[-1].traj.q[-1]
@@ -538,36 +626,11 @@ def execute(ctx: ArmContext, plan: ActionPlan, gate: Callable[[str, SampledTraje
             yield from _play(ctx, seg.traj)
         yield from _hold(ctx, ctx.home, SETTLE_STEPS)
     except RobotError as exc:
+        was_held = held is not None
         if held is not None:
             grasping.release(world, held)
             grasping.restore_contacts(world, held)
-        return ActionOutcome(False, (world.steps - start_steps) * world.time_step, exc.kind, str(exc))
+        return ActionOutcome(False, (world.steps - start_steps) * world.time_step, exc.kind, str(exc),
+                             {"held": was_held})
     duration = (world.steps - start_steps) * world.time_step
-    return judge(world, plan, before, duration, plan_details)
-
-
-def _true_poses(world: "World", names: Sequence[str]) -> dict[str, np.ndarray]:
-    poses = {}
-    for name in names:
-        try:
-            poses[name] = world.oracle.object_pose(name)[0]
-        except KeyError:
-            continue
-    return poses
-
-
-def judge(world: "World", plan: ActionPlan, before: dict[str, np.ndarray], duration: float,
-          details: dict | None = None) -> ActionOutcome:
-    """Success from the simulated world: placement error and undisturbed neighbours (oracle, evaluation only)."""
-    final = world.oracle.object_pose(plan.action.obj)[0]
-    error = float(np.linalg.norm(final - plan.target_center))
-    moved = {name: float(np.linalg.norm(world.oracle.object_pose(name)[0] - pos)) for name, pos in before.items()}
-    disturbed = sorted(n for n, d in moved.items() if d > DISTURB_TOLERANCE_M)
-    info = {"placement_error_m": round(error, 4), "disturbed": disturbed, **(details or {})}
-    if error > PLACE_TOLERANCE_M:
-        exc = PlacementError(f"{plan.action.obj} ended {error * 100:.1f} cm from its target")
-        return ActionOutcome(False, duration, exc.kind, str(exc), info)
-    if disturbed:
-        exc = PlacementError(f"moving {plan.action.obj} disturbed {', '.join(disturbed)}")
-        return ActionOutcome(False, duration, exc.kind, str(exc), info)
-    return ActionOutcome(True, duration, None, "", info)
+    return ActionOutcome(True, duration, None, "", {**plan_details, "completed": True})

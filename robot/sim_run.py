@@ -18,17 +18,20 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 import numpy as np
 
-from htask.robot.pick_place import DISTURB_TOLERANCE_M
+from htask.robot.oracle import DISTURB_TOLERANCE_M, moved_objects
 
 if TYPE_CHECKING:
     from htask.recipes.events import Event
     from htask.recipes.scene import Scene
     from htask.recipes.spreading import RunResult
-    from htask.recipes.tree import SkillTree
+    from htask.core.errors import RobotError
+    from htask.recipes.tree import SkillTree, TaskNode
+    from htask.robot.faults import Fault
+    from htask.robot.interface import PickAndPlace
     from htask.robot.sim_team import SimTeam
     from htask.robot.world import World
 
@@ -48,13 +51,49 @@ class SimRun:
 
 
 def _poses(world: "World") -> dict[str, np.ndarray]:
-    return {name: pose[0] for name, pose in world.oracle.poses().items()}
+    return world.oracle.positions()
+
+
+def _jsonable(value: Any) -> Any:
+    """Details as plain JSON values (numpy scalars and arrays, tuples, infinities)."""
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _jsonable(value.tolist())
+    if isinstance(value, (np.floating, float)):
+        v = float(value)
+        return v if np.isfinite(v) else None
+    if isinstance(value, np.integer):
+        return int(value)
+    return value
+
+
+def precheck(node: "TaskNode", team: "SimTeam") -> "tuple[PickAndPlace, RobotError] | None":
+    """The action (and why) that makes every way of doing ``node`` infeasible from the start, or None.
+
+    THEN and AND need every child, an OR one alternative (its first
+    alternative's blocker is reported when none works).  Asked before anything
+    moves, so a skill whose every plan needs an unreachable object fails
+    before it picks up anything else.  It checks the objects only (sighting,
+    reach and IK at the grasp, either arm): destinations may still move.
+    """
+    from htask.recipes.tree import NodeKind
+
+    if node.action is not None:
+        error = team.grasp_error(node.action)
+        return None if error is None else (node.action, error)
+    blockers = [precheck(child, team) for child in node.children]
+    if node.kind is NodeKind.OR:
+        return None if any(b is None for b in blockers) else next((b for b in blockers if b is not None), None)
+    return next((b for b in blockers if b is not None), None)
 
 
 def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scene: "Scene", *, robots: int = 2,
                      seed: int = 0, gui: bool = False, record: Path | None = None,
                      on_event: Callable[["Event"], None] | None = None,
-                     world: "World | None" = None) -> SimRun:
+                     world: "World | None" = None, faults: "Sequence[Fault]" = ()) -> SimRun:
     """Build a world for ``scene`` (or reuse ``world``, reset), run ``chosen`` and build the report.
 
     ``forest`` is every skill the executor's SkillNode sits over (None: just
@@ -72,7 +111,7 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         world.reset()
     recorder = None
     try:
-        team = SimTeam(world, robots, seed=seed)
+        team = SimTeam(world, robots, seed=seed, faults=faults)
         if record is not None:
             from htask.robot.gif import GifRecorder
 
@@ -81,6 +120,11 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         before = _poses(world)
         start_steps = world.steps
         started = time.perf_counter()
+        team.faults.fire(world)  # faults at time 0 are part of the world the run starts from
+        blocked = precheck(chosen.root, team)
+        if blocked is not None:
+            action, error = blocked
+            team.refuse(error.kind, f"before starting: {action.obj}: {error}")
         executor = Executor(forest or [chosen], team, skill=chosen.skill)
         events: list[Event] = []
 
@@ -92,8 +136,7 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         result = executor.run(consume)
         wall = time.perf_counter() - started
         after = _poses(world)
-        moved = sorted(name for name, pos in before.items()
-                       if name in after and float(np.linalg.norm(after[name] - pos)) > MOVED_TOLERANCE_M)
+        moved = sorted(moved_objects(before, after, MOVED_TOLERANCE_M))
         report = build_run_report(result, events)
         by_key = {(f.action.node_id, f.start_s): f for f in result.finished}
         for entry in report["actions"]:
@@ -103,6 +146,8 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
                 entry["placement_error_m"] = finished.outcome.details.get("placement_error_m")
                 entry["arm"] = robot_arm(finished.robot, finished.outcome)
                 entry["duration_s"] = round(finished.end_s - finished.start_s, 6)
+                entry["message"] = finished.outcome.message
+                entry["details"] = _jsonable(finished.outcome.details)
             else:
                 entry.setdefault("placement_error_m", None)
         report["moved_objects"] = moved
@@ -110,9 +155,14 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         report["sim_time_s"] = round((world.steps - start_steps) * world.time_step, 6)
         report["wall_time_s"] = round(wall, 3)
         report["arm_proximity_events"] = team.stats.proximity_events
+        if faults:
+            report["faults"] = [{"fault": f.describe(), "fired_at_s": round(t, 6)} for f, t in team.faults.fired]
+        report["min_arm_distance_m"] = (round(team.stats.min_arm_distance_m, 4)
+                                        if np.isfinite(team.stats.min_arm_distance_m) else None)
         frames = 0
         if recorder is not None:
-            frames = recorder.save(record)
+            frames, playing_s = recorder.save_with_time(record)
+            report["recording"] = {"frames": frames, "playing_time_s": round(playing_s, 3)}
         return SimRun(result, events, report, team, frames,
                       {"final_positions": {name: pos.tolist() for name, pos in after.items()}})
     finally:

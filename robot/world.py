@@ -9,7 +9,7 @@ client id once, which keeps the per-call overhead of the hot control loop low.
 Separation of concerns (issue 4): the world *simulates*; it does not tell the
 task code where objects are.  The body -> tag map is private and used only by
 :mod:`htask.robot.perception`; the rest of the code finds objects through tag
-detections.  Ground truth for scoring lives in :class:`Oracle`
+detections.  Ground truth for scoring lives in :class:`htask.robot.oracle.Oracle`
 (``world.oracle``), which only evaluation code should read.
 
 Frames: world x, y equal Baxter's base x, y (the scene frame); Baxter's
@@ -54,7 +54,12 @@ Arm control (``arm_control``):
 In both modes a commanded arm sample that lies farther from the previous one
 than the joint velocity limits allow in one step is counted in
 :attr:`World.command_jumps` (a jump is a limit violation the trajectory
-monitor cannot see).
+monitor cannot see).  And at every physics step the position each arm
+receives is checked by finite differences against the last two steps'
+(velocity ``dq * 240``, acceleration ``d2q * 240**2``): a step over a limit
+counts in :attr:`World.received_excursions` with the worst excess in
+:attr:`World.received_worst`.  That is what the world was actually fed,
+action boundaries and the other arm's interleaving included.
 
 API summary
 -----------
@@ -98,6 +103,7 @@ from htask.recipes.scene import BASE_HEIGHT_M, Scene, SceneObject
 from htask.robot import kinematics as kin
 from htask.robot.limits_check import BAXTER_ARM_LIMITS
 from htask.robot.urdf_frames import merged_frames
+from htask.robot.oracle import Oracle
 
 URDF_PATH = Path(__file__).resolve().parent / "urdf" / "baxter.urdf"
 TIME_STEP = 1.0 / 240.0
@@ -113,6 +119,12 @@ ARM_CONTROL_MODES = ("kinematic", "dynamic")
 _JUMP_LIMIT = tuple((BAXTER_ARM_LIMITS.velocity * TIME_STEP + 0.5 * BAXTER_ARM_LIMITS.acceleration * TIME_STEP ** 2
                      + 1e-9).tolist())
 """Largest per-step change of a commanded arm joint that respects the velocity and acceleration limits."""
+_RATE = 1.0 / TIME_STEP
+_RATE2 = _RATE * _RATE
+RECEIVED_TOLERANCE = 1e-3
+"""Relative slack of the finite-difference check (float rounding of d2q * 240**2)."""
+_V_LIMIT = tuple((BAXTER_ARM_LIMITS.velocity * (1 + RECEIVED_TOLERANCE)).tolist())
+_A_LIMIT = tuple((BAXTER_ARM_LIMITS.acceleration * (1 + RECEIVED_TOLERANCE)).tolist())
 
 
 @contextlib.contextmanager
@@ -182,6 +194,8 @@ class _KinematicArm:
     qd: list[list[float]] = field(default_factory=lambda: _ZERO_RATES)
     last: list[float] = field(default_factory=lambda: [0.0] * 7)
     """The previous commanded positions (for the jump count)."""
+    received: list[list[float]] = field(default_factory=list)
+    """The positions the last two physics steps received (finite-difference check; empty after a teleport)."""
 
 
 @dataclass(frozen=True)
@@ -193,27 +207,6 @@ class Proximity:
     other_link: int
     distance: float
     what: str
-
-
-class Oracle:
-    """Ground-truth object poses, for scoring only (never for deciding what to do)."""
-
-    def __init__(self, world: "World") -> None:
-        self._world = world
-
-    def object_pose(self, instance: str) -> tuple[np.ndarray, np.ndarray]:
-        """(position, quaternion xyzw) of an instance's body in the world frame."""
-        body = self._world._body_of_instance.get(instance)
-        if body is None:
-            raise KeyError(instance)
-        return self._world.object_pose(body)
-
-    def poses(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        return {name: self._world.object_pose(body) for name, body in self._world._body_of_instance.items()}
-
-    def body(self, instance: str) -> int:
-        """Body id of an instance (evaluation and tests only)."""
-        return self._world._body_of_instance[instance]
 
 
 class World:
@@ -239,6 +232,12 @@ class World:
             raise ValueError(f"arm_control must be one of {ARM_CONTROL_MODES}")
         self.arm_control = arm_control
         self.command_jumps = 0
+        self.received_excursions = 0
+        self.teleports = 0
+        self.removed_constraints: set[int] = set()
+        """Constraints taken out with a removed object (a grasp must not remove them again)."""
+        """Arm teleports (:meth:`set_arm_joints`): motion bounds computed before one no longer hold."""
+        self.received_worst = {"velocity": 0.0, "acceleration": 0.0}
         c = self.client
         c.setTimeStep(TIME_STEP)
         c.setGravity(0.0, 0.0, GRAVITY)
@@ -441,6 +440,8 @@ class World:
             for _ in range(n):
                 reset(robot, joints, left.q + right.q, targetVelocities=left.qd + right.qd)
                 left.qd = right.qd = _ZERO_RATES
+                self._check_received(left)
+                self._check_received(right)
                 step_simulation()
         elif self.gravity_compensation:
             get_states, apply_force = c.getLinkStates, c.applyExternalForce
@@ -454,6 +455,30 @@ class World:
             for _ in range(n):
                 step_simulation()
         self.steps += n
+
+    def _check_received(self, arm: "_KinematicArm") -> None:
+        """Finite differences of the positions this step and the last two received (see the module doc)."""
+        q = arm.last
+        history = arm.received
+        if len(history) == 2:
+            q1, q2 = history
+            for now, a, b, vmax, amax in zip(q, q1, q2, _V_LIMIT, _A_LIMIT):
+                v = abs(now - a) * _RATE
+                acc = abs(now - 2.0 * a + b) * _RATE2
+                if v > vmax or acc > amax:
+                    self._count_received(q, q1, q2)
+                    break
+            arm.received = [q, q1]
+        else:
+            arm.received = [q] + history[:1]
+
+    def _count_received(self, q: list[float], q1: list[float], q2: list[float]) -> None:
+        now, a, b = np.array(q), np.array(q1), np.array(q2)
+        v = (np.abs(now - a) * _RATE - BAXTER_ARM_LIMITS.velocity).max()
+        acc = (np.abs(now - 2 * a + b) * _RATE2 - BAXTER_ARM_LIMITS.acceleration).max()
+        self.received_excursions += 1
+        self.received_worst["velocity"] = max(self.received_worst["velocity"], float(v))
+        self.received_worst["acceleration"] = max(self.received_worst["acceleration"], float(acc))
 
     def settle(self, steps: int = 240) -> None:
         self.step(steps)
@@ -488,6 +513,8 @@ class World:
         arm.last = [float(v) for v in q]
         arm.q = [[v] for v in arm.last]
         arm.qd = _ZERO_RATES
+        arm.received = []  # a teleport, not a motion: the finite-difference history starts again
+        self.teleports += 1
         self.client.resetJointStatesMultiDof(self.robot, arm.joints, arm.q, targetVelocities=arm.qd)
         if self.arm_control == "dynamic":
             self._motor_targets(side, q, None)
@@ -557,6 +584,10 @@ class World:
         """Current opening 0..1 (mean of both fingers)."""
         states = self.client.getJointStates(self.robot, list(self._arms[side].finger_joints))
         return float((states[0][0] - states[1][0]) / (2 * kin.FINGER_TRAVEL))
+
+    @property
+    def head_pan(self) -> float:
+        return float(self.client.getJointState(self.robot, self.head_pan_joint)[0])
 
     def set_head_pan(self, angle: float, teleport: bool = False) -> None:
         angle = float(np.clip(angle, *kin.HEAD_PAN_LIMITS))
@@ -689,13 +720,33 @@ class World:
         yaw = c.getEulerFromQuaternion(quat)[2]
         return np.array(tag), float(yaw)
 
+    @property
+    def instances(self) -> tuple[str, ...]:
+        """Instances still in the world (evaluation, fault injection)."""
+        return tuple(self._body_of_instance)
+
+    def has_body(self, body: int) -> bool:
+        """Whether an object body is still in the world (it may have been removed mid-run)."""
+        return body in self._spec_of_body
+
     def remove_object(self, instance: str) -> None:
         """Take an object out of the world (tests of missing objects, dynamic scenes)."""
-        body = self._body_of_instance.pop(instance)
+        body = self._body_of_instance[instance]
+        c = self.client
+        # Nothing may still point at the body when it goes: a grasp constraint or a finger contact filter
+        # left on a removed body made the next stepSimulation crash (segfault) once in a few runs.
+        for uid in [c.getConstraintUniqueId(i) for i in range(c.getNumConstraints())]:
+            info = c.getConstraintInfo(uid)
+            if body in (info[0], info[2]):
+                c.removeConstraint(uid)
+                self.removed_constraints.add(uid)
+        for side in kin.SIDES:
+            self.set_finger_contacts(side, body, True)
+        del self._body_of_instance[instance]
         self._tag_of_body.pop(body)
         self._spec_of_body.pop(body)
         self._tag_offset.pop(body)
-        self.client.removeBody(body)
+        c.removeBody(body)
 
     def move_object(self, instance: str, position: Sequence[float], yaw: float = 0.0) -> None:
         """Teleport an object (the 'someone moved it' event of the dynamic environment)."""
