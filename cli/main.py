@@ -147,11 +147,14 @@ def _json_error(argv: list[str], message: str, code: int, diagnostics: list[str]
     options = argv[: argv.index("--")] if "--" in argv else argv
     if "--json" not in options:
         return
+    chat = "chat" in options
+    if not chat and isinstance(sys.stdout, GuardedStdout) and sys.stdout.written:
+        return  # the command printed its result document (a failed run's report): that one is the answer
     from htask.cli.output import emit_json, emit_json_line
 
     doc = {"error": message, "exit_code": code, "diagnostics": list(diagnostics)}
     try:
-        (emit_json_line if "chat" in options else emit_json)(doc)
+        (emit_json_line if chat else emit_json)(doc)
     except (OSError, ValueError, StdoutGone, OutputError):
         pass  # stdout itself is the problem; stderr has said it
 

@@ -45,6 +45,7 @@ class GuardedStdout:
     def __init__(self, inner: TextIO) -> None:
         self.inner = inner
         self.replaced = 0  # lone surrogates replaced with U+FFFD in text output
+        self.written = 0  # characters written: an error after a result must not add a second document
 
 
     def _guard(self, action: Any, *args: Any) -> Any:
@@ -62,6 +63,7 @@ class GuardedStdout:
     def write(self, text: str) -> int:
         text, replaced = clean_text(text)  # undecodable input echoed back: always valid UTF-8 out
         self.replaced += replaced
+        self.written += len(text)
         return self._guard(self.inner.write, text)
 
     def writelines(self, lines: Any) -> None:

@@ -68,7 +68,7 @@ def test_export_to_stdout_and_bad_paths(cli, tmp_path: Path) -> None:  # noqa: A
     result = cli("ontology", "export", "--format", "ntriples", "--store", location)
     assert result.code == 0 and len(_parsed(result.stdout.encode(), "ntriples")) == len(TRIPLES)
     bad = cli("ontology", "export", "--output", tmp_path / "missing" / "x.ttl", "--store", location)
-    assert bad.code == 1 and "Traceback" not in bad.stderr and "cannot write" in bad.stderr
+    assert bad.code == 2 and "Traceback" not in bad.stderr and "does not exist" in bad.stderr
     assert not (tmp_path / "missing").exists()
     bind = cli("ontology", "serve", "--bind", "nonsense", "--store", location)
     assert bind.code == 2 and "HOST:PORT" in bind.stderr
