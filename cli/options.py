@@ -20,7 +20,7 @@ from htask.core.errors import check_choice
 from htask.ontology.similarity import DEFAULT_MEASURE, MEASURE_HELP, check_measure
 
 __all__ = ["check_choice", "check_measure", "json_option", "measure_option", "robot_option", "robots_option",
-           "recipes_option", "scene_option", "seed_option", "store_option", "DEFAULT_MEASURE", "MEASURE_HELP", "STORE_HELP"]
+           "check_display", "policy_option", "recipes_option", "scene_option", "seed_option", "store_option", "DEFAULT_MEASURE", "MEASURE_HELP", "STORE_HELP"]
 
 STORE_HELP = "Store directory or SPARQL endpoint URL (default: $HTASK_STORE, else the user cache dir)."
 SCENE_HELP = "Scene file or built-in scene name (default table-1)."
@@ -39,8 +39,15 @@ def store_option() -> Any:
     return typer.Option(None, "--store", envvar="HTASK_STORE", help=STORE_HELP)
 
 
+def _choices(values: tuple[str, ...] | list[str]) -> str:
+    """The help's placeholder for a choice: ``[ppr|jaccard|...]`` (checked by :func:`check_choice`, one line)."""
+    return "[" + "|".join(values) + "]"
+
+
 def measure_option() -> Any:
-    return typer.Option(DEFAULT_MEASURE, "--measure", help=MEASURE_HELP)
+    from htask.ontology.similarity import MEASURES
+
+    return typer.Option(DEFAULT_MEASURE, "--measure", help=MEASURE_HELP, metavar=_choices(MEASURES))
 
 
 def scene_option(help: str = SCENE_HELP) -> Any:  # noqa: A002 - typer's own keyword
@@ -52,7 +59,21 @@ def json_option(help: str = "Print one JSON document.") -> Any:  # noqa: A002
 
 
 def robot_option() -> Any:
-    return typer.Option("sim", "--robot", help=ROBOT_HELP)
+    return typer.Option("sim", "--robot", help=ROBOT_HELP, metavar=_choices(["sim", "none"]))
+
+
+def policy_option(help: str) -> Any:  # noqa: A002 - typer's own keyword
+    return typer.Option("calibrated", "--policy", help=help, metavar=_choices(["calibrated", "paper", "lift"]))
+
+
+def check_display(gui: bool) -> None:
+    """A usage error for ``--gui`` where no display is reachable (PyBullet would only print 'cannot connect')."""
+    import os
+
+    if gui and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        from htask.core.errors import UsageError
+
+        raise UsageError("--gui needs a display, and DISPLAY is not set; leave out --gui to run without a window")
 
 
 def robots_option() -> Any:

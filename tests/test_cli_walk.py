@@ -81,3 +81,21 @@ def test_bad_paths_are_one_clear_line(cli, argv: list[str], tmp_path: Path, monk
     last = result.stderr.strip().splitlines()[-1]
     assert last.startswith("htask: error: ") or "Error" in last or "Invalid value" in last, result.stderr
     assert not (tmp_path / "cache" / "store").exists()  # nothing was built on the way
+
+
+@pytest.mark.parametrize("argv", [["say", "I am thirsty", "--gui"], ["run", "tea", "--scene", "table-1", "--gui"]])
+def test_gui_without_a_display_says_so_before_anything_runs(cli, argv: list[str], monkeypatch: pytest.MonkeyPatch,
+                                                            tmp_path: Path) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    result = cli(*argv, "--store", tmp_path / "never-built") if argv[0] == "say" else cli(*argv)
+    assert result.code == 2 and result.stdout == ""
+    assert result.stderr.strip() == ("htask: error: --gui needs a display, and DISPLAY is not set; "
+                                     "leave out --gui to run without a window")
+
+
+def test_help_shows_the_choices(cli) -> None:
+    for command in (["say"], ["chat"]):
+        text = " ".join(cli(*command, "--help").stdout.split())
+        assert "[sim|none]" in text and "[calibrated|paper|lift]" in text and "[jaccard|weighted-jaccard|p" in text
+    assert cli("-h").code == 0 and "--install-completion" in cli("--help").stdout

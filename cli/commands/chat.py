@@ -20,8 +20,8 @@ from pathlib import Path
 
 import typer
 
-from htask.cli.options import (check_choice, check_measure, json_option, measure_option, robots_option,
-                               recipes_option, scene_option, seed_option, store_option)
+from htask.cli.options import (check_choice, check_measure, json_option, measure_option, policy_option,
+                               recipes_option, robot_option, robots_option, scene_option, seed_option, store_option)
 from htask.cli.output import emit_json_line, error_line, note
 from htask.core.errors import HtaskError, InvalidInput
 from htask.core.reading import read_user_line
@@ -32,14 +32,14 @@ ROBOT = "robot> "
 
 def chat_command(
     scene: str | None = scene_option(),
-    robot: str = typer.Option("sim", "--robot", help="sim: the simulated Baxter (DIRECT mode); none: no robot."),
+    robot: str = robot_option(),
     robots: int = robots_option(),
     confirm: bool = typer.Option(False, "--confirm", help="Ask before starting a skill."),
     seed: int = seed_option(),
     measure: str = measure_option(),
     store: str | None = store_option(),
     as_json: bool = json_option("Print each turn as it happens, one JSON document per line (JSON Lines)."),
-    policy: str = typer.Option("calibrated", "--policy", help="calibrated (default), paper or lift: as for htask say."),
+    policy: str = policy_option("calibrated (default), paper or lift: as for htask say."),
     recipes: list[Path] | None = recipes_option(),
 ) -> None:
     """Talk to the robot: requests, its questions and your answers, several requests per session."""

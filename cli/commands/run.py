@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import typer
 
-from htask.cli.options import json_option, recipes_option
+from htask.cli.options import check_display, json_option, recipes_option
 from htask.cli.output import emit_json, note
 from htask.core.errors import TaskFailed, UsageError
 
@@ -174,6 +174,7 @@ def run(
         raise UsageError("--scene, --gui, --record, --perturb and --remove are for physics runs, not --dry-run")
     if fail and not dry_run:
         raise UsageError("--fail is for --dry-run only")
+    check_display(gui)
     from htask.core.writing import check_output_path
 
     if trace is not None:

@@ -15,8 +15,8 @@ from pathlib import Path
 
 import typer
 
-from htask.cli.options import (check_measure, json_option, measure_option, robot_option,
-                               recipes_option, robots_option, scene_option, seed_option, store_option)
+from htask.cli.options import (check_display, check_measure, json_option, measure_option, policy_option,
+                               recipes_option, robot_option, robots_option, scene_option, seed_option, store_option)
 
 
 def say_command(
@@ -31,9 +31,8 @@ def say_command(
     record: Path | None = typer.Option(None, "--record", help="Write an animated GIF of the run (fixed camera)."),
     seed: int = seed_option(),
     explain: bool = typer.Option(False, "--explain", help="Show the semantic paths linking the words to the chosen object."),
-    policy: str = typer.Option("calibrated", "--policy",
-                               help="calibrated (default: act, offer, ask, decline or missing, by the calibrated model), "
-                                    "paper (Algorithm 1 as published: always act on the best object) or lift."),
+    policy: str = policy_option("calibrated (default: act, offer, ask, decline or missing, by the calibrated model), "
+                                "paper (Algorithm 1 as published: always act on the best object) or lift."),
     yes: bool = typer.Option(False, "--yes", help="Accept an offer: start the skill the robot would offer."),
     recipes: list[Path] | None = recipes_option(),
 ) -> None:
@@ -44,6 +43,7 @@ def say_command(
 
     check_measure(measure)  # the robot is checked by run_say, which the library calls too
     check_policy(policy)
+    check_display(gui)
     if record is not None:
         from htask.core.writing import check_output_path
 
