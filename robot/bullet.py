@@ -19,11 +19,39 @@ import inspect
 import os
 
 
+def import_pybullet():  # noqa: ANN201 - the pybullet module
+    """``import pybullet`` without its "pybullet build time: ..." line, which its C code writes on stderr.
+
+    The banner says nothing a user needs, on every run; file descriptor 2 is
+    pointed at nowhere for the import alone (the first one; later ones are free).
+    """
+    import sys
+
+    if "pybullet" in sys.modules:
+        return sys.modules["pybullet"]
+    sys.stderr.flush()
+    try:
+        saved = os.dup(2)
+    except OSError:  # no real fd 2 (embedded use)
+        import pybullet
+
+        return pybullet
+    null = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(null, 2)
+        import pybullet
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+        os.close(null)
+    return pybullet
+
+
 class BoundClient:
     """One PyBullet physics server (DIRECT or GUI) with every builtin pre-bound to its id."""
 
     def __init__(self, connection_mode: int | None = None) -> None:
-        import pybullet
+        pybullet = import_pybullet()
 
         self._pybullet = pybullet
         self._pid = os.getpid()

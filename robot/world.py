@@ -215,10 +215,9 @@ class World:
     def __init__(self, scene: Scene, *, gui: bool = False, arm_pose: str = "untuck", seed: int = 0,
                  gravity_compensation: bool = True, allow_sleep: bool = True,
                  arm_control: str = "kinematic") -> None:
-        import pybullet
+        from htask.robot.bullet import BoundClient, import_pybullet
 
-        from htask.robot.bullet import BoundClient
-
+        pybullet = import_pybullet()
         self.p = pybullet
         with _redirect_stdout("stderr"):  # PyBullet's C code prints "argv[0]=" on fd 1; keep --json stdout clean
             self.client = BoundClient(pybullet.GUI if gui else pybullet.DIRECT)
