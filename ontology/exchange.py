@@ -8,7 +8,6 @@ opens the very database a build wrote, read-only.
 
 from __future__ import annotations
 
-import os
 import shutil
 import sys
 from enum import Enum
@@ -54,16 +53,11 @@ def export(build_dir: Path, form: ExportFormat, output: Path | IO[bytes]) -> Non
     if not isinstance(output, Path):
         db.dump(output, rdf_format, from_graph=ox.DefaultGraph(), prefixes=prefixes)
         return
-    part = output.with_name(output.name + ".part")
-    try:
-        db.dump(str(part), rdf_format, from_graph=ox.DefaultGraph(), prefixes=prefixes)
-        os.replace(part, output)
-    except OSError as exc:
-        part.unlink(missing_ok=True)
-        raise StoreError(f"cannot write {output}: {exc.strerror or exc}") from exc
-    except BaseException:
-        part.unlink(missing_ok=True)
-        raise
+    from htask.core.writing import atomic_output
+
+    with atomic_output(output, "the export") as stream:  # whole or not at all
+        stream.flush()
+        db.dump(stream.buffer, rdf_format, from_graph=ox.DefaultGraph(), prefixes=prefixes)
 
 
 def oxigraph_binary() -> str:

@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import shutil
 import socket
 import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -21,13 +19,13 @@ WORDS = ("thirst", "drink", "tea", "cup", "sugar")
 
 
 def _oxigraph() -> str:
-    found = Path(sys.executable).with_name("oxigraph")
-    if found.exists():
-        return str(found)
-    path = shutil.which("oxigraph")
-    if path is None:
+    from htask.core.errors import StoreError
+    from htask.ontology.exchange import oxigraph_binary
+
+    try:
+        return oxigraph_binary()
+    except StoreError:
         pytest.skip("the oxigraph server (pip install oxigraph) is not installed")
-    return path
 
 
 def _free_port() -> int:
