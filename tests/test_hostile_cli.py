@@ -238,7 +238,13 @@ def test_ctrl_c_says_interrupted(cli, monkeypatch):
         raise AssertionError("SIGINT was not delivered")
 
     monkeypatch.setattr(library.Library, "find_recipe", interrupted)
-    result = cli("tree", "tea")
+    # A process started in the background of a non-interactive shell inherits SIGINT ignored (as a CI
+    # runner may be): give this test the terminal's default, as a person pressing Ctrl-C has it.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        result = cli("tree", "tea")
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert result.code == ExitCode.INTERRUPTED
     assert result.stderr.strip() == "htask: error: interrupted"
 
