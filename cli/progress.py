@@ -1,7 +1,9 @@
 """Progress of long waits (store builds, downloads), drawn on stderr.
 
 On a terminal, a rich bar per phase; in a log or a pipe, where a bar would
-only appear at the end, one line when a phase starts and one when it ends.
+only appear at the end, one line when a phase starts and one when it ends
+(:class:`StageNotes`, which also reports the long computations of
+:mod:`htask.core.progress`).
 """
 
 from __future__ import annotations
@@ -26,19 +28,18 @@ class ProgressBar:
             transient=False,
         )
         self._tasks: dict[str, Any] = {}
-        self._lines = not stderr.is_terminal
-        self._finished: set[str] = set()
+        self._lines = StageNotes() if not stderr.is_terminal else None
 
     def __enter__(self) -> ProgressBar:
         return self  # the bar appears with its first phase, so quick commands print nothing
 
     def __exit__(self, *exc: object) -> None:
-        if self._tasks and not self._lines:
+        if self._tasks and self._lines is None:
             self._progress.stop()
 
     def __call__(self, phase: str, done: float, total: float | None) -> None:
-        if self._lines:
-            self._line(phase, done, total)
+        if self._lines is not None:
+            self._lines(phase, done, total)
             return
         task = self._tasks.get(phase)
         if task is None:
@@ -47,32 +48,28 @@ class ProgressBar:
             task = self._tasks[phase] = self._progress.add_task(phase, total=total)
         self._progress.update(task, completed=done, total=total)
 
-    def _line(self, phase: str, done: float, total: float | None) -> None:
-        from htask.cli.output import note
-
-        if phase not in self._tasks:
-            self._tasks[phase] = None
-            note(f"{phase}: started")
-        if total is not None and done >= total and phase not in self._finished:
-            self._finished.add(phase)
-            note(f"{phase}: done")
-
 
 class StageNotes:
     """Reports long computations (``htask.core.progress``) as one line at their start and end, on stderr."""
 
     def __init__(self) -> None:
         self._started: dict[str, float] = {}
+        self._finished: set[str] = set()
 
     def __call__(self, phase: str, done: float, total: float | None) -> None:
         import time
 
         from htask.cli.output import note
 
+        if phase in self._finished:
+            if done:
+                return  # a phase's last report can come twice; only a new start (0) opens it again
+            self._finished.discard(phase)
         if phase not in self._started:
             self._started[phase] = time.monotonic()
             note(f"{phase}: computing...")
-        elif total is not None and done >= total:
+        if total is not None and done >= total:
+            self._finished.add(phase)
             note(f"{phase}: done in {time.monotonic() - self._started.pop(phase):.1f} s")
 
 

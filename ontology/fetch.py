@@ -65,7 +65,6 @@ def fetch(
     progress: Callable[[str, float, float | None], None] | None = None,
     timeout: float = 60.0,
     opener: urllib.request.OpenerDirector | None = None,
-    phase: str = "download",
 ) -> FetchResult:
     """Download ``url`` to ``output`` (resuming a ``.part`` file); StoreError on any failure.
 
@@ -122,7 +121,7 @@ def fetch(
                         digest.update(block)
                         done += len(block)
                         if progress is not None:
-                            progress(phase, done, total)
+                            progress("download", done, total)
             except (OSError, http.client.HTTPException) as exc:
                 raise StoreError(f"download of {url} interrupted at {done:,} bytes ({exc}); run again to resume") from exc
             if total is not None and done != total:

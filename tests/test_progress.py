@@ -30,3 +30,12 @@ def test_stage_notes_print_a_line_at_start_and_end(capsys: pytest.CaptureFixture
     assert len(lines) == 2
     assert lines[0].endswith("background: computing...")
     assert "background: done in" in lines[1] and lines[1].endswith(" s")
+
+
+def test_a_phase_reported_done_twice_is_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    notes = StageNotes()
+    for done in (0, 5, 10, 10):  # a build reports its last count again after its loop
+        notes("WordNet", done, 10)
+    notes("WordNet", 0, 10)  # a new start opens it again
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert [line.split(": ", 2)[-1].split(" in ")[0] for line in lines] == ["computing...", "done", "computing..."]
