@@ -6,8 +6,23 @@ messages, so that a user error never shows a traceback (``--debug`` shows it).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from enum import IntEnum
+
+# Characters that would break a diagnostic's one line, or hide part of it on a
+# terminal: C0/C1 controls (newline, carriage return, escape ...) and the Unicode
+# line and paragraph separators.
+_LINE_BREAKERS = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")
+
+
+def single_line(text: str) -> str:
+    """``text`` with every control or line-breaking character written as an escape (``\\n``, ``\\x1b``).
+
+    Diagnostics quote what the user's file holds (a YAML scalar may span lines),
+    and a quoted newline must not split the one ``path:line:col`` line a tool reads.
+    """
+    return _LINE_BREAKERS.sub(lambda m: repr(m.group())[1:-1], text)
 
 
 class ExitCode(IntEnum):
@@ -33,8 +48,8 @@ class InvalidInput(HtaskError):
     """
 
     def __init__(self, message: str, diagnostics: list[str] | None = None) -> None:
-        super().__init__(message)
-        self.diagnostics: list[str] = list(diagnostics or [])
+        super().__init__(single_line(message))
+        self.diagnostics: list[str] = [single_line(line) for line in diagnostics or []]
 
 
 class UsageError(HtaskError):

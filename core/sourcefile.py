@@ -24,6 +24,7 @@ from typing import Any, Iterable
 import yaml
 
 from htask.core import reading
+from htask.core.errors import single_line
 from htask.core.reading import MAX_DEPTH, MAX_FILE_BYTES
 MAX_NODES = 200_000
 
@@ -47,7 +48,7 @@ class Diagnostic:
     severity: str = "error"
 
     def __str__(self) -> str:
-        return f"{self.path}:{self.position.line}:{self.position.col}: {self.severity}: {self.message}"
+        return single_line(f"{self.path}:{self.position.line}:{self.position.col}: {self.severity}: {self.message}")
 
 
 def did_you_mean(word: str, choices: Iterable[str]) -> str:

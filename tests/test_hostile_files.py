@@ -52,6 +52,8 @@ RECIPE_CASES = {
     "bad_utf8": (None, "4:7", "not valid UTF-8"),
     "utf16": (None, "1:1", "UTF-16"),
     "stray_bom": (TEA.replace("name: Make tea", "name: Make\ufefftea"), "4:11", "byte-order mark"),
+    # A scalar that spans lines (here through bare carriage returns) is quoted with its break escaped.
+    "multiline_scalar": (".\r\r!", "1:1", "'.\\n!'"),
 }
 
 
