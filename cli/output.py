@@ -23,7 +23,7 @@ from typing import Any, TextIO
 
 from rich.console import Console
 
-from htask.core.errors import OutputError
+from htask.core.errors import OutputError, single_line
 from htask.core.reading import clean_text
 
 stdout = Console(soft_wrap=True, highlight=False)
@@ -146,7 +146,7 @@ def note(message: str) -> None:
 def error_line(message: str) -> None:
     """The one-line error a failed command ends with (never raises: stderr may be gone too)."""
     try:
-        sys.stderr.write(f"htask: error: {clean_text(message)[0]}\n")
+        sys.stderr.write(f"htask: error: {single_line(clean_text(message)[0])}\n")
         sys.stderr.flush()
     except (OSError, ValueError, AttributeError):
         pass
