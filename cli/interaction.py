@@ -8,6 +8,7 @@ runs - lives in :mod:`htask.agent.assistant`; this module only renders
 
 from __future__ import annotations
 
+import textwrap
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -21,7 +22,10 @@ if TYPE_CHECKING:  # pragma: no cover
     from htask.recipes.tree import SkillTree
 
 __all__ = ["Assistant", "Consideration", "Execution", "LIBRARY_ROBOTS", "ROBOTS", "Turn", "feeling_of",
-           "run_say", "turn_lines", "understanding_lines"]
+           "compact_turn_lines", "run_say", "turn_lines", "understanding_lines"]
+
+COLUMNS = 80
+"""The width the default ``say`` output fits: a terminal's classic width, and a review diff's."""
 
 
 # --------------------------------------------------------------------------- rendering
@@ -104,10 +108,17 @@ def execution_lines(turn: Turn, tree: SkillTree | None) -> list[str]:
     lines = [f"Skill {tree.skill}: {tree.name} - robots {', '.join(ex.robots)}", ""]
     lines.extend(render_stages(stages, rows, ex.robots).splitlines())
     lines.extend(render_summary(ex.report).splitlines())
-    if "moved_objects" in ex.report:  # the simulator's own account of the world
-        moved = ", ".join(ex.report["moved_objects"]) or "none"
-        lines.append(f"Moved objects: {moved}; joint limit violations: {ex.report.get('limit_violations', 0)}")
+    lines.extend(world_lines(turn))
     return lines
+
+
+def world_lines(turn: Turn) -> list[str]:
+    """What the simulator saw move, and its limit checks; nothing for a run without a world (the fake team)."""
+    ex = turn.execution
+    if ex is None or "moved_objects" not in ex.report:
+        return []
+    moved = ", ".join(ex.report["moved_objects"]) or "none"
+    return [f"Moved objects: {moved}; joint limit violations: {ex.report.get('limit_violations', 0)}"]
 
 
 def turn_lines(turn: Turn, recipes: Mapping[str, SkillTree]) -> list[str]:
@@ -126,6 +137,72 @@ def turn_lines(turn: Turn, recipes: Mapping[str, SkillTree]) -> list[str]:
             lines.append("")
             lines.append(f"Robot: {turn.outcome}")
     return lines
+
+
+def _fit(line: str, width: int = COLUMNS) -> list[str]:
+    """``line`` wrapped to ``width`` columns, continuation lines indented under its first word."""
+    if len(line) <= width:
+        return [line]
+    indent = " " * (len(line) - len(line.lstrip()) + 2)
+    return textwrap.wrap(line, width, subsequent_indent=indent, break_on_hyphens=False) or [line]
+
+
+def compact_understanding_lines(turn: Turn) -> list[str]:
+    """The few lines a person reads first: what was heard, the best match, the decision."""
+    c = turn.consideration
+    u, d = c.understanding, c.decision
+    words = ", ".join(f"{w.lemma} ({w.pos})" for w in u.analysis.words) or "none"
+    lines = [f"Heard: {u.analysis.text}", f"Content words: {words}"]
+    if u.unknown_words:
+        lines.append(f"Not in the semantic memory: {', '.join(u.unknown_words)}")
+    ch = u.choice
+    if ch.chosen_object is not None:
+        from htask.ontology.pipeline import CONTEXT_WORD
+
+        source = "the remark" if ch.word == CONTEXT_WORD else f"'{ch.word}'"
+        evidence = [f"{100 * ch.confidence:.1f}% of {source}"]
+        if d.lift is not None:
+            evidence.append(f"{d.lift:.1f}x chance")
+        if d.probability is not None:
+            evidence.append(f"P {d.probability:.2f}")
+        lines.append(f"Best match: {ch.chosen_object.capitalize()} -> skill {ch.skill} ({', '.join(evidence)})")
+    else:
+        lines.append(f"Best match: none ({ch.reason})")
+    if d.skill is not None:
+        lines.append(f"Decision: act - skill {d.skill} ({d.policy} policy)")
+    else:
+        lines.append(f"Decision: {d.kind.replace('_', ' ')} - {d.reason}")
+    lines.extend(f"  note: {n}" for n in turn.notes)
+    return lines
+
+
+def compact_execution_lines(turn: Turn) -> list[str]:
+    """One line per action and the outcome, without the stage tables (``--verbose`` has them)."""
+    from htask.recipes.report import render_summary
+
+    ex = turn.execution
+    if ex is None:
+        return []
+    summary = render_summary(ex.report).splitlines()
+    return summary[1:] + summary[:1] + world_lines(turn)
+
+
+def compact_turn_lines(turn: Turn) -> list[str]:
+    """The default text of ``htask say``: every line within :data:`COLUMNS` columns."""
+    lines = compact_understanding_lines(turn)
+    if turn.explanation is not None:
+        lines.append("")
+        lines.extend(turn.explanation.render())
+    lines.append("")
+    lines.append(f"Robot: {turn.reply}")
+    if turn.execution is not None:
+        lines.append("")
+        lines.append(f"Skill {turn.execution.skill} - robots {', '.join(turn.execution.robots)}:")
+        lines.extend(compact_execution_lines(turn))
+        if turn.outcome:
+            lines.append("")
+            lines.append(f"Robot: {turn.outcome}")
+    return [fitted for line in lines for fitted in _fit(line)]
 
 
 # --------------------------------------------------------------------------- `htask say`
@@ -164,8 +241,12 @@ def run_say(
     accept_offers: bool = False,
     runner: Callable[..., Execution] | None = None,
     recipe_dirs: Sequence[Path] = (),
+    verbose: bool = False,
 ) -> Turn:
     """The whole of ``htask say``: understand, decide, reply, act, and print; raises TaskFailed if the run fails.
+
+    The text is :func:`compact_turn_lines` (80 columns); ``verbose`` prints
+    :func:`turn_lines` instead: the score table, the evidence and every stage.
 
     Skills and scenes come from ``recipe_dirs``, ``$HTASK_RECIPES`` and the user's
     config folder before the built-in ones (:mod:`htask.recipes.library`).
@@ -195,7 +276,8 @@ def run_say(
     if as_json:
         emit_json(turn.to_json())
     else:
-        for line in turn_lines(turn, assistant.recipes):
+        lines = turn_lines(turn, assistant.recipes) if verbose else compact_turn_lines(turn)
+        for line in lines:
             stdout.print(line, markup=False, highlight=False)
     if turn.execution is not None and not turn.execution.success:
         raise TaskFailed(f"skill {turn.execution.skill} failed: {turn.execution.report.get('reason')}")

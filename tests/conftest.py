@@ -44,7 +44,8 @@ def golden():
     diff is then reviewed like code, never accepted blindly.
     """
 
-    def check(name: str, actual: str) -> None:
+    def check(name: str, actual: str, *, measured: bool = False) -> None:
+        """``measured``: the text carries a physics run's numbers, compared by :mod:`_approx_text`."""
         path = GOLDEN_DIR / name
         if REGENERATE:
             path.parent.mkdir(parents=True, exist_ok=True)
@@ -53,6 +54,15 @@ def golden():
         if not path.exists():
             pytest.fail(f"golden file {path.relative_to(REPO)} is missing; run `make golden` and review it")
         expected = path.read_text(encoding="utf-8")
+        if measured:
+            import json
+
+            from _approx_text import json_mismatch, mismatch
+
+            problem = (json_mismatch(json.loads(expected), json.loads(actual)) if name.endswith(".json")
+                       else mismatch(expected, actual))
+            assert problem is None, f"output differs from {path.relative_to(REPO)}: {problem} (run `make golden`)"
+            return
         assert actual == expected, f"output differs from {path.relative_to(REPO)} (run `make golden` to review)"
 
     return check

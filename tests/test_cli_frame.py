@@ -26,6 +26,31 @@ def test_console_script_help_runs():
     assert "Usage" in done.stdout
 
 
+NO_JSON = {
+    ("ontology", "export"): "its result is RDF in the serialisation --format names",
+    ("ontology", "serve"): "it prints no result; it serves queries until stopped",
+}
+"""Commands without --json, and why: every other command that prints results takes it."""
+
+
+def test_every_command_that_prints_results_takes_json():
+    import typer
+
+    from htask.cli.app import load_commands
+
+    def walk(command, path=()):  # noqa: ANN001, ANN202
+        if hasattr(command, "commands"):
+            for name, sub in command.commands.items():
+                yield from walk(sub, path + (name,))
+        else:
+            yield path, {opt for p in command.params for opt in p.opts}
+
+    commands = dict(walk(typer.main.get_command(load_commands())))
+    assert len(commands) > 10 and set(NO_JSON) <= set(commands)
+    missing = [" ".join(path) for path, opts in commands.items() if "--json" not in opts and path not in NO_JSON]
+    assert missing == []
+
+
 def test_shared_options_are_defined_once():
     """--store, --measure and --scene read the same everywhere (htask.cli.options)."""
     import typer

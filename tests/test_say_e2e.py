@@ -84,12 +84,14 @@ def sim_cache():
     return cached
 
 
-def run_say(text: str, scene: str, store: str, runner, as_json: bool) -> tuple[int, str, str]:  # noqa: ANN001
+def run_say(text: str, scene: str, store: str, runner, as_json: bool,  # noqa: ANN001
+            verbose: bool = True) -> tuple[int, str, str]:
     out, err = io.StringIO(), io.StringIO()
     code = 0
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
         try:
-            interaction.run_say(text, scene=scene, store=store, policy=POLICY, runner=runner, as_json=as_json)
+            interaction.run_say(text, scene=scene, store=store, policy=POLICY, runner=runner, as_json=as_json,
+                                verbose=verbose)
         except Exception as exc:  # noqa: BLE001 - reported as the exit status the CLI would give
             code = getattr(exc, "exit_code", 1)
             err.write(f"{exc}\n")
@@ -97,11 +99,15 @@ def run_say(text: str, scene: str, store: str, runner, as_json: bool) -> tuple[i
 
 
 @pytest.fixture(scope="module")
-def say(request, sim_cache):
-    """``htask say TEXT --scene S --policy paper`` (text and --json), computed once per case and kept."""
+def location(request) -> str:
     from _store_access import store_location
 
-    location = store_location(request, STORE_KIND)
+    return store_location(request, STORE_KIND)
+
+
+@pytest.fixture(scope="module")
+def say(location, sim_cache):
+    """``htask say TEXT --scene S --policy paper --verbose`` (text and --json), computed once per case and kept."""
     results: dict[tuple[str, str], tuple[int, str, dict, str]] = {}
 
     def get(scene: str, text: str) -> tuple[int, str, dict, str]:
@@ -175,8 +181,28 @@ def test_statement_makes_the_paper_skill(say, golden, scene: str, text: str, ski
     for part in ("Content words:", "Similarity (", "Chosen object:", f"Robot: {doc['reply']}", "Stage 0",
                  "Summary:", f"Robot: {tree.replies['done']}"):
         assert part in out, part
-    golden(f"say_e2e/{slug(scene, text)}.txt", out)
-    golden(f"say_e2e/{slug(scene, text)}.json", json.dumps(normalise(doc), indent=2, ensure_ascii=False) + "\n")
+    golden(f"say_e2e/{slug(scene, text)}.txt", out, measured=True)
+    golden(f"say_e2e/{slug(scene, text)}.json", json.dumps(normalise(doc), indent=2, ensure_ascii=False) + "\n",
+           measured=True)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scene,text,skill", CASES, ids=[slug(s, t) for s, t, _ in CASES])
+def test_default_text_is_compact(say, location, sim_cache, golden, scene: str, text: str, skill: str) -> None:
+    """Without --verbose: the same turn in a few lines of at most 80 columns, the replies and the outcome kept."""
+    _, verbose_out, doc = check_case(say, scene, text, skill)
+    code, out, err = run_say(text, scene, location, sim_cache, False, verbose=False)
+    assert code == 0, err
+    lines = out.splitlines()
+    assert max(len(line) for line in lines) <= interaction.COLUMNS, out
+    assert len(lines) < len(verbose_out.splitlines()) / 2
+    for part in (f"Heard: {text}", f"Decision: act - skill {skill}", f"Robot: {doc['reply']}",
+                 f"Robot: {doc['outcome_reply']}", "Summary:"):
+        assert part in out, part
+    assert "Stage 0" not in out and "Similarity (" not in out  # the tables are --verbose's
+    for action in doc["execution"]["actions"]:
+        assert f"PicknPlace {action['object']}" in out
+    golden(f"say_e2e/{slug(scene, text)}.compact.txt", out, measured=True)
 
 
 @pytest.mark.slow

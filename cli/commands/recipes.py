@@ -72,6 +72,7 @@ def validate_recipe(
 
 def schema(
     output: Path | None = typer.Option(None, "--output", "-o", help="Write the schema to this file instead."),
+    as_json: bool = json_option("The schema is one JSON document either way; with --json an error is one too."),
 ) -> None:
     """Print the recipe JSON Schema (draft 2020-12), generated from the node registry."""
     from htask.recipes.schema_gen import schema_text

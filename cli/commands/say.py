@@ -35,6 +35,9 @@ def say_command(
                                 "paper (Algorithm 1 as published: always act on the best object) or lift."),
     yes: bool = typer.Option(False, "--yes", help="Accept an offer: start the skill the robot would offer."),
     recipes: list[Path] | None = recipes_option(),
+    verbose: bool = typer.Option(False, "--verbose", "-v",
+                                 help="Print the similarity table, the decision's evidence and every stage's node "
+                                      "states (the paper's Fig. 5), not just the compact 80-column account."),
 ) -> None:
     """Understand a remark and act on it: content words, scores, the skill chosen, the reply, the robot's run."""
     from htask.cli.interaction import run_say
@@ -49,7 +52,8 @@ def say_command(
 
         check_output_path(record, "--record", (".gif",))  # before the run, not after it
     run_say(text, scene=scene, robot=robot, robots=robots, gui=gui, record=record, seed=seed, explain=explain,
-            measure=measure, store=store, as_json=as_json, policy=policy, accept_offers=yes, recipe_dirs=recipes or [])
+            measure=measure, store=store, as_json=as_json, policy=policy, accept_offers=yes, recipe_dirs=recipes or [],
+            verbose=verbose)
 
 
 def register(app: typer.Typer) -> None:
