@@ -271,8 +271,9 @@ def _run_fake(tree: SkillTree, forest: list[SkillTree], robots: int) -> Executio
 
 
 def _run_sim(tree: SkillTree, forest: list[SkillTree], scene: Scene, robots: int, seed: int,
-             gui: bool, record: Path | None) -> Execution:
+             gui: bool, record: Path | None, on_event: Callable[[Event], None] | None = None) -> Execution:
+    """The PyBullet run behind ``--robot sim``; ``on_event`` sees each executor event as it happens (a spinner)."""
     from htask.robot.sim_run import run_skill_in_sim
 
-    run = run_skill_in_sim(tree, forest, scene, robots=robots, seed=seed, gui=gui, record=record)
+    run = run_skill_in_sim(tree, forest, scene, robots=robots, seed=seed, gui=gui, record=record, on_event=on_event)
     return Execution(tree.skill, run.report, list(run.events), tuple(run.result.robots))

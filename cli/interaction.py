@@ -19,6 +19,7 @@ from htask.core.errors import UsageError
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
+    from htask.recipes.scene import Scene
     from htask.recipes.tree import SkillTree
 
 __all__ = ["Assistant", "Consideration", "Execution", "LIBRARY_ROBOTS", "ROBOTS", "Turn", "feeling_of",
@@ -224,6 +225,16 @@ def weak_memory_hint(turn: Turn, store_kind: str) -> str | None:
             "ConceptNet knows more (htask ontology fetch-conceptnet, then htask ontology build --conceptnet FILE)")
 
 
+def narrated_sim(tree: SkillTree, forest: list[SkillTree], scene: Scene, robots: int, seed: int, gui: bool,
+                 record: Path | None) -> Execution:
+    """The PyBullet run of ``htask say``, saying on stderr what the arms are doing while it lasts."""
+    from htask.agent.assistant import _run_sim
+    from htask.cli.progress import narrated_run
+
+    with narrated_run(tree, f"{tree.skill} on {scene.name}") as narrate:
+        return _run_sim(tree, forest, scene, robots, seed, gui, record, on_event=narrate)
+
+
 def run_say(
     text: str,
     *,
@@ -263,6 +274,8 @@ def run_say(
     clean_utterance(text)  # a bad utterance fails before the store is opened
     library = load_library(recipe_dirs, notify=note)
     the_scene = library.resolve_scene(scene)
+    if runner is None and robot == "sim" and not as_json:
+        runner = narrated_sim
     assistant = Assistant(the_scene, open_store(store), recipes=library.recipes, robot=robot, robots=robots, gui=gui,
                           record=record, seed=seed, measure=measure, policy=policy, runner=runner)
     if robot == "sim":

@@ -1,4 +1,4 @@
-"""Progress of long waits (store builds, downloads), drawn on stderr.
+"""Progress of long waits (store builds, downloads, robot runs), drawn on stderr.
 
 On a terminal, a rich bar per phase; in a log or a pipe, where a bar would
 only appear at the end, one line when a phase starts and one when it ends
@@ -8,7 +8,12 @@ only appear at the end, one line when a phase starts and one when it ends
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:  # pragma: no cover
+    from htask.recipes.tree import SkillTree
 
 
 class ProgressBar:
@@ -78,3 +83,25 @@ def show_stages() -> None:
     from htask.core import progress
 
     progress.install(StageNotes())
+
+
+@contextmanager
+def narrated_run(tree: SkillTree, title: str) -> Iterator[Callable[[Any], None]]:
+    """An event callback that says what the robot is doing (:mod:`htask.cli.narration`) while a run lasts.
+
+    On a terminal, a spinner whose text follows the robot's current actions and
+    vanishes at the end; in a log or a pipe, one line each time an action starts
+    or ends, since a spinner there would only show when the run is over.
+    """
+    from htask.cli.narration import Narration
+    from htask.cli.output import note, stderr
+
+    if not stderr.is_terminal:
+        yield Narration(tree, lambda line: note(f"{title}: {line}"), starts_only=True)
+        return
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
+                  console=stderr, transient=True) as bar:
+        task = bar.add_task(f"{title}: setting up the world")
+        yield Narration(tree, lambda line: bar.update(task, description=f"{title}: {line}"))

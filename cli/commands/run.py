@@ -68,12 +68,11 @@ def _run_sim(
 ) -> tuple["RunResult", list["Event"], dict]:
     """Run in PyBullet (DIRECT unless --gui): a scene file, or a random scene from --seed.
 
-    A progress line on stderr follows the executor's events; the report has the
+    What the arms are doing is said on stderr as it happens (:func:`narrated_run`); the report has the
     simulation fields (placement errors, moved objects, limit violations, times).
     """
-    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
-
     from htask.cli.output import stderr
+    from htask.cli.progress import narrated_run
     from htask.recipes.scene import resolve_scene
     from htask.robot.sim_run import run_skill_in_sim
 
@@ -87,18 +86,10 @@ def _run_sim(
 
     faults = [parse_perturb(text) for text in perturb] + [parse_remove(text) for text in remove]
     check_instances(faults, [o.instance for o in scene.objects])
-    leaves = max(1, len(chosen.root.leaves()))
-    with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
-                  console=stderr, transient=True, disable=as_json and not stderr.is_terminal) as progress:
-        task = progress.add_task(f"{chosen.skill} on {scene.name}", total=leaves)
-
-        def on_event(event: "Event") -> None:
-            data = event.to_dict()
-            progress.update(task, description=f"t={float(data.get('time', 0.0)):6.1f} s  "
-                                              f"{data.get('node')} {data.get('new', '')} {data.get('robot') or ''}")
-
+    quiet = as_json and not stderr.is_terminal  # a program reads the JSON; a person reads the spinner
+    with narrated_run(chosen, f"{chosen.skill} on {scene.name}") as narrate:
         run = run_skill_in_sim(chosen, forest, scene, robots=robots, seed=seed or 0, gui=gui, record=record,
-                               on_event=on_event, faults=faults)
+                               on_event=None if quiet else narrate, faults=faults)
     if record is not None:
         playing = run.report.get("recording", {}).get("playing_time_s")
         note(f"wrote {run.frames} frames to {record}" + (f" ({playing:.2f} s at real time, "
