@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -242,6 +242,15 @@ def cache_file(memory: SemanticMemory) -> Path:
     return memory.derived_cache_file("ppr", "graph", GRAPH_FORMAT).with_suffix("")
 
 
+def prepare_graph(memory: SemanticMemory, pairs: PairSource) -> None:
+    """Compute and cache the walk graph of a store just built, from the triples its build kept (``pairs``)."""
+    path = cache_file(memory)
+    if not path.exists():
+        with progress.stage("walk graph (once per store)"):
+            graph = build_graph(memory, pairs)
+        _write(graph, path)
+
+
 def load_graph(memory: SemanticMemory) -> WalkGraph:
     """The walk graph of ``memory``: from the per-process cache, the disk cache, or built."""
     cached = memory.cache.get("ppr.graph")
@@ -314,23 +323,52 @@ def _names_in_order(index: Mapping[str, int]) -> list[str]:
     return names
 
 
-def _gloss_words(text: str, morphy: Any, known_words: set[str]) -> set[str]:
+def _gloss_words(text: str, morphy: Any, known_words: set[str], memo: dict[str, str | None] | None = None) -> set[str]:
+    """The known base forms of a gloss's words; ``memo`` keeps each token's answer across glosses.
+
+    WordNet's 117,659 glosses hold about a million tokens but only tens of
+    thousands of distinct ones, and morphology is the costly part.
+    """
     out: set[str] = set()
+    memo = {} if memo is None else memo
     for token in _GLOSS_TOKEN.findall(text.lower()):
-        if token in GLOSS_STOPWORDS or len(token) < 2:
-            continue
-        for pos in ("n", "v", "a", "r"):
-            forms = morphy(token, pos)
-            if forms:
-                base = min(forms, key=len)
-                if base in known_words:
-                    out.add(base)
-                break
+        if token in memo:
+            base = memo[token]
+        else:
+            base = memo[token] = _gloss_base(token, morphy, known_words)
+        if base is not None:
+            out.add(base)
     return out
 
 
-def build_graph(memory: SemanticMemory) -> WalkGraph:
-    """Read the store's senses, pointers, glosses and ConceptNet edges into a walk matrix."""
+def _gloss_base(token: str, morphy: Any, known_words: set[str]) -> str | None:
+    if token in GLOSS_STOPWORDS or len(token) < 2:
+        return None
+    for pos in ("n", "v", "a", "r"):
+        forms = morphy(token, pos)
+        if forms:
+            base = min(forms, key=len)
+            return base if base in known_words else None
+    return None
+
+
+def graph_predicates() -> frozenset[str]:
+    """Every predicate :func:`build_graph` reads: what a build's :class:`~htask.ontology.triple_tap.PredicateTap` keeps."""
+    wordnet = {rel.predicate for rel in relations.WORDNET_RELATIONS if rel.neighbourhood}
+    return frozenset({vocab.P_SYNSET, vocab.P_COUNT, vocab.P_WORD, vocab.SKOS_DEFINITION, vocab.P_EDGE_SUBJECT,
+                      vocab.P_EDGE_OBJECT, vocab.P_WEIGHT, vocab.P_EDGE_RELATION, *wordnet})
+
+
+PairSource = Callable[[str], Iterable[tuple[str, str]]]
+"""(subject, object) text of every triple with a predicate: the store's, or a build's tap."""
+
+
+def build_graph(memory: SemanticMemory, pairs: PairSource | None = None) -> WalkGraph:
+    """Read the store's senses, pointers, glosses and ConceptNet edges into a walk matrix.
+
+    ``pairs`` gives the triples of each predicate when they are at hand already
+    (a build's tap); by default they are read from ``memory``.
+    """
     import numpy as np
     import scipy.sparse as sp
 
@@ -355,8 +393,8 @@ def build_graph(memory: SemanticMemory) -> WalkGraph:
         cols.extend((ib, ia))
         weights.extend((w, w))
 
-    def pattern(p: str) -> Iterator[tuple[str, str]]:
-        return _pairs(memory, p)
+    def pattern(p: str) -> Iterable[tuple[str, str]]:
+        return _pairs(memory, p) if pairs is None else pairs(p)
 
     sense_synset = dict(pattern(vocab.P_SYNSET))
     sense_count = {s: int(c) for s, c in pattern(vocab.P_COUNT)}
@@ -378,10 +416,11 @@ def build_graph(memory: SemanticMemory) -> WalkGraph:
                 a, b = sense_synset.get(a, a), sense_synset.get(b, b)
             link(a, b)
     reader = open_wordnet()
+    memo: dict[str, str | None] = {}
     for synset_iri, gloss in pattern(vocab.SKOS_DEFINITION):
-        for word in _gloss_words(gloss, reader._morphy, known_words):
+        for word in _gloss_words(gloss, reader._morphy, known_words, memo):
             link(synset_iri, vocab.word(word))
-    _conceptnet_links(memory, link)
+    _conceptnet_links(pattern, link)
 
     n = len(index)
     adjacency = sp.csr_matrix((np.asarray(weights, dtype=np.float64), (rows, cols)), shape=(n, n))
@@ -398,18 +437,21 @@ def build_graph(memory: SemanticMemory) -> WalkGraph:
     return WalkGraph(index, spread, senses)
 
 
-def _conceptnet_links(memory: SemanticMemory, link: Any) -> None:
+def _conceptnet_links(pattern: PairSource, link: Any) -> None:
     """ConceptNet edges between concepts, with their weights; negated relations never count."""
     counted = {r.predicate for r in relations.CONCEPTNET_RELATIONS if r.neighbourhood and not r.negated}
-    subjects = dict(_pairs(memory, vocab.P_EDGE_SUBJECT))
-    objects = dict(_pairs(memory, vocab.P_EDGE_OBJECT))
+    subjects = dict(pattern(vocab.P_EDGE_SUBJECT))
+    objects = dict(pattern(vocab.P_EDGE_OBJECT))
     weight_of: dict[str, float] = {}
-    for edge, text in _pairs(memory, vocab.P_WEIGHT):
+    for edge, text in pattern(vocab.P_WEIGHT):
         try:
-            weight_of[edge] = float(text)
+            weight = float(text)
         except ValueError:
             continue
-    for edge, relation in _pairs(memory, vocab.P_EDGE_RELATION):
+        # An edge asserted by several sources with different weights keeps its strongest, whatever
+        # order the triples come in (a store's index order, a build's stream order).
+        weight_of[edge] = max(weight, weight_of.get(edge, weight))
+    for edge, relation in pattern(vocab.P_EDGE_RELATION):
         if relation not in counted:
             continue
         a, b = subjects.get(edge), objects.get(edge)

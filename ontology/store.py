@@ -39,6 +39,7 @@ from htask.ontology import vocab
 if TYPE_CHECKING:  # pragma: no cover
     import pyoxigraph
     import rdflib
+    from htask.ontology.triple_tap import PredicateTap
 
 MANIFEST_NAME = "manifest.json"
 CHECK_NAME = "check.json"  # the database's exact triple count, written after loading
@@ -175,6 +176,8 @@ def _wordnet_lines(stats: BuildStats, progress: Progress | None, known_words: se
     from htask.ontology import wordnet_source
 
     counts = wordnet_source.WordNetCounts()
+    if progress is not None:
+        progress("WordNet", 0, WORDNET_SYNSETS_TOTAL)  # now: opening NLTK's reader takes seconds before synset 1
     for n, chunk in enumerate(wordnet_source.iter_ntriples(counts=counts, known_words=known_words), 1):
         if progress is not None and n % 5000 == 0:
             progress("WordNet", n, WORDNET_SYNSETS_TOTAL)
@@ -193,6 +196,8 @@ def _conceptnet_lines(path: Path, stats: BuildStats, progress: Progress | None, 
     from htask.ontology import conceptnet_source
 
     reader = conceptnet_source.ConceptNetReader(path)
+    if progress is not None:
+        progress("ConceptNet", 0, reader.total_bytes)
     for n, chunk in enumerate(reader.iter_ntriples(known_words=known_words), 1):
         if progress is not None and n % 20000 == 0:
             progress("ConceptNet", reader.bytes_read, reader.total_bytes)
@@ -286,9 +291,13 @@ def build(
         tmp = builds / f".partial-{build_id}"
         final = builds / build_id
         shutil.rmtree(tmp, ignore_errors=True)
+        from htask.ontology import ppr
+        from htask.ontology.triple_tap import PredicateTap
+
+        tap = PredicateTap(ppr.graph_predicates())
         try:
             tmp.mkdir()
-            manifest = _build_into(tmp, conceptnet, progress, started)
+            manifest = _build_into(tmp, conceptnet, progress, started, tap)
             _record_stored_triples(tmp, manifest)
             os.replace(tmp, final)
             _swap_current(store_dir, final)
@@ -303,10 +312,27 @@ def build(
                                  "the previous store, if any, is unchanged") from exc
             raise
         _prune(store_dir)
+        _prepare_walk_graph(store_dir, tap)
     from htask.ontology.derived import collect_garbage
 
     collect_garbage()  # caches of stores that are gone; this one's stay if its data did not change
     return manifest
+
+
+def _prepare_walk_graph(store_dir: Path, tap: PredicateTap) -> None:
+    """The new store's walk graph, from the triples the build kept: no second pass over the store.
+
+    The store is complete without it; a graph that cannot be written now is
+    computed from the store when first needed.
+    """
+    from htask.ontology import ppr
+
+    if not len(tap):
+        return  # nothing flowed past it (a build whose loading was replaced, as tests do)
+    try:
+        ppr.prepare_graph(open_local(store_dir), tap.pairs)
+    except OSError:
+        pass
 
 
 STORE_ENTRIES = ("current", "builds", "build.lock")
@@ -342,10 +368,15 @@ def _record_stored_triples(build_dir: Path, manifest: dict[str, Any]) -> None:
     (build_dir / CHECK_NAME).write_text(json.dumps({"stored_triples": count}) + "\n", encoding="utf-8")
 
 
-def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, started: float) -> dict[str, Any]:
+def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, started: float,
+                tap: PredicateTap | None = None) -> dict[str, Any]:
+    """The store's files in ``tmp``; ``tap`` sees every N-Triples chunk on its way into Oxigraph."""
     import pyoxigraph as ox
 
     from htask.ontology import wordnet_source
+
+    def flowing(chunks: Iterator[str]) -> Iterator[str]:
+        return chunks if tap is None else tap.tapped(chunks)
 
     wn_root = wordnet_source.wordnet_root()
     sources: list[dict[str, Any]] = [
@@ -362,11 +393,11 @@ def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, s
         # seconds, not after the WordNet half.
         if conceptnet is not None:
             t0 = time.time()
-            _load_in_pieces(db, _conceptnet_lines(Path(conceptnet), stats, progress, words), per_piece=50_000)
+            _load_in_pieces(db, flowing(_conceptnet_lines(Path(conceptnet), stats, progress, words)), per_piece=50_000)
             phases["conceptnet"] = round(time.time() - t0, 2)
             sources[-1]["edges_kept"] = stats.conceptnet_edges
         t0 = time.time()
-        _load_in_pieces(db, _wordnet_lines(stats, progress, words), per_piece=12_000)  # ~250k triples a piece
+        _load_in_pieces(db, flowing(_wordnet_lines(stats, progress, words)), per_piece=12_000)  # ~250k triples a piece
         phases["wordnet"] = round(time.time() - t0, 2)
         manifest: dict[str, Any] = {
             "format": FORMAT_VERSION,

@@ -24,6 +24,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from htask.core import progress
+
 if TYPE_CHECKING:
     from htask.robot.world import World
 
@@ -96,7 +98,8 @@ class GifRecorder:
 
         duration_ms = int(round(1000 * self.every * self.world.time_step))
         first, rest = self.frames[0], self.frames[1:]
-        first.save(str(path), save_all=True, append_images=rest, duration=duration_ms, loop=0, optimize=False)
+        with progress.stage(f"GIF of {len(self.frames)} frames"):  # seconds for a long run
+            first.save(str(path), save_all=True, append_images=rest, duration=duration_ms, loop=0, optimize=False)
         with Image.open(str(path)) as written:
             frames, total_ms = 0, 0
             for index in range(getattr(written, "n_frames", 1)):

@@ -72,8 +72,10 @@ def _run_sim(
     simulation fields (placement errors, moved objects, limit violations, times).
     """
     from htask.cli.output import stderr
-    from htask.cli.progress import narrated_run
+    from htask.cli.progress import narrated_run, show_stages
     from htask.recipes.scene import resolve_scene
+
+    show_stages()  # writing a --record animation takes seconds after the run: say so
     from htask.robot.sim_run import run_skill_in_sim
 
     if scene_name is None:
