@@ -88,12 +88,15 @@ def understanding_lines(turn: Turn) -> list[str]:
         form = (ev.get("form") or {}).get("kind")
         lines.append(f"Calibrated P(the person wants {d.proposed}) = {d.probability:.2f} "
                      f"(form: {form}; named: {', '.join(ev.get('named', [])) or 'nothing'})")
-    if d.skill is not None:
-        lines.append(f"Decision: act - skill {d.skill} ({d.policy} policy)")
-    else:
-        lines.append(f"Decision: {d.kind.replace('_', ' ')} - {d.reason}")
-    lines.extend(f"  note: {n}" for n in turn.notes)
-    return lines
+    return lines + decision_lines(turn)
+
+
+def decision_lines(turn: Turn) -> list[str]:
+    """The decision, and the notes that come with it (both the compact and the full text end with these)."""
+    d = turn.decision
+    line = (f"Decision: act - skill {d.skill} ({d.policy} policy)" if d.skill is not None
+            else f"Decision: {d.kind.replace('_', ' ')} - {d.reason}")
+    return [line] + [f"  note: {n}" for n in turn.notes]
 
 
 def execution_lines(turn: Turn, tree: SkillTree | None) -> list[str]:
@@ -123,17 +126,22 @@ def world_lines(turn: Turn) -> list[str]:
 
 
 def turn_lines(turn: Turn, recipes: Mapping[str, SkillTree]) -> list[str]:
-    """The whole text of ``htask say``."""
-    lines = understanding_lines(turn)
+    """The whole text of ``htask say --verbose``."""
+    skill = turn.started
+    return _account(turn, understanding_lines(turn), execution_lines(turn, recipes.get(skill) if skill else None))
+
+
+def _account(turn: Turn, understood: list[str], run: list[str]) -> list[str]:
+    """A turn's text in its order: what was understood, the explanation, the reply, the run, the outcome."""
+    lines = list(understood)
     if turn.explanation is not None:
         lines.append("")
         lines.extend(turn.explanation.render())
     lines.append("")
     lines.append(f"Robot: {turn.reply}")
-    skill = turn.started
     if turn.execution is not None:
         lines.append("")
-        lines.extend(execution_lines(turn, recipes.get(skill) if skill else None))
+        lines.extend(run)
         if turn.outcome:
             lines.append("")
             lines.append(f"Robot: {turn.outcome}")
@@ -169,12 +177,7 @@ def compact_understanding_lines(turn: Turn) -> list[str]:
         lines.append(f"Best match: {ch.chosen_object.capitalize()} -> skill {ch.skill} ({', '.join(evidence)})")
     else:
         lines.append(f"Best match: none ({ch.reason})")
-    if d.skill is not None:
-        lines.append(f"Decision: act - skill {d.skill} ({d.policy} policy)")
-    else:
-        lines.append(f"Decision: {d.kind.replace('_', ' ')} - {d.reason}")
-    lines.extend(f"  note: {n}" for n in turn.notes)
-    return lines
+    return lines + decision_lines(turn)
 
 
 def compact_execution_lines(turn: Turn) -> list[str]:
@@ -190,20 +193,10 @@ def compact_execution_lines(turn: Turn) -> list[str]:
 
 def compact_turn_lines(turn: Turn) -> list[str]:
     """The default text of ``htask say``: every line within :data:`COLUMNS` columns."""
-    lines = compact_understanding_lines(turn)
-    if turn.explanation is not None:
-        lines.append("")
-        lines.extend(turn.explanation.render())
-    lines.append("")
-    lines.append(f"Robot: {turn.reply}")
+    run = []
     if turn.execution is not None:
-        lines.append("")
-        lines.append(f"Skill {turn.execution.skill} - robots {', '.join(turn.execution.robots)}:")
-        lines.extend(compact_execution_lines(turn))
-        if turn.outcome:
-            lines.append("")
-            lines.append(f"Robot: {turn.outcome}")
-    return [fitted for line in lines for fitted in _fit(line)]
+        run = [f"Skill {turn.execution.skill} - robots {', '.join(turn.execution.robots)}:"] + compact_execution_lines(turn)
+    return [fitted for line in _account(turn, compact_understanding_lines(turn), run) for fitted in _fit(line)]
 
 
 # --------------------------------------------------------------------------- `htask say`
