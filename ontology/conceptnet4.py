@@ -168,7 +168,8 @@ def convert(archive: Path, output: Path, *, sdist: PinnedSdist = DIVISI2,
             if source is None:
                 raise StoreError(f"{archive}: {sdist.member} is not a regular file")
             with gzip.open(source, "rt", encoding="utf-8") as lines, open(part, "wb") as raw, \
-                    gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0) as sink:
+                    gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0, compresslevel=1) as sink:
+                # Level 1: 11 MB instead of level 9's 7.9 MB, in 0.7 s instead of 5.5 s, on the first run's path.
                 for number, line in enumerate(lines, 1):
                     converted = convert_line(line)
                     if converted is None:
