@@ -293,7 +293,7 @@ def scene_doc(document: dict[str, Any]) -> str:
 
 
 def analyze_text(text: str) -> str:
-    from htask.cli.output import json_text
+    from htask.core.reading import clean_text
     from htask.ontology.analysis import analyze
 
     try:
@@ -301,16 +301,36 @@ def analyze_text(text: str) -> str:
     except Exception as exc:  # noqa: BLE001
         return _refused(exc)
     with contextlib.redirect_stderr(io.StringIO()):
-        json_text(result.to_json()).encode("utf-8")
+        # The analysis must be a strict JSON document once the output layer's cleaning is applied.
+        clean_text(json.dumps(result.to_json(), ensure_ascii=False, allow_nan=False))[0].encode("utf-8")
     return "ok"
 
 
 # --------------------------------------------------------------------------- command targets (need a store)
 
 
-def _cli(argv: list[str], stdin: bytes | None = None, json_lines: bool = False) -> str:
-    from htask.cli.main import run
+def _program() -> Callable[[list[str]], int]:
+    """The installed ``htask`` program, in-process, through its console-script entry point.
 
+    ``bench`` never imports ``cli`` (tests/test_layers.py): the fuzz drives the
+    command line as a user does, by the program's public entry point.
+    """
+    from importlib.metadata import entry_points
+
+    (entry,) = entry_points(group="console_scripts", name="htask")
+    main = entry.load()
+
+    def run(argv: list[str]) -> int:
+        try:
+            return main(argv)
+        except SystemExit as stop:
+            return stop.code if isinstance(stop.code, int) else int(stop.code is not None)
+
+    return run
+
+
+def _cli(argv: list[str], stdin: bytes | None = None, json_lines: bool = False) -> str:
+    run = _program()
     out, err = io.StringIO(), io.StringIO()
     old_stdin = sys.stdin
     if stdin is not None:

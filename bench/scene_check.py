@@ -43,7 +43,7 @@ def scene_text(n: int, seed: int = 0) -> str:
 def main(argv: list[str]) -> None:
     from htask.core import sourcefile
     from htask.core.sourcefile import parse_yaml
-    from htask.recipes.scene import GRIPPER_GAP_M, _SceneChecker, bounding_radius, footprint_gap, near_pairs
+    from htask.recipes.scene import MIN_OBJECT_GAP_M, _SceneChecker, bounding_radius, footprint_gap, near_pairs
 
     parser = argparse.ArgumentParser(prog="python -m bench.scene_check")
     parser.add_argument("--objects", type=int, default=10_000)
@@ -73,13 +73,13 @@ def main(argv: list[str]) -> None:
 
     gc.collect()
     started = time.perf_counter()
-    pairs = near_pairs(objects, GRIPPER_GAP_M)
+    pairs = near_pairs(objects, MIN_OBJECT_GAP_M)
     gaps = [footprint_gap(objects[i].footprint(), objects[j].footprint()) for i, j in pairs]
     grid_s = time.perf_counter() - started
     subset = objects[: min(n, 1500)]
     started = time.perf_counter()
     for a, b in itertools.combinations(subset, 2):
-        math.dist(a.position, b.position) <= bounding_radius(a) + bounding_radius(b) + GRIPPER_GAP_M
+        math.dist(a.position, b.position) <= bounding_radius(a) + bounding_radius(b) + MIN_OBJECT_GAP_M
     brute_s = (time.perf_counter() - started) * (n * (n - 1)) / max(1, len(subset) * (len(subset) - 1))
     print(f"{n} objects ({len(text) / 1e6:.1f} MB of YAML): parse {parse_s:.2f} s, whole scene check "
           f"{check_s:.2f} s ({problems} problems reported)")

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 from htask.core.errors import UsageError
 from htask.ontology.analysis import Analysis, analyze
@@ -17,7 +17,17 @@ from htask.ontology.similarity import DEFAULT_MEASURE, Scorer
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.store import SemanticMemory
-    from htask.recipes.scene import Scene
+
+
+class Scene(Protocol):
+    """What the understanding reads of a scene: its item categories.
+
+    A protocol, not ``htask.recipes.scene.Scene``, because ``ontology`` depends on
+    ``core`` alone; a recipes scene satisfies it.
+    """
+
+    @property
+    def categories(self) -> list[str]: ...
 
 
 CONTEXT_WORD = "(utterance)"

@@ -13,7 +13,7 @@ from typing import Any
 from htask.core.sourcefile import SourceDocument
 from htask.recipes import registry as reg
 from htask.recipes.tree import NodeKind, ObjectUse, SkillTree, TaskNode
-from htask.robot.interface import PickAndPlace
+from htask.recipes.team import PickAndPlace
 
 ROOT_ID = "0"
 

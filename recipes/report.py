@@ -12,7 +12,7 @@ from typing import Any, Iterable, Sequence
 
 from htask.recipes.events import Event
 from htask.recipes.spreading import RunResult
-from htask.robot.interface import Finished
+from htask.recipes.team import Finished
 
 
 def _t(seconds: float) -> float:

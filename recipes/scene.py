@@ -5,8 +5,8 @@ categories from.  Like recipes, a scene file is validated completely before it
 is used; every problem is one ``path:line:col: error: message`` line.
 
 Frame: Baxter's base frame projected onto the floor (x forward, y left), in
-metres; the robot's base stands at ``BASE_HEIGHT_M`` above the floor.  Objects
-stand on the table top, so a pose gives x, y and a yaw.
+metres (the robot's own geometry, such as its base height, lives in
+``htask.robot``).  Objects stand on the table top, so a pose gives x, y and a yaw.
 """
 
 from __future__ import annotations
@@ -21,7 +21,6 @@ from htask.core.errors import InvalidInput
 from htask.core.sourcefile import Diagnostic, SourceDocument, SourceError, did_you_mean, read_yaml
 
 SCENE_FORMAT = 1
-BASE_HEIGHT_M = 0.93  # Baxter's base frame above the floor on its standard pedestal (fact sheet section 1)
 
 SHAPES = {"box": 3, "cylinder": 2, "sphere": 1}
 """Shape name -> number of size values: box (x, y, z), cylinder (radius, height), sphere (radius)."""
@@ -120,10 +119,10 @@ def footprints_overlap(a: list[tuple[float, float]], b: list[tuple[float, float]
     return True
 
 
-GRIPPER_GAP_M = 0.016
-"""Free space the open gripper needs beside an object: Baxter's paddle-tip faces open to 57.7 mm
-(fact sheet section 5), 8.9 mm beyond each side of a 40 mm object, plus the 6.5 mm pad.  Two objects
-closer than this cannot be picked without the fingers landing on the neighbour."""
+MIN_OBJECT_GAP_M = 0.016
+"""The scene format's promise: objects stand at least this far apart, so that an open gripper fits
+between neighbours.  A robot that implements the team protocol must need no more room than this
+(``htask.robot.kinematics.GRIPPER_CLEARANCE_M`` for Baxter; tests/test_layers.py checks it)."""
 
 
 def _segment_point_distance(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
@@ -347,14 +346,14 @@ class _SceneChecker:
                 outlines[i] = objects[i].footprint()
             return outlines[i]
 
-        for i, j in near_pairs(objects, GRIPPER_GAP_M):
+        for i, j in near_pairs(objects, MIN_OBJECT_GAP_M):
             gap = footprint_gap(outline(j), outline(i))
             ptr = ("objects", indices[j], "pose", "position")
             if gap == 0.0:
                 self.err(ptr, f"object '{objects[j].instance}' overlaps '{objects[i].instance}' on the table")
-            elif gap < GRIPPER_GAP_M:
+            elif gap < MIN_OBJECT_GAP_M:
                 self.err(ptr, f"object '{objects[j].instance}' is {gap * 100:.1f} cm from '{objects[i].instance}'; "
-                              f"the open gripper needs {GRIPPER_GAP_M * 100:.1f} cm between objects")
+                              f"the open gripper needs {MIN_OBJECT_GAP_M * 100:.1f} cm between objects")
 
 
 def load_scene(path: Path | str) -> Scene:

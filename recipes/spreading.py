@@ -50,7 +50,7 @@ from htask.recipes.events import (
     EventConsumer,
 )
 from htask.recipes.tree import NodeKind, SkillTree, TaskNode
-from htask.robot.interface import INFEASIBLE, Finished, PickAndPlace, RobotTeam
+from htask.recipes.team import INFEASIBLE, Finished, PickAndPlace, RobotTeam
 
 ROOT_LEVEL = 1.0
 """Activation level the SkillNode gives the chosen skill (Algorithm 2)."""

@@ -12,7 +12,7 @@ import random
 from typing import Union
 
 from htask.recipes.tree import NodeKind, ObjectUse, SkillTree, TaskNode
-from htask.robot.interface import PickAndPlace
+from htask.recipes.team import PickAndPlace
 
 Spec = Union[str, tuple]
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import Iterator
 
-from htask.robot.interface import PickAndPlace
+from htask.recipes.team import PickAndPlace
 
 
 class NodeKind(str, Enum):

@@ -18,7 +18,7 @@ import random
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
-from htask.robot.interface import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
+from htask.recipes.team import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
 
 BASE_S = 2.0
 VARIANT_S = {"place": 3.0, "pour": 4.0}
@@ -91,7 +91,7 @@ ScriptEntry = Scripted | Sequence[Scripted]
 
 
 class FakeTeam:
-    """A :class:`~htask.robot.interface.RobotTeam` of scripted robots on one simulated clock.
+    """A :class:`~htask.recipes.team.RobotTeam` of scripted robots on one simulated clock.
 
     ``script`` maps a node id (``"0.1.0"``) or an object instance (``"Tea"``) to a
     :class:`Scripted` or a list of them, one per attempt (the last repeats).  Node

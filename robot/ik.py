@@ -34,7 +34,7 @@ from typing import Sequence
 import numpy as np
 
 from htask.core.errors import IKFailed, Unreachable
-from htask.recipes.scene import BASE_HEIGHT_M
+from htask.robot.kinematics import BASE_HEIGHT_M
 from htask.robot import kinematics as kin
 
 MAX_REACH_M = 1.22

@@ -26,6 +26,12 @@ from dataclasses import dataclass
 import numpy as np
 
 HALF_PI = 1.57079632679
+BASE_HEIGHT_M = 0.93  # Baxter's base frame above the floor on its standard pedestal (fact sheet section 1)
+GRIPPER_CLEARANCE_M = 0.016
+"""Free space the open gripper needs beside an object: Baxter's paddle-tip faces open to 57.7 mm
+(fact sheet section 5), 8.9 mm beyond each side of a 40 mm object, plus the 6.5 mm pad.  Two objects
+closer than this cannot be picked without the fingers landing on the neighbour; the scene format
+keeps them :data:`htask.recipes.scene.MIN_OBJECT_GAP_M` apart."""
 SIDES = ("left", "right")
 JOINT_SUFFIXES = ("s0", "s1", "e0", "e1", "w0", "w1", "w2")
 LINK_NAMES = ("upper_shoulder", "lower_shoulder", "upper_elbow", "lower_elbow",

@@ -42,7 +42,7 @@ from htask.core.failures import Disturbed, KnockedOver, Misplaced
 
 if TYPE_CHECKING:
     from htask.recipes.scene import SceneObject
-    from htask.robot.interface import ActionOutcome
+    from htask.recipes.team import ActionOutcome
     from htask.robot.world import World
 
 PLACE_TOLERANCE_M = 0.025
@@ -123,7 +123,7 @@ def moved_objects(before: dict[str, np.ndarray], after: dict[str, np.ndarray],
 def judge(world: "World", expect: Expectation, before: dict[str, np.ndarray], duration_s: float,
           details: dict | None = None) -> "ActionOutcome":
     """The verdict on one action from the true world state (see the module docstring)."""
-    from htask.robot.interface import ActionOutcome
+    from htask.recipes.team import ActionOutcome
 
     oracle: Oracle = world.oracle
     obj = expect.obj

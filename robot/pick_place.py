@@ -55,7 +55,7 @@ from htask.core.failures import ObjectMoved
 from htask.recipes.scene import SceneObject
 from htask.robot import grasp as grasping
 from htask.robot import kinematics as kin
-from htask.robot.interface import ActionOutcome, PickAndPlace
+from htask.recipes.team import ActionOutcome, PickAndPlace
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, LimitMonitor
 from htask.robot.online import OnlineMove, plan_point_to_point
 from htask.robot.oracle import DISTURB_TOLERANCE_M, PLACE_TOLERANCE_M, Expectation  # noqa: F401 (re-exported)

@@ -14,7 +14,7 @@ apply); only positions and yaws change.
    side), within the joint limits;
 2. **apart from its neighbours** by :data:`OBJECT_GAP_M` between bounding
    circles, more than the open gripper needs
-   (:data:`htask.recipes.scene.GRIPPER_GAP_M`, which the scene checker
+   (:data:`htask.recipes.scene.MIN_OBJECT_GAP_M`, which the scene checker
    enforces on scene files), and clear of the scene's named places so a placed
    object never lands on a bystander;
 3. **visible to the head camera from the home pose**: a world is built for the
@@ -57,7 +57,7 @@ class _Reach:
 
     def __init__(self, table_top: float) -> None:
         from htask.robot.ik import ArmIK
-        from htask.recipes.scene import BASE_HEIGHT_M
+        from htask.robot.kinematics import BASE_HEIGHT_M
 
         base = (0.0, 0.0, BASE_HEIGHT_M)
         self.iks = {side: ArmIK(side, base) for side in ("left", "right")}

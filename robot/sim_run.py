@@ -31,7 +31,7 @@ if TYPE_CHECKING:
     from htask.core.errors import RobotError
     from htask.recipes.tree import SkillTree, TaskNode
     from htask.robot.faults import Fault
-    from htask.robot.interface import PickAndPlace
+    from htask.recipes.team import PickAndPlace
     from htask.robot.sim_team import SimTeam
     from htask.robot.world import World
 

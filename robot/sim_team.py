@@ -1,4 +1,4 @@
-"""Baxter's arms as a :class:`~htask.robot.interface.RobotTeam` over one PyBullet world.
+"""Baxter's arms as a :class:`~htask.recipes.team.RobotTeam` over one PyBullet world.
 
 Robots and arms:
 
@@ -54,7 +54,7 @@ from htask.core.errors import ObjectNotFound, RobotError, StepLimitExceeded
 from htask.core.failures import Disturbed, failure_kind
 from htask.robot import kinematics as kin
 from htask.robot.faults import Fault, FaultSchedule
-from htask.robot.interface import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
+from htask.recipes.team import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, LimitMonitor
 from htask.robot.pick_place import ActionPlan, ArmContext, Planner, Sighting, execute
 from htask.robot.trajectory import SampledTrajectory, time_parametrize

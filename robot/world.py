@@ -99,7 +99,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from htask.recipes.scene import BASE_HEIGHT_M, Scene, SceneObject
+from htask.recipes.scene import Scene, SceneObject
 from htask.robot import kinematics as kin
 from htask.robot.limits_check import BAXTER_ARM_LIMITS
 from htask.robot.urdf_frames import merged_frames
@@ -245,7 +245,7 @@ class World:
             c.resetDebugVisualizerCamera(2.0, 60.0, -30.0, [0.5, 0.0, 0.8])
         self.ground = self._make_ground()
         self.table = self._make_table()
-        self.base_position = np.array([0.0, 0.0, BASE_HEIGHT_M])
+        self.base_position = np.array([0.0, 0.0, kin.BASE_HEIGHT_M])
         with _redirect_stdout("null"):  # the merge prints one line per merged link on fd 1
             self.robot = c.loadURDF(str(URDF_PATH), self.base_position.tolist(), [0, 0, 0, 1], useFixedBase=True,
                                     flags=pybullet.URDF_USE_INERTIA_FROM_FILE | pybullet.URDF_MERGE_FIXED_LINKS)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from htask.robot.fake import BASE_S, VARIANT_S, FakeTeam, RandomPolicy, Scripted, model_duration, robot_names
-from htask.robot.interface import INFEASIBLE, PickAndPlace, RobotTeam
+from htask.recipes.team import INFEASIBLE, PickAndPlace, RobotTeam
 
 
 def act(node_id="0.0", obj="Cup", variant="place"):

@@ -13,7 +13,7 @@ from htask.recipes.loader import (builtin_recipe_paths, find_recipe, load_builti
                                   load_recipes, validate_recipe_file)
 from htask.recipes.tree import NodeKind
 from htask.recipes.validate import check_document
-from htask.robot.interface import PickAndPlace
+from htask.recipes.team import PickAndPlace
 
 HEAD = """htask_format: 1
 skill: toast

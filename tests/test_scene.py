@@ -163,7 +163,7 @@ def test_grid_neighbour_search_finds_exactly_the_brute_force_pairs():
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", [2, 19, 41])
 def test_random_scene_objects_are_seen_reached_and_apart(seed):
-    from htask.recipes.scene import GRIPPER_GAP_M, footprint_gap
+    from htask.recipes.scene import MIN_OBJECT_GAP_M, footprint_gap
     from htask.robot.perception import Perception
     from htask.robot.world import World
 
@@ -172,4 +172,4 @@ def test_random_scene_objects_are_seen_reached_and_apart(seed):
         seen = Perception(world, seed=0).detect(["head"])
     assert {o.tag for o in scene.objects} <= set(seen), "every object visible from the home pose"
     for a, b in itertools.combinations(scene.objects, 2):
-        assert footprint_gap(a.footprint(), b.footprint()) >= GRIPPER_GAP_M
+        assert footprint_gap(a.footprint(), b.footprint()) >= MIN_OBJECT_GAP_M

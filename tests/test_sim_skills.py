@@ -9,7 +9,7 @@ import pytest
 
 from htask.recipes.loader import find_recipe
 from htask.recipes.scene import resolve_scene
-from htask.robot.interface import PickAndPlace
+from htask.recipes.team import PickAndPlace
 
 pytestmark = pytest.mark.slow
 

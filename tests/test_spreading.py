@@ -10,7 +10,7 @@ from htask.recipes.loader import find_recipe
 from htask.recipes.spreading import Executor, FlatTree, leaf_potential
 from htask.recipes.synthetic import tree_from_spec
 from htask.robot.fake import FakeTeam, Scripted
-from htask.robot.interface import INFEASIBLE
+from htask.recipes.team import INFEASIBLE
 
 
 def run(spec_or_tree, robots=2, script=None, **kwargs):

@@ -1,4 +1,8 @@
-"""The contract between the task tree and whatever moves objects.
+"""The executor's port: the contract between the task tree and whatever moves objects.
+
+It lives in ``recipes/`` because the executor owns it; ``robot/`` implements it
+(the scripted fake team and the PyBullet Baxter), so dependencies run one way:
+``recipes`` never imports ``robot``.
 
 The activation-spreading executor never knows whether a scripted fake robot or
 the PyBullet Baxter does the work.  It sees a :class:`RobotTeam`: a set of named
