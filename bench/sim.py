@@ -142,7 +142,7 @@ def main(argv: list[str]) -> None:
                     grid_ratio.append(traj.optimal_duration_s / fine.optimal_duration_s - 1)
                     grids.append(traj.gridpoints)
                     fine_grids.append(fine.gridpoints)
-            action_real += sum(f.end_s - f.start_s for f in run.result.finished)
+            action_real += sum(a.end_s - a.start_s for a in run.run_report.actions)
     print()
     if seg_times:
         ms = sorted(t * 1e3 for t in seg_times)

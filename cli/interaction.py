@@ -93,20 +93,20 @@ def understanding_lines(turn: Turn) -> list[str]:
 
 def execution_lines(turn: Turn, tree: SkillTree | None) -> list[str]:
     """Fig. 5's stage-by-stage states and the execution summary."""
-    from htask.recipes.report import render_summary
+    from htask.recipes.report import RunReport, render_summary, render_world_account
     from htask.recipes.stages import node_rows, render_stages, stages_from_events
 
     ex = turn.execution
     if ex is None or tree is None:
         return []
+    report = RunReport.from_events(ex.events)
     rows = node_rows(tree)
-    stages = stages_from_events(ex.events, rows, ex.robots)
-    lines = [f"Skill {tree.skill}: {tree.name} - robots {', '.join(ex.robots)}", ""]
-    lines.extend(render_stages(stages, rows, ex.robots).splitlines())
-    lines.extend(render_summary(ex.report).splitlines())
-    if "moved_objects" in ex.report:  # the simulator's own account of the world
-        moved = ", ".join(ex.report["moved_objects"]) or "none"
-        lines.append(f"Moved objects: {moved}; joint limit violations: {ex.report.get('limit_violations', 0)}")
+    stages = stages_from_events(ex.events, rows, report.robots)
+    lines = [f"Skill {tree.skill}: {tree.name} - robots {', '.join(report.robots)}", ""]
+    lines.extend(render_stages(stages, rows, report.robots).splitlines())
+    lines.extend(render_summary(report).splitlines())
+    if report.account is not None:  # the simulator's own account of the world
+        lines.append(render_world_account(report.account))
     return lines
 
 

@@ -4,15 +4,26 @@ The executor never prints.  Every change of a node's state (per robot), every
 claim, start and end of an action is one :class:`Event`; tracing (JSONL),
 the stage display (the paper's Fig. 5) and logging are consumers of that stream,
 so adding a view never means touching the spreading code.
+
+Events are also the only way a run's outcome leaves it: the run's start carries
+a :class:`RunStarted` (skill, robots), each action's end carries its
+:class:`~htask.recipes.team.Finished` (outcome, message, details), and a physics
+run closes with one :data:`ACCOUNT` event carrying the world's
+:class:`WorldAccount` (moved objects, limit checks, times).
+:class:`htask.recipes.report.RunReport` is built from this stream alone.
+A payload is for consumers in the process; :meth:`Event.to_dict` (the trace
+and the ``events`` of ``--json``) writes the change only.
 """
 
 from __future__ import annotations
 
 import json
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO, Callable, Iterable
+from typing import IO, Callable, Iterable, Union
+
+from htask.recipes.team import Finished
 
 Value = float | bool | str | None
 
@@ -33,12 +44,46 @@ CLAIMED = "claimed"
 STATUS = "status"
 COMMITTED = "committed"
 RUN = "run"  # node SKILL_NODE: "running" -> "succeeded" / "failed"
+ACCOUNT = "account"
+"""Field of the one event a physics run closes with (node SKILL_NODE, payload a
+:class:`WorldAccount`): what the world says happened.  It is not a state change,
+so traces and the ``events`` of ``--json`` leave it out (:func:`traced`)."""
 
 # Leaf run statuses.
 PENDING = "pending"
 RUNNING = "running"
 SUCCEEDED = "succeeded"
 FAILED_STATUS = "failed"
+
+
+@dataclass(frozen=True)
+class RunStarted:
+    """Payload of the run's first event: which skill runs, on which robots."""
+
+    skill: str
+    robots: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class WorldAccount:
+    """Payload of a physics run's :data:`ACCOUNT` event: the simulator's own account of the run.
+
+    ``moved_objects`` comes from ground truth (an object whose centre shifted
+    more than the disturbance tolerance); ``faults`` and ``recording`` are None
+    when the run had none.
+    """
+
+    moved_objects: tuple[str, ...]
+    limit_violations: int
+    sim_time_s: float
+    wall_time_s: float
+    arm_proximity_events: int
+    min_arm_distance_m: float | None
+    faults: tuple[tuple[str, float], ...] | None = None
+    recording: tuple[int, float] | None = None
+
+
+Payload = Union[RunStarted, Finished, WorldAccount]
 
 
 @dataclass(frozen=True)
@@ -49,6 +94,7 @@ class Event:
     team-wide fields; ``None`` where no robot is involved.  ``cycle`` is the
     executor tick the change happened in, so consumers can group stages.
     ``reason`` carries a failure kind (``unreachable``, ``infeasible``, ...).
+    ``payload`` carries what the change means beyond its value (module docstring).
     """
 
     node: str
@@ -59,6 +105,7 @@ class Event:
     time: float
     cycle: int = 0
     reason: str | None = None
+    payload: Payload | None = field(default=None, compare=False)
 
     def to_dict(self) -> dict[str, Value | int]:
         doc: dict[str, Value | int] = {
@@ -85,6 +132,11 @@ def _round(value: Value) -> Value:
 EventConsumer = Callable[[Event], None]
 
 
+def traced(events: Iterable[Event]) -> list[Event]:
+    """The state changes among ``events``: what a trace and ``--json``'s ``events`` list."""
+    return [event for event in events if event.field != ACCOUNT]
+
+
 class JsonlTrace:
     """Consumer writing one JSON object per event and line (``htask run --trace``)."""
 
@@ -92,6 +144,8 @@ class JsonlTrace:
         self._stream = stream
 
     def __call__(self, event: Event) -> None:
+        if event.field == ACCOUNT:
+            return  # not a state change (see traced)
         self._stream.write(json.dumps(event.to_dict(), ensure_ascii=False))
         self._stream.write("\n")
 
@@ -107,7 +161,7 @@ def write_trace(events: Iterable[Event], path: Path) -> int:
     count = 0
     with atomic_output(Path(path), "the trace") as stream:
         trace = JsonlTrace(stream)
-        for event in events:
+        for event in traced(events):
             trace(event)
             count += 1
     return count

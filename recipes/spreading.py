@@ -48,7 +48,9 @@ from htask.recipes.events import (
     SUCCEEDED,
     Event,
     EventConsumer,
+    RunStarted,
 )
+from htask.recipes.report import RunReport
 from htask.recipes.tree import NodeKind, SkillTree, TaskNode
 from htask.recipes.team import INFEASIBLE, Finished, PickAndPlace, RobotTeam
 
@@ -382,7 +384,7 @@ _SPREAD = {
 
 @dataclass(frozen=True)
 class RunResult:
-    """How a run ended.  ``finished`` lists every action that ended, in order."""
+    """How a run ended.  ``report`` is built from the run's events (:meth:`RunReport.from_events`)."""
 
     skill: str
     success: bool
@@ -390,7 +392,12 @@ class RunResult:
     cycles: int
     time_s: float
     robots: tuple[str, ...]
-    finished: tuple[Finished, ...]
+    report: RunReport
+
+
+def _outcome_events(events: Sequence[Event]) -> list[Event]:
+    """The events a :class:`RunReport` reads: those with a payload and the run's own (node SKILL_NODE)."""
+    return [e for e in events if e.payload is not None or e.node == SKILL_NODE]
 
 
 def _pick_skill(skills: SkillTree | Sequence[SkillTree], skill: str | None) -> tuple[SkillTree, tuple[str, ...]]:
@@ -443,6 +450,7 @@ class Executor:
         self.max_cycles = max_cycles if max_cycles is not None else 2 * leaves + 4
         self._cycle = 0
         self._finished: list[Finished] = []
+        self._outcomes: list[Event] = []  # earlier ticks' events that a RunReport reads (_outcome_events)
         self._result: RunResult | None = None
 
     # Costs are asked once per robot, leaf and tick: the world may change between ticks.
@@ -477,7 +485,8 @@ class Executor:
         self._costs.clear()
         out: list[Event] = []
         if cycle == 1:
-            out.append(Event(SKILL_NODE, None, RUN, None, RUNNING, self.team.now_s, cycle))
+            out.append(Event(SKILL_NODE, None, RUN, None, RUNNING, self.team.now_s, cycle,
+                             payload=RunStarted(self.tree.skill, self.robots)))
         elif cycle > self.max_cycles:
             self._end(False, f"cycle limit {self.max_cycles} reached", cycle - 1, out)
             return out
@@ -492,6 +501,7 @@ class Executor:
                 self._end(False, self._failure_reason(), cycle, out)
             else:
                 self._end(False, "no robot can continue", cycle, out)
+        self._outcomes.extend(_outcome_events(out))
         return out
 
     def events(self) -> Iterator[Event]:
@@ -515,7 +525,7 @@ class Executor:
                 raise UsageError(f"robot {f.robot} reported an action the executor did not start: {f.action.node_id}")
             new = SUCCEEDED if f.outcome.success else FAILED_STATUS
             reason = None if f.outcome.success else (f.outcome.failure or "failed")
-            out.append(Event(self.flat.keys[i], f.robot, STATUS, RUNNING, new, f.end_s, cycle, reason))
+            out.append(Event(self.flat.keys[i], f.robot, STATUS, RUNNING, new, f.end_s, cycle, reason, payload=f))
             team.status[i] = new
             self._finished.append(f)
 
@@ -633,5 +643,5 @@ class Executor:
             cycles=cycles,
             time_s=now,
             robots=self.robots,
-            finished=tuple(self._finished),
+            report=RunReport.from_events([*self._outcomes, *_outcome_events(out)]),
         )

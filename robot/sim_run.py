@@ -3,9 +3,11 @@
 The executor (:class:`htask.recipes.spreading.Executor`) and the report builder
 (:mod:`htask.recipes.report`) are the same as for ``--dry-run``; this module
 adds the physics: a :class:`~htask.robot.world.World`, a
-:class:`~htask.robot.sim_team.SimTeam`, and the fields only a simulation has -
-per-action placement error, which objects moved, limit violations, simulated
-and wall time.
+:class:`~htask.robot.sim_team.SimTeam`, and what only a simulation knows.  That
+travels as events like everything else: each action's outcome (placement
+error, arm, details) on its end event, and the world's account (which objects
+moved, limit violations, simulated and wall time) on one closing ``account``
+event, from which the shared :class:`~htask.recipes.report.RunReport` is built.
 
 ``moved_objects`` compares every object's final pose with its pose before the
 run (ground truth, evaluation only): an object counts as moved when its centre
@@ -26,6 +28,7 @@ from htask.robot.oracle import DISTURB_TOLERANCE_M, moved_objects
 
 if TYPE_CHECKING:
     from htask.recipes.events import Event
+    from htask.recipes.report import RunReport
     from htask.recipes.scene import Scene
     from htask.recipes.spreading import RunResult
     from htask.core.errors import RobotError
@@ -40,34 +43,26 @@ MOVED_TOLERANCE_M = DISTURB_TOLERANCE_M
 
 @dataclass
 class SimRun:
-    """Everything a sim run produced: the executor's result, its events, the report, the team."""
+    """Everything a sim run produced: the executor's result, its events, the report, the team.
+
+    ``events`` end with the world's ``account`` event; ``run_report`` is built from them.
+    """
 
     result: "RunResult"
     events: list["Event"]
-    report: dict[str, Any]
+    run_report: "RunReport"
     team: "SimTeam"
     frames: int = 0
     extra: dict[str, Any] = field(default_factory=dict)
 
+    @property
+    def report(self) -> dict[str, Any]:
+        """The ``--json`` document (``agent/assistant.py`` stores it as such)."""
+        return self.run_report.to_json()
+
 
 def _poses(world: "World") -> dict[str, np.ndarray]:
     return world.oracle.positions()
-
-
-def _jsonable(value: Any) -> Any:
-    """Details as plain JSON values (numpy scalars and arrays, tuples, infinities)."""
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _jsonable(value.tolist())
-    if isinstance(value, (np.floating, float)):
-        v = float(value)
-        return v if np.isfinite(v) else None
-    if isinstance(value, np.integer):
-        return int(value)
-    return value
 
 
 def precheck(node: "TaskNode", team: "SimTeam") -> "tuple[PickAndPlace, RobotError] | None":
@@ -99,9 +94,10 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
     ``forest`` is every skill the executor's SkillNode sits over (None: just
     the chosen one).  ``record`` writes an animated GIF from a fixed camera.
     """
-    from htask.recipes.report import build_run_report
+    from htask.recipes.events import ACCOUNT, SKILL_NODE, Event, WorldAccount
+    from htask.recipes.report import RunReport
     from htask.recipes.spreading import Executor
-    from htask.robot.sim_team import SimTeam, robot_arm
+    from htask.robot.sim_team import SimTeam
     from htask.robot.world import World
 
     own_world = world is None
@@ -136,34 +132,21 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         result = executor.run(consume)
         wall = time.perf_counter() - started
         after = _poses(world)
-        moved = sorted(moved_objects(before, after, MOVED_TOLERANCE_M))
-        report = build_run_report(result, events)
-        by_key = {(f.action.node_id, f.start_s): f for f in result.finished}
-        for entry in report["actions"]:
-            finished = next((f for (node, start), f in by_key.items()
-                             if node == entry["node"] and abs(start - entry["start"]) < 1e-5), None)
-            if finished is not None:
-                entry["placement_error_m"] = finished.outcome.details.get("placement_error_m")
-                entry["arm"] = robot_arm(finished.robot, finished.outcome)
-                entry["duration_s"] = round(finished.end_s - finished.start_s, 6)
-                entry["message"] = finished.outcome.message
-                entry["details"] = _jsonable(finished.outcome.details)
-            else:
-                entry.setdefault("placement_error_m", None)
-        report["moved_objects"] = moved
-        report["limit_violations"] = team.limit_violations
-        report["sim_time_s"] = round((world.steps - start_steps) * world.time_step, 6)
-        report["wall_time_s"] = round(wall, 3)
-        report["arm_proximity_events"] = team.stats.proximity_events
-        if faults:
-            report["faults"] = [{"fault": f.describe(), "fired_at_s": round(t, 6)} for f, t in team.faults.fired]
-        report["min_arm_distance_m"] = (round(team.stats.min_arm_distance_m, 4)
-                                        if np.isfinite(team.stats.min_arm_distance_m) else None)
-        frames = 0
+        recording = None
         if recorder is not None:
-            frames, playing_s = recorder.save_with_time(record)
-            report["recording"] = {"frames": frames, "playing_time_s": round(playing_s, 3)}
-        return SimRun(result, events, report, team, frames,
+            recording = recorder.save_with_time(record)
+        consume(Event(SKILL_NODE, None, ACCOUNT, None, None, team.now_s, result.cycles, payload=WorldAccount(
+            moved_objects=tuple(sorted(moved_objects(before, after, MOVED_TOLERANCE_M))),
+            limit_violations=team.limit_violations,
+            sim_time_s=(world.steps - start_steps) * world.time_step,
+            wall_time_s=wall,
+            arm_proximity_events=team.stats.proximity_events,
+            min_arm_distance_m=team.stats.min_arm_distance_m,
+            faults=tuple((f.describe(), t) for f, t in team.faults.fired) if faults else None,
+            recording=recording,
+        )))
+        report = RunReport.from_events(events, keep_events=True)
+        return SimRun(result, events, report, team, 0 if recording is None else recording[0],
                       {"final_positions": {name: pos.tolist() for name, pos in after.items()}})
     finally:
         if recorder is not None:

@@ -144,7 +144,7 @@ def test_skill_node_spreads_only_to_the_chosen_skill():
     events = list(executor.events())
     assert executor.result.success
     assert executor.flat.skills == ("tea", "sandwich")
-    assert {f.action.obj for f in executor.result.finished} <= {"Bread1", "Bread2", "Meat", "Lettuce"}
+    assert {a.obj for a in executor.result.report.actions} <= {"Bread1", "Bread2", "Meat", "Lettuce"}
     first_levels = [e for e in events if e.field == LEVEL and e.cycle == 1 and e.robot == "left"]
     assert [e.node for e in first_levels[:2]] == [SKILL_NODE, "0"]
 

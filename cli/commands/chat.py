@@ -47,7 +47,7 @@ def chat_command(
     from htask.cli.interaction import ROBOTS, Assistant
     from htask.cli.output import stderr, stdout
     from htask.agent.conversation import Conversation
-    from htask.recipes.report import render_summary
+    from htask.recipes.report import render_summary, report_from_json
     from htask.recipes.library import load_library
 
     check_choice("robot", robot, ROBOTS)
@@ -101,7 +101,7 @@ def chat_command(
             stdout.print(ROBOT + reply.text, markup=False)
             execution = reply.data.get("execution")
             if execution is not None:
-                for text in render_summary(execution).splitlines():
+                for text in render_summary(report_from_json(execution)).splitlines():
                     stdout.print("       " + text, markup=False)
 
 

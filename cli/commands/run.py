@@ -2,9 +2,11 @@
 
 Two back ends sit side by side here, each a function returning the executor's
 result and events: :func:`_run_dry` (the scripted fake robot, ``--dry-run``)
-and, later, the PyBullet Baxter (``--scene FILE``).  Everything after the run -
-stage display, summary, ``--json`` document, ``--trace`` file - is shared and
-built by library code (:mod:`htask.recipes.stages`, :mod:`htask.recipes.report`).
+and :func:`_run_sim` (the PyBullet Baxter, ``--scene FILE`` or ``--seed``).
+Everything after the run - stage display, summary, ``--json`` document,
+``--trace`` file - is shared: one :class:`~htask.recipes.report.RunReport`
+built from the events, rendered by library code (:mod:`htask.recipes.stages`,
+:mod:`htask.recipes.report`).
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from htask.core.errors import TaskFailed, UsageError
 
 if TYPE_CHECKING:
     from htask.recipes.events import Event
+    from htask.recipes.report import RunReport
     from htask.recipes.spreading import RunResult
     from htask.recipes.library import Library
     from htask.recipes.tree import SkillTree
@@ -65,11 +68,11 @@ def _check_failing(forest: list["SkillTree"], failing: list[str]) -> None:
 def _run_sim(
     chosen: "SkillTree", forest: list["SkillTree"], scene_name: str | None, seed: int | None, robots: int,
     gui: bool, record: Path | None, as_json: bool, perturb: list[str] = (), remove: list[str] = (),
-) -> tuple["RunResult", list["Event"], dict]:
+) -> tuple["RunResult", list["Event"]]:
     """Run in PyBullet (DIRECT unless --gui): a scene file, or a random scene from --seed.
 
-    A progress line on stderr follows the executor's events; the report has the
-    simulation fields (placement errors, moved objects, limit violations, times).
+    A progress line on stderr follows the executor's events; the events end with
+    the world's account (placement errors, moved objects, limit violations, times).
     """
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
@@ -99,50 +102,52 @@ def _run_sim(
 
         run = run_skill_in_sim(chosen, forest, scene, robots=robots, seed=seed or 0, gui=gui, record=record,
                                on_event=on_event, faults=faults)
-    if record is not None:
-        playing = run.report.get("recording", {}).get("playing_time_s")
-        note(f"wrote {run.frames} frames to {record}" + (f" ({playing:.2f} s at real time, "
-                                                         f"{run.report['sim_time_s']:.2f} s simulated)"
-                                                         if playing is not None else ""))
-    return run.result, run.events, run.report
+    account = run.run_report.account
+    if record is not None and account is not None and account.recording is not None:
+        note(f"wrote {run.frames} frames to {record} ({round(account.recording[1], 3):.2f} s at real time, "
+             f"{round(account.sim_time_s, 6):.2f} s simulated)")
+    elif record is not None:
+        note(f"wrote {run.frames} frames to {record}")
+    return run.result, run.events
 
 
-def _sim_table(report: dict) -> None:
+def _sim_table(report: "RunReport") -> None:
     from rich.table import Table
 
     from htask.cli.output import stdout
 
-    table = Table(title=f"{report['skill']} in simulation: "
-                        f"{'succeeded' if report['success'] else 'failed'}, {report['sim_time_s']:.1f} s simulated "
-                        f"in {report['wall_time_s']:.1f} s, {report['limit_violations']} limit violations")
+    account = report.account
+    assert account is not None, "a physics run's events end with the world's account"
+    table = Table(title=f"{report.skill} in simulation: "
+                        f"{'succeeded' if report.success else 'failed'}, {round(account.sim_time_s, 6):.1f} s "
+                        f"simulated in {round(account.wall_time_s, 3):.1f} s, "
+                        f"{account.limit_violations} limit violations")
     for column in ("action", "arm", "duration (s)", "success", "placement error (cm)"):
         table.add_column(column)
-    for a in report["actions"]:
-        err = a.get("placement_error_m")
-        table.add_row(f"PicknPlace {a['object']} ({a['node']})", str(a.get("arm", a["robot"])),
-                      f"{a.get('duration_s', a['end'] - a['start']):.2f}",
-                      "yes" if a["success"] else f"no: {a['failure']}", "-" if err is None else f"{err * 100:.1f}")
-    for a in report["actions"]:
-        if not a["success"] and a.get("message"):
-            stdout.print(f"{a['node']} {a['object']}: {a['failure']}: {a['message']}", markup=False)
+    for a in report.actions:
+        err = a.placement_error_m
+        table.add_row(f"PicknPlace {a.obj} ({a.node})", a.arm, f"{round(a.end_s - a.start_s, 6):.2f}",
+                      "yes" if a.success else f"no: {a.failure}", "-" if err is None else f"{err * 100:.1f}")
+    for a in report.actions:
+        if not a.success and a.message:
+            stdout.print(f"{a.node} {a.obj}: {a.failure}: {a.message}", markup=False)
     stdout.print(table)
-    stdout.print(f"moved objects: {', '.join(report['moved_objects']) or 'none'}", markup=False)
+    stdout.print(f"moved objects: {', '.join(account.moved_objects) or 'none'}", markup=False)
 
 
-def _show(chosen: "SkillTree", result: "RunResult", events: list["Event"], as_json: bool) -> None:
+def _show(chosen: "SkillTree", report: "RunReport", events: list["Event"], as_json: bool) -> None:
     from htask.cli.output import stdout
-    from htask.recipes.report import build_run_report, render_summary
+    from htask.recipes.report import render_summary
     from htask.recipes.stages import node_rows, render_stages, stages_from_events
 
-    report = build_run_report(result, events)
     if as_json:
-        emit_json(report)
+        emit_json(report.to_json())
         return
     rows = node_rows(chosen)
-    stages = stages_from_events(events, rows, result.robots)
-    stdout.print(f"Skill {chosen.skill}: {chosen.name} - robots {', '.join(result.robots)}", markup=False)
+    stages = stages_from_events(events, rows, report.robots)
+    stdout.print(f"Skill {chosen.skill}: {chosen.name} - robots {', '.join(report.robots)}", markup=False)
     stdout.print("", markup=False)
-    stdout.print(render_stages(stages, rows, result.robots), markup=False)
+    stdout.print(render_stages(stages, rows, report.robots), markup=False)
     stdout.print(render_summary(report), markup=False)
 
 
@@ -185,27 +190,19 @@ def run(
     _check_failing(forest, fail)
     if scene is not None and library.scene_path(scene) is not None:
         scene = str(library.scene_path(scene))  # a scene of the user's folders, by name
-    if not dry_run:
-        result, events, report = _run_sim(chosen, forest, scene, seed, robots, gui, record, as_json, perturb, remove)
-        if trace is not None:
-            from htask.recipes.events import write_trace
+    from htask.recipes.events import write_trace
+    from htask.recipes.report import RunReport
 
-            note(f"wrote {write_trace(events, trace)} events to {trace}")
-        if as_json:
-            emit_json(report)
-        else:
-            _show(chosen, result, events, False)
-            _sim_table(report)
-        if not result.success:
-            raise TaskFailed(f"skill {result.skill} failed: {result.reason}")
-        return
-    result, events = _run_dry(chosen, forest, robots, fail)
+    if dry_run:
+        result, events = _run_dry(chosen, forest, robots, fail)
+    else:
+        result, events = _run_sim(chosen, forest, scene, seed, robots, gui, record, as_json, perturb, remove)
     if trace is not None:
-        from htask.recipes.events import write_trace
-
-        count = write_trace(events, trace)
-        note(f"wrote {count} events to {trace}")
-    _show(chosen, result, events, as_json)
+        note(f"wrote {write_trace(events, trace)} events to {trace}")
+    report = RunReport.from_events(events, keep_events=True)
+    _show(chosen, report, events, as_json)
+    if report.account is not None and not as_json:
+        _sim_table(report)
     if not result.success:
         raise TaskFailed(f"skill {result.skill} failed: {result.reason}")
 
