@@ -17,6 +17,8 @@ import time
 
 import numpy as np
 
+from htask.core.rates import CONTROL_RATE_HZ
+
 
 def _time(fn, repeat: int) -> float:
     samples = []
@@ -64,7 +66,7 @@ def main(argv: list[str]) -> None:
     rows = [
         ("world build (table-1)", build * 1000, "ms"),
         ("physics step, kinematic arms (default)", kinematic * 1000, "ms"),
-        ("stepping real-time factor (kinematic)", 1.0 / (240 * kinematic), "x"),
+        ("stepping real-time factor (kinematic)", 1.0 / (CONTROL_RATE_HZ * kinematic), "x"),
         ("physics step, motorised arms, gravity compensation on", with_comp * 1000, "ms"),
         ("physics step, motorised arms, gravity compensation off", without_comp * 1000, "ms"),
         ("IK solve_top_down (both yaws)", ik_time * 1000, "ms"),

@@ -31,6 +31,8 @@ import statistics
 import sys
 import time
 
+from htask.core.rates import STEPS_PER_SECOND, TIME_STEP_S
+
 SCENES = ("table-1", "table-2", "table-3")
 SKILLS = ("tea", "sandwich")
 
@@ -64,7 +66,7 @@ def _step_cost(scene) -> float:
 
     with World(scene) as world:
         world.client.setPhysicsEngineParameter(numSolverIterations=SOLVER_ITERATIONS)
-        world.step(240)
+        world.step(STEPS_PER_SECOND)
         started = time.perf_counter()
         world.step(1200)
         return (time.perf_counter() - started) / 1200
@@ -103,7 +105,7 @@ def main(argv: list[str]) -> None:
     quick = "--quick" in argv
     scenes = SCENES[:1] if quick else SCENES
     step = _step_cost(resolve_scene("table-1"))
-    print(f"bare physics step (table-1 world, no control): {step * 1e3:.3f} ms (= {1 / 240 / step:.1f}x real time at most)")
+    print(f"bare physics step (table-1 world, no control): {step * 1e3:.3f} ms (= {TIME_STEP_S / step:.1f}x real time at most)")
     print()
     import toppra  # noqa: F401  (the one-off toppra/scipy import is not part of any run)
 
@@ -123,7 +125,7 @@ def main(argv: list[str]) -> None:
             sim, wall = r["sim_time_s"], r["wall_time_s"]
             print(f"{skill:<9}{scene_name:<10}{'yes' if r['success'] else 'NO':<4}{sim:>7.1f}{wall:>8.1f}{cpu:>7.1f}"
                   f"{plan_s:>8.1f}{sim / wall:>7.1f}{sim / cpu:>9.1f}{sim / max(1e-9, wall - plan_s):>16.1f}"
-                  f"{1 / 240 / step:>19.1f}{r['limit_violations']:>12}")
+                  f"{TIME_STEP_S / step:>19.1f}{r['limit_violations']:>12}")
             makespans.setdefault((skill, scene_name), {})[2] = sim
             for plan in run.team.plans_used:
                 action_plan += plan.duration_s

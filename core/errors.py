@@ -10,6 +10,16 @@ import re
 from collections.abc import Sequence
 from enum import IntEnum
 
+from htask.core.failures import (
+    DISTURBED,
+    IK_FAILED,
+    KNOCKED_OVER,
+    NOT_FOUND,
+    SLIPPED,
+    TIMEOUT,
+    UNREACHABLE,
+)
+
 # Characters that would break a diagnostic's one line, or hide part of it on a
 # terminal: C0/C1 controls (newline, carriage return, escape ...) and the Unicode
 # line and paragraph separators.
@@ -79,40 +89,64 @@ class TaskFailed(HtaskError):
 class RobotError(HtaskError):
     """Base of typed robot failures the task tree can react to (OR falls back)."""
 
-    kind: str = "robot_error"
+    kind: str = "robot_error"  # an older word: failure_kind maps it onto the table (ik_failed)
 
 
 class ObjectNotFound(RobotError):
     """Perception did not see the object's tag (out of range, out of view, absent)."""
 
-    kind = "not_found"
+    kind = NOT_FOUND
 
 
 class Unreachable(RobotError):
     """The target lies outside the arm's workspace."""
 
-    kind = "unreachable"
+    kind = UNREACHABLE
 
 
 class IKFailed(RobotError):
     """No joint configuration within the limits reaches the pose."""
 
-    kind = "ik_failed"
+    kind = IK_FAILED
 
 
 class GraspSlipped(RobotError):
     """The object left the gripper during the motion."""
 
-    kind = "slipped"
+    kind = SLIPPED
 
 
 class StepLimitExceeded(RobotError):
     """A motion did not finish within its simulation-step budget."""
 
-    kind = "timeout"
+    kind = TIMEOUT
 
 
 class PlacementError(RobotError):
     """The object did not end within tolerance of its target, or disturbed others."""
 
-    kind = "slipped"
+    kind = SLIPPED
+
+
+class KnockedOver(RobotError):
+    """The object ended tipped over or off the table (judged on the true world state)."""
+
+    kind = KNOCKED_OVER
+
+
+class Disturbed(RobotError):
+    """Another object moved more than the tolerance, or the arms came too close."""
+
+    kind = DISTURBED
+
+
+class Misplaced(RobotError):
+    """The object ended upright but away from its target, or not on its support."""
+
+    kind = SLIPPED
+
+
+class ObjectMoved(RobotError):
+    """The object moved farther than the approach can follow: look again and plan anew."""
+
+    kind = DISTURBED

@@ -1,4 +1,4 @@
-"""The one table of robot failure kinds, and the typed errors the oracle adds to core.errors.
+"""The one table of failure kinds: every word a run uses for why an action failed.
 
 Why one table: the task tree, ``--json`` and ``python -m bench.random_scenes``
 all speak about failures, and before this every module had its own word
@@ -21,32 +21,57 @@ Kinds (what a person would say went wrong):
   second look), another object moved more than the tolerance, or the arms came
   closer than their clearance;
 * ``timeout``: the action did not finish within its step budget.
+
+Besides the robot's kinds, the executor and the fake team have three words of
+their own (:data:`RUN_FAILURE_KINDS`): ``infeasible`` (a team that names no
+kind says no robot can do it), ``scripted_failure`` (the fake robot, told to
+fail) and ``failed`` (an action that gave no reason).  Modules write the
+constants below, never the strings.  The typed errors that carry a kind are in
+:mod:`htask.core.errors`, which imports this table (this module imports nothing).
 """
 
 from __future__ import annotations
 
-from htask.core.errors import RobotError
+UNREACHABLE = "unreachable"
+NOT_FOUND = "not_found"
+IK_FAILED = "ik_failed"
+SLIPPED = "slipped"
+KNOCKED_OVER = "knocked_over"
+DISTURBED = "disturbed"
+TIMEOUT = "timeout"
 
 FAILURE_KINDS: dict[str, str] = {
-    "unreachable": "outside every arm's workspace, or no collision-free path reaches it",
-    "not_found": "no camera sees the object",
-    "ik_failed": "no joint configuration or timing within the limits realises the motion",
-    "slipped": "the grasp did not hold the object, or it ended off its target while upright",
-    "knocked_over": "the object ended tipped over or off the table",
-    "disturbed": "the object moved away during the approach, another object moved, or the arms came too close",
-    "timeout": "the action did not finish within its step budget",
+    UNREACHABLE: "outside every arm's workspace, or no collision-free path reaches it",
+    NOT_FOUND: "no camera sees the object",
+    IK_FAILED: "no joint configuration or timing within the limits realises the motion",
+    SLIPPED: "the grasp did not hold the object, or it ended off its target while upright",
+    KNOCKED_OVER: "the object ended tipped over or off the table",
+    DISTURBED: "the object moved away during the approach, another object moved, or the arms came too close",
+    TIMEOUT: "the action did not finish within its step budget",
 }
+"""The robot's failure kinds: what a physics run's actions report."""
+
+INFEASIBLE_KIND = "infeasible"
+SCRIPTED_FAILURE = "scripted_failure"
+FAILED = "failed"
+
+RUN_FAILURE_KINDS: dict[str, str] = {
+    INFEASIBLE_KIND: "no robot can do the action (the team named no kind)",
+    SCRIPTED_FAILURE: "the fake robot was told to fail the action",
+    FAILED: "the action failed without a reason",
+}
+"""The executor's and the fake team's own words."""
 
 _OLDER_WORDS: dict[str, str] = {
-    "object_not_found": "not_found",
-    "slip": "slipped",
-    "grasp_failed": "slipped",
-    "placement": "slipped",
-    "step_limit": "timeout",
-    "collision": "unreachable",
-    "infeasible": "unreachable",
-    "trajectory_failed": "ik_failed",
-    "robot_error": "ik_failed",
+    "object_not_found": NOT_FOUND,
+    "slip": SLIPPED,
+    "grasp_failed": SLIPPED,
+    "placement": SLIPPED,
+    "step_limit": TIMEOUT,
+    "collision": UNREACHABLE,
+    INFEASIBLE_KIND: UNREACHABLE,
+    "trajectory_failed": IK_FAILED,
+    "robot_error": IK_FAILED,
 }
 
 
@@ -58,27 +83,3 @@ def failure_kind(kind: str | None) -> str | None:
     if mapped is None:
         raise ValueError(f"failure kind {kind!r} is not in the failure table")
     return mapped
-
-
-class KnockedOver(RobotError):
-    """The object ended tipped over or off the table (judged on the true world state)."""
-
-    kind = "knocked_over"
-
-
-class Disturbed(RobotError):
-    """Another object moved more than the tolerance, or the arms came too close."""
-
-    kind = "disturbed"
-
-
-class Misplaced(RobotError):
-    """The object ended upright but away from its target, or not on its support."""
-
-    kind = "slipped"
-
-
-class ObjectMoved(RobotError):
-    """The object moved farther than the approach can follow: look again and plan anew."""
-
-    kind = "disturbed"

@@ -1,13 +1,17 @@
-"""The one registry of what a recipe file may contain.
+"""The one registry of what a recipe file may contain, and what each node kind means.
 
 Every rule about the *shape* of a recipe lives here as data: the top-level keys,
 the reply templates and their placeholders, the node kinds (``then``, ``and``,
 ``or``) and the action kinds (``pick_and_place``) with their fields and
-variants.  The validator (:mod:`htask.recipes.validate`), the compiler
-(:mod:`htask.recipes.compiler`) and the JSON Schema generator
-(:mod:`htask.recipes.schema_gen`, behind ``htask schema``) all read these
-tables, so adding a node kind or a variant is one edit here and the three stay
-in agreement.
+variants.  Each node kind also carries its *meaning*: its gather and spread
+behaviours (:mod:`htask.recipes.behaviours`), how many children must succeed
+(``needs``: all, or a count), whether its children are alternatives and whether
+it commits to one, and its validation rules.  The validator
+(:mod:`htask.recipes.validate`), the compiler (:mod:`htask.recipes.compiler`),
+the JSON Schema generator (:mod:`htask.recipes.schema_gen`), the executor
+(:mod:`htask.recipes.spreading`) and the physics precheck all read these
+tables, so adding a node kind is one :func:`register` call and they stay in
+agreement (tests/test_node_kinds.py registers one in a test module and runs it).
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ import re
 from dataclasses import dataclass
 from enum import Enum
 
+from htask.recipes import behaviours as bh
 from htask.recipes.tree import NodeKind
 
 FORMAT_VERSION = 1
@@ -92,11 +97,32 @@ class Variant:
 
 @dataclass(frozen=True)
 class CompositeType:
-    """A node whose value is a list of child nodes."""
+    """A node whose value is a list of child nodes, and what it does with them.
+
+    ``needs`` is how many children must succeed (None: all of them); a node
+    that needs fewer than all survives a child's failure.  ``alternatives``:
+    only some children run, so the same instance may be moved in several (the
+    validator allows it).  ``commits``: when a robot claims a leaf below it,
+    the node commits to the child holding it (an OR's choice, a team fact).
+    """
 
     kind: NodeKind
     min_children: int
     description: str
+    gather: bh.Gather
+    spread: bh.Spread
+    needs: int | None = None
+    alternatives: bool = False
+    commits: bool = False
+
+    def required(self, children: int) -> int:
+        """How many of ``children`` must succeed."""
+        return children if self.needs is None else min(self.needs, children)
+
+    @property
+    def child_noun(self) -> str:
+        """What the validator calls its children."""
+        return "alternatives" if self.alternatives else "child" if self.min_children == 1 else "children"
 
 
 @dataclass(frozen=True)
@@ -108,6 +134,11 @@ class ActionType:
     fields: tuple[FieldSpec, ...]
     variants: tuple[Variant, ...]
     default_variant: str
+    gather: bh.Gather = bh.gather_leaf
+    spread: bh.Spread = bh.spread_leaf
+    needs: int | None = None
+    alternatives: bool = False
+    commits: bool = False
 
     def field(self, name: str) -> FieldSpec:
         return next(f for f in self.fields if f.name == name)
@@ -157,10 +188,12 @@ PLACEHOLDERS: dict[str, str] = {
     "object": "the object that decided the skill",
 }
 
-COMPOSITES: tuple[CompositeType, ...] = (
-    CompositeType(NodeKind.THEN, 1, "Run the children strictly in order."),
-    CompositeType(NodeKind.AND, 1, "Run all children, in any order, several at once when robots are free."),
-    CompositeType(NodeKind.OR, 2, "Complete exactly one child: the most promising, falling back on failure."),
+BUILTIN_COMPOSITES: tuple[CompositeType, ...] = (
+    CompositeType(NodeKind.THEN, 1, "Run the children strictly in order.", bh.gather_then, bh.spread_then),
+    CompositeType(NodeKind.AND, 1, "Run all children, in any order, several at once when robots are free.",
+                  bh.gather_and, bh.spread_and),
+    CompositeType(NodeKind.OR, 2, "Complete exactly one child: the most promising, falling back on failure.",
+                  bh.gather_or, bh.spread_or, needs=1, alternatives=True, commits=True),
 )
 
 ACTIONS: tuple[ActionType, ...] = (
@@ -181,7 +214,38 @@ ACTIONS: tuple[ActionType, ...] = (
     ),
 )
 
-COMPOSITE_BY_KIND: dict[str, CompositeType] = {c.kind.value: c for c in COMPOSITES}
+COMPOSITE_BY_KIND: dict[str, CompositeType] = {c.kind.value: c for c in BUILTIN_COMPOSITES}
+"""Every composite kind, built-in and registered (:func:`register`), by name."""
 ACTION_BY_KIND: dict[str, ActionType] = {a.kind.value: a for a in ACTIONS}
-NODE_KINDS: tuple[str, ...] = tuple(COMPOSITE_BY_KIND) + tuple(ACTION_BY_KIND)
 REPLY_BY_NAME: dict[str, ReplyTemplate] = {r.name: r for r in REPLY_TEMPLATES}
+
+NodeType = CompositeType | ActionType
+
+
+def composites() -> tuple[CompositeType, ...]:
+    """The composite kinds in registration order (built-ins first)."""
+    return tuple(COMPOSITE_BY_KIND.values())
+
+
+def node_kinds() -> tuple[str, ...]:
+    """Every node kind's name: composites, then actions."""
+    return tuple(COMPOSITE_BY_KIND) + tuple(ACTION_BY_KIND)
+
+
+def node_type(kind: str) -> NodeType:
+    """The registry entry of ``kind`` (a composite or an action)."""
+    return COMPOSITE_BY_KIND.get(kind) or ACTION_BY_KIND[kind]
+
+
+def register(spec: CompositeType) -> None:
+    """Add a composite node kind: recipes may use it, the executor runs it."""
+    if spec.kind.value in COMPOSITE_BY_KIND or spec.kind.value in ACTION_BY_KIND:
+        raise ValueError(f"node kind {spec.kind.value!r} is registered already")
+    COMPOSITE_BY_KIND[spec.kind.value] = spec
+
+
+def unregister(kind: str) -> None:
+    """Remove a composite kind :func:`register` added (the built-ins stay)."""
+    if any(c.kind.value == kind for c in BUILTIN_COMPOSITES):
+        raise ValueError(f"node kind {kind!r} is built in")
+    COMPOSITE_BY_KIND.pop(kind, None)

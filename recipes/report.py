@@ -16,6 +16,7 @@ import math
 from dataclasses import dataclass
 from typing import Any, Iterable, Mapping
 
+from htask.core.failures import FAILED as FAILED_KIND
 from htask.recipes.events import (
     RUN,
     SKILL_NODE,
@@ -64,7 +65,7 @@ class ActionRecord:
     def from_finished(cls, finished: Finished) -> ActionRecord:
         outcome = finished.outcome
         return cls(finished.action.node_id, finished.action.obj, finished.robot, finished.start_s,
-                   finished.end_s, outcome.success, None if outcome.success else (outcome.failure or "failed"),
+                   finished.end_s, outcome.success, None if outcome.success else (outcome.failure or FAILED_KIND),
                    outcome.message, dict(outcome.details))
 
     @property

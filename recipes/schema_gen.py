@@ -99,9 +99,9 @@ def build_schema() -> dict[str, Any]:
     """The whole recipe schema as a JSON-ready dict (deterministic order)."""
     defs: dict[str, Any] = {
         "node": {"description": "One task-tree node: a mapping with exactly one kind key.",
-                 "oneOf": [_ref(kind) for kind in reg.NODE_KINDS]},
+                 "oneOf": [_ref(kind) for kind in reg.node_kinds()]},
     }
-    for composite in reg.COMPOSITES:
+    for composite in reg.composites():
         kind = composite.kind.value
         children = {"type": "array", "items": _ref("node"), "minItems": composite.min_children}
         defs[kind] = _single_key(kind, composite.description, children)

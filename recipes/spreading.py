@@ -31,6 +31,8 @@ from dataclasses import dataclass, field
 from typing import Callable, Iterator, Sequence
 
 from htask.core.errors import UsageError
+from htask.core.failures import FAILED as FAILED_KIND
+from htask.core.failures import INFEASIBLE_KIND
 from htask.recipes.events import (
     ACTIVE,
     CLAIMED,
@@ -50,8 +52,10 @@ from htask.recipes.events import (
     EventConsumer,
     RunStarted,
 )
+from htask.recipes import behaviours as bh
+from htask.recipes import registry as reg
 from htask.recipes.report import RunReport
-from htask.recipes.tree import NodeKind, SkillTree, TaskNode
+from htask.recipes.tree import SkillTree, TaskNode
 from htask.recipes.team import INFEASIBLE, Finished, PickAndPlace, RobotTeam
 
 ROOT_LEVEL = 1.0
@@ -62,13 +66,6 @@ ACTIVATION_THRESHOLD = 0.5
 
 SKILL = "skill"
 """Kind name of the SkillNode in :class:`FlatTree` (tree nodes use NodeKind values)."""
-
-
-def leaf_potential(cost_s: float) -> float:
-    """Lower cost means higher potential; an infeasible action has none."""
-    if cost_s == INFEASIBLE or cost_s != cost_s or cost_s < 0:
-        return 0.0
-    return 1.0 / (1.0 + cost_s)
 
 
 # --------------------------------------------------------------------------- structure
@@ -205,9 +202,10 @@ class Spreader:
         self.team = TeamState.fresh(flat.size)
         self._order = tuple(range(flat.size))
         self._reverse = tuple(reversed(self._order))
-        kinds = flat.kinds
-        self._gather = tuple(_GATHER[k] for k in kinds)
-        self._spread = tuple(_SPREAD[k] for k in kinds)
+        # What each node does is its kind's registry entry (the SkillNode's is the executor's own).
+        self.types = tuple(None if k == SKILL else reg.node_type(k) for k in flat.kinds)
+        self._gather = tuple(bh.gather_skill if t is None else t.gather for t in self.types)
+        self._spread = tuple(bh.spread_skill if t is None else t.spread for t in self.types)
 
     # One cycle ---------------------------------------------------------------
 
@@ -257,126 +255,6 @@ class Spreader:
         """A leaf another robot claimed gets no level in this robot's copy."""
         owner = self.team.claimed[i]
         return owner is not None and owner != copy.robot
-
-
-# Each gather returns (done, failed, potential) for node i in one robot's copy;
-# each spread hands node i's level to the children it chooses.
-
-
-def _gather_leaf(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
-    status = sp.team.status[i]
-    if status == SUCCEEDED:
-        return True, False, 0.0
-    if status == FAILED_STATUS:
-        return False, True, 0.0
-    if sp.inhibited(copy, i):
-        return False, False, 0.0
-    action = sp.flat.actions[i]
-    assert action is not None
-    return False, False, leaf_potential(sp.cost(copy.robot, action))
-
-
-def _gather_then(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
-    done_l, failed_l = copy.done, copy.failed
-    for c in sp.flat.children[i]:
-        if failed_l[c]:
-            return False, True, 0.0
-        if not done_l[c]:
-            return False, False, copy.potential[c]  # the current step decides
-    return True, False, 0.0
-
-
-def _gather_and(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
-    done_l, failed_l, pot_l = copy.done, copy.failed, copy.potential
-    best = 0.0
-    all_done = True
-    for c in sp.flat.children[i]:
-        if failed_l[c]:
-            return False, True, 0.0
-        if not done_l[c]:
-            all_done = False
-            if pot_l[c] > best:
-                best = pot_l[c]  # what this robot could contribute next
-    if all_done:
-        return True, False, 0.0
-    return False, False, best
-
-
-def _gather_or(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
-    done_l, failed_l, pot_l = copy.done, copy.failed, copy.potential
-    team = sp.team
-    kids = sp.flat.children[i]
-    chosen = team.committed[i]
-    if chosen is not None and failed_l[chosen]:
-        # The chosen alternative failed and cannot recover: fall back.
-        out.append(Event(sp.flat.keys[i], None, COMMITTED, sp.flat.keys[chosen], None, time, cycle, "fallback"))
-        team.committed[i] = chosen = None
-    for c in kids:
-        if done_l[c]:
-            return True, False, 0.0
-    if all(failed_l[c] for c in kids):
-        return False, True, 0.0
-    if chosen is not None:
-        return False, False, pot_l[chosen]
-    return False, False, max(pot_l[c] for c in kids if not failed_l[c])
-
-
-def _gather_skill(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
-    """Algorithm 3: the SkillNode takes its potential (and status) from the chosen skill only."""
-    chosen = sp.flat.children[i][0]
-    return copy.done[chosen], copy.failed[chosen], copy.potential[chosen]
-
-
-def _spread_leaf(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
-    return None
-
-
-def _spread_then(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
-    for c in sp.flat.children[i]:
-        if not copy.done[c]:
-            if not copy.failed[c] and not sp.inhibited(copy, c):
-                level[c] = level[i]
-            return  # strictly in order: only the first unfinished step
-
-
-def _spread_and(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
-    lv = level[i]
-    done_l, failed_l = copy.done, copy.failed
-    for c in sp.flat.children[i]:
-        if not done_l[c] and not failed_l[c] and not sp.inhibited(copy, c):
-            level[c] = lv
-
-
-def _spread_or(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
-    chosen = sp.team.committed[i]
-    if chosen is None:
-        best = -1.0
-        for c in sp.flat.children[i]:
-            if not copy.failed[c] and copy.potential[c] > best:
-                best, chosen = copy.potential[c], c
-    if chosen is not None and not sp.inhibited(copy, chosen):
-        level[chosen] = level[i]
-
-
-def _spread_skill(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
-    """Algorithm 2: the level goes only to the chosen skill's child."""
-    level[sp.flat.children[i][0]] = level[i]
-
-
-_GATHER = {
-    SKILL: _gather_skill,
-    NodeKind.THEN.value: _gather_then,
-    NodeKind.AND.value: _gather_and,
-    NodeKind.OR.value: _gather_or,
-    NodeKind.ACTION.value: _gather_leaf,
-}
-_SPREAD = {
-    SKILL: _spread_skill,
-    NodeKind.THEN.value: _spread_then,
-    NodeKind.AND.value: _spread_and,
-    NodeKind.OR.value: _spread_or,
-    NodeKind.ACTION.value: _spread_leaf,
-}
 
 
 # --------------------------------------------------------------------------- tick loop
@@ -524,7 +402,7 @@ class Executor:
             if i is None or team.status[i] != RUNNING or team.claimed[i] != f.robot:
                 raise UsageError(f"robot {f.robot} reported an action the executor did not start: {f.action.node_id}")
             new = SUCCEEDED if f.outcome.success else FAILED_STATUS
-            reason = None if f.outcome.success else (f.outcome.failure or "failed")
+            reason = None if f.outcome.success else (f.outcome.failure or FAILED_KIND)
             out.append(Event(self.flat.keys[i], f.robot, STATUS, RUNNING, new, f.end_s, cycle, reason, payload=f))
             team.status[i] = new
             self._finished.append(f)
@@ -590,8 +468,9 @@ class Executor:
         """Every OR above a claimed leaf commits to the alternative holding it."""
         flat, team = self.flat, self.spreader.team
         child, parent = leaf, flat.parents[leaf]
+        types = self.spreader.types
         while parent >= 0:
-            if flat.kinds[parent] == NodeKind.OR.value:
+            if types[parent] is not None and types[parent].commits:
                 current = team.committed[parent]
                 if current is None:
                     team.committed[parent] = child
@@ -603,14 +482,17 @@ class Executor:
     def _infeasible_kind(self, action: PickAndPlace) -> str:
         """The team's failure kind for an action no robot can do (``infeasible`` if it gives none)."""
         why = getattr(self.team, "infeasible_kind", None)
-        return str(why(action)) if why is not None else "infeasible"
+        return str(why(action)) if why is not None else INFEASIBLE_KIND
 
     def _unrecovered(self, i: int) -> bool:
-        """No OR above leaf ``i`` recovered from its failure (an OR that did is not why the run failed)."""
+        """No node above leaf ``i`` that needs fewer than all its children (an OR) recovered from its
+        failure (one that did is not why the run failed)."""
         failed = self.spreader.copies[self.robots[0]].failed
+        types = self.spreader.types
         parent = self.flat.parents[i]
         while parent >= 0:
-            if self.flat.kinds[parent] == NodeKind.OR.value and not failed[parent]:
+            kind = types[parent]
+            if kind is not None and kind.needs is not None and not failed[parent]:
                 return False
             parent = self.flat.parents[parent]
         return True
@@ -623,13 +505,13 @@ class Executor:
         infeasible = [i for i in infeasible if self._unrecovered(i)] or infeasible
         if failures:
             last = failures[-1]
-            return f"{last.action.node_id} (PicknPlace {last.action.obj}) failed: {last.outcome.failure or 'failed'}"
+            return f"{last.action.node_id} (PicknPlace {last.action.obj}) failed: {last.outcome.failure or FAILED_KIND}"
         if infeasible:
             i = infeasible[-1]
             action = self.flat.actions[i]
-            kind = self._infeasible_kind(action) if action is not None else "infeasible"
+            kind = self._infeasible_kind(action) if action is not None else INFEASIBLE_KIND
             return f"no robot can do {self.flat.keys[i]} ({self.flat.labels[i]}): {kind}"
-        return "failed"
+        return FAILED_KIND
 
     def _end(self, success: bool, reason: str | None, cycles: int, out: list[Event]) -> None:
         now = self.team.now_s

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
+from htask.core.failures import INFEASIBLE_KIND
 from htask.recipes.events import (
     ACTIVE,
     CLAIMED,
@@ -130,7 +131,7 @@ def _note(event: Event, labels: dict[str, str]) -> str:
             return f"{who} starts {label} ({event.node}) at {event.time:.1f} s"
         if event.new == "succeeded":
             return f"{who} finished {label} ({event.node}) at {event.time:.1f} s"
-        if event.reason == "infeasible":
+        if event.reason == INFEASIBLE_KIND:
             return f"no robot can do {label} ({event.node}): infeasible"
         return f"{who} failed {label} ({event.node}) at {event.time:.1f} s: {event.reason}"
     if event.field == COMMITTED:
@@ -149,8 +150,8 @@ def _team_status(event: Event, status: dict[str, str]) -> None:
     if event.field == STATUS:
         if event.new == PENDING:
             status[event.node] = ""
-        elif event.reason == "infeasible":
-            status[event.node] = "infeasible"
+        elif event.reason == INFEASIBLE_KIND:
+            status[event.node] = INFEASIBLE_KIND
         else:
             status[event.node] = f"{event.new} {event.robot}" if event.robot else str(event.new)
     elif event.field == COMMITTED:

@@ -11,13 +11,11 @@ from __future__ import annotations
 import random
 from typing import Union
 
+from htask.recipes import registry as reg
 from htask.recipes.tree import NodeKind, ObjectUse, SkillTree, TaskNode
 from htask.recipes.team import PickAndPlace
 
 Spec = Union[str, tuple]
-
-_KINDS = {"then": NodeKind.THEN, "and": NodeKind.AND, "or": NodeKind.OR}
-
 
 def node_from_spec(spec: Spec, node_id: str = "0") -> TaskNode:
     if isinstance(spec, str):
@@ -27,7 +25,7 @@ def node_from_spec(spec: Spec, node_id: str = "0") -> TaskNode:
     kind, *children = spec
     return TaskNode(
         node_id,
-        _KINDS[kind],
+        reg.COMPOSITE_BY_KIND[kind].kind,
         tuple(node_from_spec(child, f"{node_id}.{k}") for k, child in enumerate(children)),
     )
 

@@ -12,17 +12,49 @@ are stable for a given recipe file, so traces and golden outputs can name nodes.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from enum import Enum
-from typing import Iterator
+from typing import ClassVar, Iterator
 
 from htask.recipes.team import PickAndPlace
 
 
-class NodeKind(str, Enum):
-    THEN = "then"  # children strictly in order
-    AND = "and"  # all children, any order, concurrently when robots are free
-    OR = "or"  # exactly one child: the one with the highest potential; fall back on failure
-    ACTION = "pick_and_place"  # a leaf
+class NodeKind(str):
+    """A node kind's name (``then``, ``or``, ``pick_and_place``).
+
+    What a kind *means* - how it spreads and gathers, how many children it
+    needs, how it is validated - is its entry in :mod:`htask.recipes.registry`,
+    so a new kind is one registration there and no edit here.  Names are
+    interned: ``NodeKind("or") is NodeKind.OR``.
+    """
+
+    _interned: ClassVar[dict[str, "NodeKind"]] = {}
+    THEN: ClassVar["NodeKind"]
+    AND: ClassVar["NodeKind"]
+    OR: ClassVar["NodeKind"]
+    ACTION: ClassVar["NodeKind"]
+
+    def __new__(cls, name: str) -> "NodeKind":
+        kind = cls._interned.get(name)
+        if kind is None:
+            kind = cls._interned[name] = super().__new__(cls, name)
+        return kind
+
+    @property
+    def value(self) -> str:
+        return str.__str__(self)
+
+    @property
+    def name(self) -> str:
+        """The paper's label of a composite: ``THEN``, ``AND``, ``OR``."""
+        return self.value.upper() if self is not NodeKind.ACTION else "ACTION"
+
+    def __repr__(self) -> str:
+        return f"NodeKind({self.value!r})"
+
+
+NodeKind.THEN = NodeKind("then")  # children strictly in order
+NodeKind.AND = NodeKind("and")  # all children, any order, concurrently when robots are free
+NodeKind.OR = NodeKind("or")  # exactly one child: the one with the highest potential; fall back on failure
+NodeKind.ACTION = NodeKind("pick_and_place")  # a leaf
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import difflib
 import string
+from dataclasses import replace
 from typing import Any
 
 from htask.core.sourcefile import Diagnostic, Pointer, SourceDocument, did_you_mean
@@ -219,7 +220,7 @@ class RecipeChecker:
                 self.err(pointer, f"task tree is deeper than {reg.MAX_DEPTH} levels")
                 self._too_deep = True
             return {}
-        kinds = _choices(reg.NODE_KINDS)
+        kinds = _choices(reg.node_kinds())
         if not isinstance(value, dict) or not value:
             self.err(pointer, f"expected a node (a mapping with one key: {kinds}), got {describe(value)}")
             return {}
@@ -235,7 +236,7 @@ class RecipeChecker:
             elif key in reg.ACTION_BY_KIND:
                 found = self.action(reg.ACTION_BY_KIND[key], value[key], ptr)
             else:
-                self.err(ptr, f"unknown node kind '{key}'{did_you_mean(str(key), reg.NODE_KINDS)}; known: {kinds}",
+                self.err(ptr, f"unknown node kind '{key}'{did_you_mean(str(key), reg.node_kinds())}; known: {kinds}",
                          key=True)
                 found = self.unknown_body(str(key), value[key], ptr, depth)
             for name, where in found.items():
@@ -249,12 +250,12 @@ class RecipeChecker:
         list is still read as a list of nodes.  Only the kind's own problems are
         reported for such a body, never a second complaint about the typo.
         """
-        guess = difflib.get_close_matches(key, reg.NODE_KINDS, n=1, cutoff=0.6)
+        guess = difflib.get_close_matches(key, reg.node_kinds(), n=1, cutoff=0.6)
         if guess and guess[0] in reg.ACTION_BY_KIND and isinstance(value, dict):
             return self.action(reg.ACTION_BY_KIND[guess[0]], value, pointer)
         if isinstance(value, list):
             kind = guess[0] if guess and guess[0] in reg.COMPOSITE_BY_KIND else "and"
-            spec = reg.CompositeType(reg.COMPOSITE_BY_KIND[kind].kind, 0, "")  # size was not the mistake
+            spec = replace(reg.COMPOSITE_BY_KIND[kind], min_children=0)  # size was not the mistake
             return self.composite(spec, value, pointer, depth)
         return {}
 
@@ -264,13 +265,12 @@ class RecipeChecker:
             self.err(pointer, f"'{kind}' must be a list of nodes, got {describe(value)}")
             return {}
         if len(value) < spec.min_children:
-            noun = "alternatives" if spec.kind is reg.NodeKind.OR else "child" if spec.min_children == 1 else "children"
-            self.err(pointer, f"'{kind}' needs at least {spec.min_children} {noun}, got {len(value)}")
+            self.err(pointer, f"'{kind}' needs at least {spec.min_children} {spec.child_noun}, got {len(value)}")
         moves: Moves = {}
         for index, child in enumerate(value):
             found = self.node(child, pointer + (index,), depth + 1)
             for name, where in found.items():
-                if name in moves and spec.kind is not reg.NodeKind.OR:
+                if name in moves and not spec.alternatives:
                     line = self.doc.where(moves[name]).line
                     self.err(where, f"instance '{name}' is moved twice (also at line {line}); an instance is moved"
                                     " at most once, unless the moves are alternatives of an 'or'")

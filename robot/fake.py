@@ -18,13 +18,13 @@ import random
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
+from htask.core.failures import SCRIPTED_FAILURE, UNREACHABLE
 from htask.recipes.team import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
 
 BASE_S = 2.0
 VARIANT_S = {"place": 3.0, "pour": 4.0}
 DEFAULT_VARIANT_S = 3.0
 
-SCRIPTED_FAILURE = "scripted_failure"
 
 
 def robot_names(count: int) -> tuple[str, ...]:
@@ -163,13 +163,13 @@ class FakeTeam:
         if entry is None and self._policy is not None:
             outcome = self._policy.outcome(robot, action, attempt)
             if not self._policy.feasible(robot, action):
-                outcome = ActionOutcome(False, outcome.duration_s, "unreachable")
+                outcome = ActionOutcome(False, outcome.duration_s, UNREACHABLE)
         elif entry is None:
             outcome = ActionOutcome(True, model_duration(action))
         else:
             duration = entry.duration_s if entry.duration_s is not None else model_duration(action)
             if not self._feasible(robot, action, entry):
-                outcome = ActionOutcome(False, duration, "unreachable")
+                outcome = ActionOutcome(False, duration, UNREACHABLE)
             else:
                 outcome = ActionOutcome(entry.success, duration, None if entry.success else entry.failure)
         self._running[robot] = (action, self._now, self._now + outcome.duration_s, outcome)

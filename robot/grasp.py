@@ -47,6 +47,7 @@ from typing import TYPE_CHECKING, Sequence
 import numpy as np
 
 from htask.core.errors import GraspSlipped, RobotError
+from htask.core.failures import SLIPPED
 
 if TYPE_CHECKING:
     from htask.robot.world import World
@@ -80,7 +81,7 @@ class Grasp:
 class NoGrasp(RobotError):
     """Closing the gripper did not produce a grasp (nothing between the fingers, or off target)."""
 
-    kind = "slipped"
+    kind = SLIPPED
 
 
 def _relative_pose(world: "World", side: str, body: int) -> tuple[np.ndarray, np.ndarray]:

@@ -24,8 +24,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from htask.core.errors import RobotError
+from htask.core.failures import IK_FAILED
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, JointLimits
-from htask.robot.trajectory import CONTROL_RATE_HZ, SampledTrajectory
+from htask.core.rates import CONTROL_RATE_HZ
+from htask.robot.trajectory import SampledTrajectory
 
 ONLINE_MARGIN = 0.99
 """Ruckig meets its limits exactly; 1 % keeps round-off from counting as a violation."""
@@ -34,7 +36,7 @@ ONLINE_MARGIN = 0.99
 class OnlineMoveFailed(RobotError):
     """Ruckig rejected the input (a target outside the limits, or an internal error)."""
 
-    kind = "ik_failed"
+    kind = IK_FAILED
 
 
 @dataclass(frozen=True)

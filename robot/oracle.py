@@ -38,7 +38,7 @@ from typing import TYPE_CHECKING, Iterable
 
 import numpy as np
 
-from htask.core.failures import Disturbed, KnockedOver, Misplaced
+from htask.core.errors import Disturbed, KnockedOver, Misplaced
 
 if TYPE_CHECKING:
     from htask.recipes.scene import SceneObject

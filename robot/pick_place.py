@@ -50,8 +50,9 @@ from typing import TYPE_CHECKING, Callable, Generator, Sequence
 
 import numpy as np
 
-from htask.core.errors import IKFailed, ObjectNotFound, RobotError, Unreachable
-from htask.core.failures import ObjectMoved
+from htask.core.errors import IKFailed, ObjectMoved, ObjectNotFound, RobotError, Unreachable
+from htask.core.failures import UNREACHABLE
+from htask.core.rates import CONTROL_RATE_HZ
 from htask.recipes.scene import SceneObject
 from htask.robot import grasp as grasping
 from htask.robot import kinematics as kin
@@ -87,7 +88,7 @@ CLOSE_LOOK_STEPS = 12
 RETARGET_THRESHOLD_M = 0.004
 FOLLOW_LIMIT_M = 0.03
 """The approach follows a moved object this far from where it was planned; beyond, the arm stops, looks again
-from home and plans anew (:class:`htask.core.failures.ObjectMoved`): chasing it farther pushed it away."""
+from home and plans anew (:class:`htask.core.errors.ObjectMoved`): chasing it farther pushed it away."""
 MOVED_M = 0.015
 """A hand sighting this far from the running mean means the object was moved (noise is 1.5 mm)."""
 SETTLE_STEPS = 60
@@ -100,7 +101,7 @@ COLLISION_MARGIN_M = 0.005
 class PlanningFailed(RobotError):
     """A free-space segment would hit the table or an object."""
 
-    kind = "unreachable"
+    kind = UNREACHABLE
 
 
 @dataclass(frozen=True)
@@ -187,9 +188,9 @@ class ActionPlan:
     def duration_s(self) -> float:
         steps = (self.to_hover.traj.duration_s + self.descend.traj.duration_s + self.approach_duration_s
                  + sum(s.traj.duration_s for s in self.after_grasp + self.after_release))
-        extra = (GRASP_SETTLE_STEPS + grasping.CLOSE_STEPS + grasping.OPEN_STEPS + SETTLE_STEPS) / 240.0
+        extra = (GRASP_SETTLE_STEPS + grasping.CLOSE_STEPS + grasping.OPEN_STEPS + SETTLE_STEPS) / CONTROL_RATE_HZ
         if self.pour_segments is not None:
-            extra += POUR_HOLD_STEPS / 240.0
+            extra += POUR_HOLD_STEPS / CONTROL_RATE_HZ
         return steps + extra
 
 

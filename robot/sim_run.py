@@ -68,21 +68,23 @@ def _poses(world: "World") -> dict[str, np.ndarray]:
 def precheck(node: "TaskNode", team: "SimTeam") -> "tuple[PickAndPlace, RobotError] | None":
     """The action (and why) that makes every way of doing ``node`` infeasible from the start, or None.
 
-    THEN and AND need every child, an OR one alternative (its first
-    alternative's blocker is reported when none works).  Asked before anything
+    A node needs as many children as its registry entry says (THEN and AND
+    every child, an OR one alternative); when too few can work, the first
+    blocker is reported.  Asked before anything
     moves, so a skill whose every plan needs an unreachable object fails
     before it picks up anything else.  It checks the objects only (sighting,
     reach and IK at the grasp, either arm): destinations may still move.
     """
-    from htask.recipes.tree import NodeKind
+    from htask.recipes.registry import COMPOSITE_BY_KIND
 
     if node.action is not None:
         error = team.grasp_error(node.action)
         return None if error is None else (node.action, error)
     blockers = [precheck(child, team) for child in node.children]
-    if node.kind is NodeKind.OR:
-        return None if any(b is None for b in blockers) else next((b for b in blockers if b is not None), None)
-    return next((b for b in blockers if b is not None), None)
+    workable = sum(1 for b in blockers if b is None)
+    if workable >= COMPOSITE_BY_KIND[node.kind.value].required(len(blockers)):
+        return None
+    return next(b for b in blockers if b is not None)
 
 
 def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scene: "Scene", *, robots: int = 2,

@@ -50,8 +50,9 @@ from typing import TYPE_CHECKING, Generator, Sequence
 
 import numpy as np
 
-from htask.core.errors import ObjectNotFound, RobotError, StepLimitExceeded
-from htask.core.failures import Disturbed, failure_kind
+from htask.core.errors import Disturbed, ObjectNotFound, RobotError, StepLimitExceeded
+from htask.core.failures import UNREACHABLE, failure_kind
+from htask.core.rates import CONTROL_RATE_HZ, STEPS_PER_SECOND
 from htask.robot import kinematics as kin
 from htask.robot.faults import Fault, FaultSchedule
 from htask.recipes.team import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
@@ -233,8 +234,8 @@ class SimTeam:
         for robot in self._robots:
             cached = self._plans.get((robot, action.node_id))
             if cached is not None and isinstance(cached[1], RobotError):
-                return failure_kind(cached[1].kind) or "unreachable", str(cached[1])
-        return "unreachable", f"no arm can plan {action.obj}"
+                return failure_kind(cached[1].kind) or UNREACHABLE, str(cached[1])
+        return UNREACHABLE, f"no arm can plan {action.obj}"
 
     def grasp_error(self, action: PickAndPlace) -> RobotError | None:
         """Why no arm can see and reach ``action``'s object from here (None: some arm can; moves nothing).
@@ -254,7 +255,7 @@ class SimTeam:
 
     def refuse(self, kind: str, message: str) -> None:
         """From now on every action is infeasible with this reason (the pre-start check failed)."""
-        self._refused = (failure_kind(kind) or "unreachable", message)
+        self._refused = (failure_kind(kind) or UNREACHABLE, message)
 
     def begin(self, robot: str, action: PickAndPlace) -> None:
         if robot not in self._robots:
@@ -270,7 +271,7 @@ class SimTeam:
                                             ActionOutcome(False, 0.0, exc.kind, str(exc)))
             return
         self._plans.pop((robot, action.node_id), None)
-        budget = int(plan.duration_s * 240 * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
+        budget = int(plan.duration_s * CONTROL_RATE_HZ * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
         ctx = self.contexts[plan.side]
         self.plans_used.append(plan)
         program = execute(ctx, plan, self._gate, self._notifier(action))
@@ -306,7 +307,7 @@ class SimTeam:
 
     def settle_motions(self) -> None:
         """Play the team-driven motions (go home, unpark) to their end (after the last action)."""
-        for _ in range(240 * 30):
+        for _ in range(STEPS_PER_SECOND * 30):
             if not self._motions:
                 return
             self._tick_motions()
@@ -373,7 +374,7 @@ class SimTeam:
         if run.action.variant == "pour":
             verdict.details["pour"] = run.pour
             if verdict.success and (run.pour is None or not run.pour["over_cup"]):
-                from htask.core.failures import Misplaced
+                from htask.core.errors import Misplaced
 
                 exc = Misplaced(f"{run.action.obj} was not tilted over {run.action.destination} when it poured"
                                 if run.pour is not None else f"{run.action.obj} never reached the pour")
@@ -428,7 +429,7 @@ class SimTeam:
         run.plan = plan
         run.before = self.world.oracle.positions((run.action.obj,) + plan.keep_still)
         self.plans_used.append(plan)
-        run.budget_steps += int(plan.duration_s * 240 * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
+        run.budget_steps += int(plan.duration_s * CONTROL_RATE_HZ * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
         outcome = yield from execute(self.contexts[plan.side], plan, self._gate, self._notifier(run.action))
         outcome.details["retries"] = run.retries
         outcome.details["first_failure"] = run.first_failure
@@ -487,12 +488,12 @@ class SimTeam:
         history = self.world._kinematic[side].received
         if len(history) < 2:
             return [], []
-        v = (np.asarray(history[0], dtype=float) - np.asarray(history[1], dtype=float)) * 240.0
+        v = (np.asarray(history[0], dtype=float) - np.asarray(history[1], dtype=float)) * CONTROL_RATE_HZ
         if float(np.abs(v).max()) < 1e-6:
             return [], []
         duration = float(np.max(np.abs(v) / (0.9 * BAXTER_ARM_LIMITS.acceleration)))
-        steps = max(1, int(np.ceil(duration * 240.0)))
-        t = np.minimum(np.arange(1, steps + 1) / 240.0, duration)[:, None]
+        steps = max(1, int(np.ceil(duration * CONTROL_RATE_HZ)))
+        t = np.minimum(np.arange(1, steps + 1) / CONTROL_RATE_HZ, duration)[:, None]
         qs = q[None, :] + v[None, :] * t - 0.5 * (v[None, :] / duration) * t * t
         qs = np.clip(qs, BAXTER_ARM_LIMITS.lower, BAXTER_ARM_LIMITS.upper)
         qds = v[None, :] * (1.0 - t / duration)
@@ -736,13 +737,13 @@ class SimTeam:
         for side in kin.SIDES:
             history = self.world._kinematic[side].received
             if len(history) == 2:
-                rates.append(np.abs(np.array(history[0]) - np.array(history[1])) * 240.0)
+                rates.append(np.abs(np.array(history[0]) - np.array(history[1])) * CONTROL_RATE_HZ)
             else:
                 rates.append(BAXTER_ARM_LIMITS.velocity.copy())  # unknown: assume the worst
         room = gaps - PROXIMITY_MARGIN_M
         best = 0
         for k in (2, 4, 8, 16, 32):
-            t = k / 240.0
+            t = k / CONTROL_RATE_HZ
             moves = []
             for mask, rate in zip(masks, rates):
                 turn = np.minimum(rate * t + 0.5 * BAXTER_ARM_LIMITS.acceleration * t * t,
@@ -847,7 +848,7 @@ def _same_place(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
 
 
 class _OtherHalf(RobotError):
-    kind = "unreachable"
+    kind = UNREACHABLE
 
 
 def robot_arm(robot: str, outcome: ActionOutcome) -> str:

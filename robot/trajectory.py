@@ -55,9 +55,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from htask.core.errors import RobotError
+from htask.core.failures import IK_FAILED
+from htask.core.rates import CONTROL_RATE_HZ
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, JointLimits, check_samples
 
-CONTROL_RATE_HZ = 240.0
 PARAMETRIZER = "ParametrizeConstAccel"
 DEFAULT_MARGIN = 0.95
 GRID_MAX_ERROR = 5e-4
@@ -74,7 +75,7 @@ _CONSTRAINTS: dict[tuple[int, float], tuple[JointLimits, list]] = {}
 class TrajectoryFailed(RobotError):
     """TOPP-RA found no feasible timing (should not happen for rest-to-rest paths within limits)."""
 
-    kind = "ik_failed"
+    kind = IK_FAILED
 
 
 @dataclass(frozen=True)

@@ -99,6 +99,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from htask.core.rates import STEPS_PER_SECOND, TIME_STEP_S
 from htask.recipes.scene import Scene, SceneObject
 from htask.robot import kinematics as kin
 from htask.robot.limits_check import BAXTER_ARM_LIMITS
@@ -106,7 +107,7 @@ from htask.robot.urdf_frames import merged_frames
 from htask.robot.oracle import Oracle
 
 URDF_PATH = Path(__file__).resolve().parent / "urdf" / "baxter.urdf"
-TIME_STEP = 1.0 / 240.0
+TIME_STEP = TIME_STEP_S
 GRAVITY = -9.81
 TABLE_THICKNESS = 0.04
 TABLE_LEG = 0.05
@@ -479,7 +480,7 @@ class World:
         self.received_worst["velocity"] = max(self.received_worst["velocity"], float(v))
         self.received_worst["acceleration"] = max(self.received_worst["acceleration"], float(acc))
 
-    def settle(self, steps: int = 240) -> None:
+    def settle(self, steps: int = STEPS_PER_SECOND) -> None:
         self.step(steps)
 
     def reset(self, arm_pose: str | None = None) -> None:

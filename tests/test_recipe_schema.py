@@ -51,8 +51,8 @@ def test_schema_follows_the_registry():
     schema = build_schema()
     defs = schema["$defs"]
     assert schema["$schema"] == "https://json-schema.org/draft/2020-12/schema"
-    assert [ref["$ref"].rsplit("/", 1)[1] for ref in defs["node"]["oneOf"]] == list(reg.NODE_KINDS)
-    for composite in reg.COMPOSITES:
+    assert [ref["$ref"].rsplit("/", 1)[1] for ref in defs["node"]["oneOf"]] == list(reg.node_kinds())
+    for composite in reg.composites():
         assert defs[composite.kind.value]["properties"][composite.kind.value]["minItems"] == composite.min_children
     for action in reg.ACTIONS:
         fields = defs[f"{action.kind.value}_fields"]

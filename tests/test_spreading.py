@@ -7,7 +7,8 @@ import pytest
 from htask.core.errors import UsageError
 from htask.recipes.events import ACTIVE, CLAIMED, COMMITTED, LEVEL, SKILL_NODE, STATE_FIELDS, Event
 from htask.recipes.loader import find_recipe
-from htask.recipes.spreading import Executor, FlatTree, leaf_potential
+from htask.recipes.behaviours import leaf_potential
+from htask.recipes.spreading import Executor, FlatTree
 from htask.recipes.synthetic import tree_from_spec
 from htask.robot.fake import FakeTeam, Scripted
 from htask.recipes.team import INFEASIBLE
