@@ -68,12 +68,12 @@ def lift_null(memory: Any, scorer: Any, word_terms: list[Any]) -> Any:
     """Lifts of random remarks (rows) against random objects (columns), as :meth:`Scorer.lifts` computes them."""
     import numpy as np
 
-    from htask.ontology import background, ppr, walk_scoring
+    from htask.ontology import background, ppr, ppr_profiles
 
     graph = ppr.load_graph(memory)
     yardstick = scorer.background()
     objects = background.random_objects(graph, NULL_OBJECTS, NULL_OBJECT_SEED)
-    walks = [w for w in walk_scoring.item_walks(memory, graph, [s for _, s in objects], persist=[False] * len(objects))
+    walks = [w for w in ppr_profiles.item_walks(memory, graph, [s for _, s in objects], persist=[False] * len(objects))
              if w is not None and w.norm > 0]
     fields = np.stack([w.field for w in walks], axis=1)
     norms = np.array([w.norm for w in walks])
@@ -84,7 +84,7 @@ def lift_null(memory: Any, scorer: Any, word_terms: list[Any]) -> Any:
         scorer.forget_row(term)
         if walk is None or walk.norm == 0:
             continue
-        cosines = (walk.mass @ fields[walk.nodes, :]) / (walk.norm * norms)  # walk_scoring.cosine, per column
+        cosines = (walk.mass @ fields[walk.nodes, :]) / (walk.norm * norms)  # ppr_profiles.cosine, per column
         word_base = yardstick.word_baseline(walk)
         rows.append([yardstick.lift(float(c), word_base, float(b)) for c, b in zip(cosines, bases)])
     return np.array(rows, dtype=float), len(walks)

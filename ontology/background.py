@@ -31,7 +31,7 @@ estimates, as for any word the robot hears.
 
 The samples are seeded and drawn from the walk graph itself: random *words*
 are WordNet lemmas (nouns, verbs, adjectives; alphabetic, lower case, at least
-three letters) weighted as :meth:`~htask.ontology.similarity.Scorer.seeds`
+three letters) weighted as :func:`~htask.ontology.measures.walk_seeds`
 weights any word; random *objects* are nouns made the way ``objects.ttl``
 makes an object - the noun's most often tagged sense, plus its ConceptNet
 concept on a store that has ConceptNet (then only nouns that have one are
@@ -42,7 +42,6 @@ store's cache directory, keyed by its manifest.
 from __future__ import annotations
 
 import json
-import os
 import random
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -51,16 +50,17 @@ from typing import TYPE_CHECKING
 
 from htask.core import progress
 from htask.ontology import vocab
+from htask.ontology.cache import Memo, load_derived, read_arrays, write_arrays
 
 if TYPE_CHECKING:  # pragma: no cover
     import numpy as np
 
     from htask.ontology.ppr import WalkGraph
     from htask.ontology.store import SemanticMemory
-    from htask.ontology.walk_scoring import ItemWalk, WordWalk
+    from htask.ontology.ppr_profiles import ItemWalk, WordWalk
 
 BACKGROUND_FORMAT = 1
-"""Bump when the samples or the way a word is seeded (:meth:`Scorer.seeds`) change: cached backgrounds are then stale."""
+"""Bump when the samples or the way a word is seeded (:func:`~htask.ontology.measures.walk_seeds`) change: cached backgrounds are then stale."""
 OBJECT_SAMPLE = 2000
 WORD_SAMPLE = 1000
 OBJECT_SEED = 1214
@@ -160,7 +160,7 @@ def margins(graph: WalkGraph, object_seeds: list[dict[str, float]], word_seeds: 
     """The background of given samples: s̄ and v̄ from each sample's pushed walk norm, then one walk and one field."""
     import numpy as np
 
-    from htask.ontology.walk_scoring import word_walk
+    from htask.ontology.ppr_profiles import word_walk
 
     def mean_of(samples: list[dict[str, float]]) -> tuple[np.ndarray, int]:
         total, count = np.zeros(graph.size), 0
@@ -180,23 +180,19 @@ def margins(graph: WalkGraph, object_seeds: list[dict[str, float]], word_seeds: 
     return Background(object_field, nodes, mass, float(mass @ object_field[nodes]), drawn, heard)
 
 
-_LOADED: dict[Path, Background] = {}
+_MEMO: Memo[Background] = Memo()
 """Backgrounds read in this process, by cache file (the file's name carries the store's key)."""
 
 
 def load_background(memory: SemanticMemory, graph: WalkGraph,
                     seeds_of: Callable[[str], dict[str, float]]) -> Background:
     """The store's background: from this process, the disk cache, or computed (seconds) and cached."""
-    path = cache_file(memory)
-    found = _LOADED.get(path)
-    if found is None:
-        found = _read(path)
-        if found is None or found.object_field.shape[0] != graph.size:
-            with progress.stage("chance background (once per store)"):
-                found = compute_background(graph, seeds_of)
-            _write(found, path)
-        _LOADED[path] = found
-    return found
+    def build() -> Background:
+        with progress.stage("chance background (once per store)"):
+            return compute_background(graph, seeds_of)
+
+    return load_derived(memory, cache_file(memory), _read, build, _write, memo=_MEMO,
+                        usable=lambda found: found.object_field.shape[0] == graph.size)
 
 
 def cache_file(memory: SemanticMemory) -> Path:
@@ -210,24 +206,16 @@ def cache_file(memory: SemanticMemory) -> Path:
                                      BACKGROUND_FORMAT)
 
 
-def _read(path: Path) -> Background | None:
-    import numpy as np
+_FIELDS = ("object_field", "word_nodes", "word_mass", "grand", "objects", "words")
 
-    if not path.exists():
+
+def _read(path: Path) -> Background | None:
+    a = read_arrays(path, _FIELDS)
+    if a is None:
         return None
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            return Background(data["object_field"], data["word_nodes"], data["word_mass"], float(data["grand"]),
-                              int(data["objects"]), int(data["words"]))
-    except (OSError, ValueError, KeyError):
-        return None
+    return Background(a["object_field"], a["word_nodes"], a["word_mass"], float(a["grand"]),
+                      int(a["objects"]), int(a["words"]))
 
 
 def _write(found: Background, path: Path) -> None:
-    import numpy as np
-
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.npz")
-    np.savez(tmp, object_field=found.object_field, word_nodes=found.word_nodes, word_mass=found.word_mass,
-             grand=np.array(found.grand), objects=np.array(found.objects), words=np.array(found.words))
-    os.replace(tmp, path)
+    write_arrays(path, {name: getattr(found, name) for name in _FIELDS})

@@ -127,16 +127,17 @@ def understand(
         pairs.extend(ScoredPair(word.lemma, item, best_row[item]) for item in items)
     choice_pairs = pairs
     lifts: dict[str, float | None] = {}
-    if scorer.measure == "ppr" and chosen_terms:
-        # A walk can start from the whole remark at once (UKB's context
-        # personalisation): each content word's terms share one word's mass, so
-        # a generic verb ("make") cannot outvote the word that carries the need.
-        seeds: dict[Any, float] = {}
-        for word in analysis.words:
-            for text in word.terms:
-                term = word_terms[text]
-                seeds[term] = seeds.get(term, 0.0) + 1.0 / (len(word.terms) * len(analysis.words))
-        walk = scorer.context_walk(seeds)
+    # A walk can start from the whole remark at once (UKB's context personalisation):
+    # each content word's terms share one word's mass, so a generic verb ("make")
+    # cannot outvote the word that carries the need.  The set measures have no such
+    # profile (context_walk gives None) and choose over the per-word pairs.
+    seeds: dict[Any, float] = {}
+    for word in analysis.words:
+        for text in word.terms:
+            term = word_terms[text]
+            seeds[term] = seeds.get(term, 0.0) + 1.0 / (len(word.terms) * len(analysis.words))
+    walk = scorer.context_walk(seeds) if chosen_terms else None
+    if walk is not None:
         row = scorer.scores(walk, item_terms)
         choice_pairs = [ScoredPair(CONTEXT_WORD, name, row[term.text]) for name, term in zip(items, item_terms)]
         pairs.extend(choice_pairs)

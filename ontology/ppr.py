@@ -29,7 +29,6 @@ in well under a second.
 
 from __future__ import annotations
 
-import os
 import re
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
@@ -38,6 +37,7 @@ from typing import TYPE_CHECKING, Any
 
 from htask.core import progress
 from htask.ontology import relations, vocab
+from htask.ontology.cache import Memo, load_derived, read_array_folder, write_array_folder
 from htask.ontology.node_index import NodeIndex
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -232,9 +232,8 @@ class WalkGraph:
         return nodes, values
 
 
-_LOADED: dict[Path, WalkGraph] = {}
-"""The graph last loaded in this process, by cache file: a file never changes once written (its name
-carries the store's manifest key), so a process that opens the same store again need not reread it."""
+_MEMO: Memo[WalkGraph] = Memo(keep=1)
+"""The graph last loaded in this process: one at a time, they are large."""
 
 
 def cache_file(memory: SemanticMemory) -> Path:
@@ -243,22 +242,12 @@ def cache_file(memory: SemanticMemory) -> Path:
 
 
 def load_graph(memory: SemanticMemory) -> WalkGraph:
-    """The walk graph of ``memory``: from the per-process cache, the disk cache, or built."""
-    cached = memory.cache.get("ppr.graph")
-    if cached is not None:
-        return cached
-    path = cache_file(memory)
-    graph = _LOADED.get(path)
-    if graph is None:
-        graph = _read(path) if path.exists() else None
-        if graph is None:
-            with progress.stage("walk graph (once per store)"):
-                graph = build_graph(memory)
-            _write(graph, path)
-        _LOADED.clear()  # one graph per process at a time: they are large
-        _LOADED[path] = graph
-    memory.cache["ppr.graph"] = graph
-    return graph
+    """The walk graph of ``memory``: from the open store, this process, the disk cache, or built."""
+    def build() -> WalkGraph:
+        with progress.stage("walk graph (once per store)"):
+            return build_graph(memory)
+
+    return load_derived(memory, cache_file(memory), _read, build, _write, name="ppr.graph", memo=_MEMO)
 
 
 _ARRAYS = ("data", "indices", "indptr", "shape", "names_blob", "names_offsets", "names_order",
@@ -267,14 +256,15 @@ _ARRAYS = ("data", "indices", "indptr", "shape", "names_blob", "names_offsets", 
 
 def _read(path: Path) -> WalkGraph | None:
     """The graph from its cache folder, memory-mapped: pages are read as a remark touches them."""
-    import numpy as np
     import scipy.sparse as sp
 
+    a = read_array_folder(path, _ARRAYS)
+    if a is None:
+        return None
     try:
-        a = {name: np.load(path / f"{name}.npy", mmap_mode="r", allow_pickle=False) for name in _ARRAYS}
         matrix = sp.csr_matrix((a["data"], a["indices"], a["indptr"]), shape=tuple(int(n) for n in a["shape"]),
                                copy=False)
-    except (OSError, ValueError, KeyError):
+    except ValueError:
         return None
     index = NodeIndex(a["names_blob"], a["names_offsets"], a["names_order"])
     senses = (a["sense_indptr"], a["sense_synsets"], a["sense_counts"])
@@ -284,27 +274,16 @@ def _read(path: Path) -> WalkGraph | None:
 
 
 def _write(graph: WalkGraph, path: Path) -> None:
-    """One ``.npy`` per array in a folder, written aside and renamed into place whole."""
-    import shutil
-
+    """One ``.npy`` per array in a folder (:func:`htask.ontology.cache.write_array_folder`)."""
     import numpy as np
 
-    path.parent.mkdir(parents=True, exist_ok=True)
     index = graph.index if isinstance(graph.index, NodeIndex) else NodeIndex.from_names(_names_in_order(graph.index))
     m = graph.spread
     assert graph.senses is not None
-    arrays = {"data": m.data, "indices": m.indices, "indptr": m.indptr, "shape": np.array(m.shape),
-              "names_blob": index.blob, "names_offsets": index.offsets, "names_order": index.order,
-              "sense_indptr": graph.senses[0], "sense_synsets": graph.senses[1], "sense_counts": graph.senses[2]}
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir()
-    for name, array in arrays.items():
-        np.save(tmp / f"{name}.npy", np.asarray(array), allow_pickle=False)
-    try:
-        os.replace(tmp, path)
-    except OSError:  # another process wrote the same graph first
-        shutil.rmtree(tmp, ignore_errors=True)
+    write_array_folder(path, {
+        "data": m.data, "indices": m.indices, "indptr": m.indptr, "shape": np.array(m.shape),
+        "names_blob": index.blob, "names_offsets": index.offsets, "names_order": index.order,
+        "sense_indptr": graph.senses[0], "sense_synsets": graph.senses[1], "sense_counts": graph.senses[2]})
 
 
 def _names_in_order(index: Mapping[str, int]) -> list[str]:

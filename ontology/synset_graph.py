@@ -15,9 +15,6 @@ and only used for local stores (SPARQL endpoints keep the query path).
 
 from __future__ import annotations
 
-import os
-import tempfile
-import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -25,6 +22,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from htask.ontology import vocab
+from htask.ontology.cache import load_derived, read_arrays, write_arrays
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.store import SemanticMemory
@@ -96,40 +94,24 @@ def cache_file(memory: "SemanticMemory") -> Path:
 
 
 def _write(graph: SynsetGraph, path: Path) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".synsets-", suffix=".npz", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            np.savez(handle, iris=np.array("\n".join(graph.iris)), predicates=np.array("\n".join(graph.predicates)),
-                     indptr=graph.indptr, targets=graph.targets, kinds=graph.kinds)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_arrays(path, {"iris": np.array("\n".join(graph.iris)), "predicates": np.array("\n".join(graph.predicates)),
+                        "indptr": graph.indptr, "targets": graph.targets, "kinds": graph.kinds})
 
 
 def _read(path: Path) -> SynsetGraph | None:
-    try:
-        with np.load(path) as data:
-            iris = tuple(str(data["iris"]).split("\n"))
-            predicates = tuple(str(data["predicates"]).split("\n"))
-            graph = SynsetGraph(iris, {iri: i for i, iri in enumerate(iris)}, predicates,
-                                data["indptr"], data["targets"], data["kinds"])
-    except (OSError, ValueError, KeyError, zipfile.BadZipFile):
+    data = read_arrays(path, ("iris", "predicates", "indptr", "targets", "kinds"))
+    if data is None:
         return None  # unreadable cache: rebuilt from the store
+    iris = tuple(str(data["iris"]).split("\n"))
+    predicates = tuple(str(data["predicates"]).split("\n"))
+    graph = SynsetGraph(iris, {iri: i for i, iri in enumerate(iris)}, predicates,
+                        data["indptr"], data["targets"], data["kinds"])
     return graph if len(graph.indptr) == len(iris) + 1 else None
 
 
 def load(memory: "SemanticMemory", synset_predicates: frozenset[str],
          sense_predicates: frozenset[str]) -> SynsetGraph:
-    """The graph of ``memory``: from this process, the disk cache, or built from the store."""
-    cached = memory.cache.get("synset.graph")
-    if cached is not None:
-        return cached
-    path = cache_file(memory)
-    graph = _read(path) if path.exists() else None
-    if graph is None or set(graph.predicates) != synset_predicates | sense_predicates:
-        graph = build(memory, synset_predicates, sense_predicates)
-        _write(graph, path)
-    memory.cache["synset.graph"] = graph
-    return graph
+    """The graph of ``memory``: from the open store, the disk cache, or built from the store."""
+    return load_derived(memory, cache_file(memory), _read,
+                        lambda: build(memory, synset_predicates, sense_predicates), _write, name="synset.graph",
+                        usable=lambda graph: set(graph.predicates) == synset_predicates | sense_predicates)

@@ -121,19 +121,19 @@ def test_push_under_estimates_the_walk_and_converges_to_its_norm(seed: int, epsi
 
 
 def test_word_walk_cosine_matches_the_full_walks() -> None:
-    from htask.ontology import walk_scoring
+    from htask.ontology import ppr_profiles
 
     g = _random_graph(80, 0.05, 1)
     word_seeds, item_seeds = {"2": 3.0, "9": 1.0}, {"40": 1.0}
-    [item] = walk_scoring.item_walks(None, g, [item_seeds], persist=[False])  # type: ignore[arg-type]
-    word = walk_scoring.word_walk(g, word_seeds)
+    [item] = ppr_profiles.item_walks(None, g, [item_seeds], persist=[False])  # type: ignore[arg-type]
+    word = ppr_profiles.word_walk(g, word_seeds)
     exact = cosine(g.personalized(word_seeds), g.personalized(item_seeds))
-    assert walk_scoring.cosine(word, item) == pytest.approx(exact, rel=0.02)  # only the word's norm is pushed
-    both = walk_scoring.combine([(1.0, word), (1.0, walk_scoring.word_walk(g, {"50": 1.0}))])
-    joint = walk_scoring.word_walk(g, {"2": 0.375, "9": 0.125, "50": 0.5})
+    assert ppr_profiles.cosine(word, item) == pytest.approx(exact, rel=0.02)  # only the word's norm is pushed
+    both = ppr_profiles.combine([(1.0, word), (1.0, ppr_profiles.word_walk(g, {"50": 1.0}))])
+    joint = ppr_profiles.word_walk(g, {"2": 0.375, "9": 0.125, "50": 0.5})
     assert np.allclose(both.mass, joint.mass) and set(both.nodes.tolist()) == set(joint.nodes.tolist())
-    assert walk_scoring.cosine(both, item) == pytest.approx(walk_scoring.cosine(joint, item), rel=0.02)
-    assert walk_scoring.word_walk(g, {"nowhere": 1.0}) is None and walk_scoring.cosine(None, item) is None
+    assert ppr_profiles.cosine(both, item) == pytest.approx(ppr_profiles.cosine(joint, item), rel=0.02)
+    assert ppr_profiles.word_walk(g, {"nowhere": 1.0}) is None and ppr_profiles.cosine(None, item) is None
 
 
 @pytest.mark.slow
@@ -159,23 +159,23 @@ def test_ppr_scores_are_the_cosines_of_full_walks_on_wordnet(wordnet_store) -> N
 
 def test_background_margins_are_the_mean_cosines_of_their_samples() -> None:
     """The lift's margins need no walk per sample: they equal the averages they stand for (linearity)."""
-    from htask.ontology import background, walk_scoring
+    from htask.ontology import background, ppr_profiles
 
     g = _random_graph(90, 0.05, 4)
     objects = [{str(n): 1.0} for n in (3, 17, 30, 44, 61)] + [{"70": 0.5, "71": 0.5}]
     words = [{str(n): 1.0} for n in (5, 12, 50)] + [{"80": 2.0, "81": 1.0}]
     bg = background.margins(g, objects, words)
     assert (bg.objects, bg.words) == (6, 4)
-    object_walks = walk_scoring.item_walks(None, g, objects, persist=[False] * len(objects))  # type: ignore[arg-type]
-    word_walks = [walk_scoring.word_walk(g, w) for w in words]
-    probe = walk_scoring.word_walk(g, {"9": 1.0, "33": 1.0})
+    object_walks = ppr_profiles.item_walks(None, g, objects, persist=[False] * len(objects))  # type: ignore[arg-type]
+    word_walks = [ppr_profiles.word_walk(g, w) for w in words]
+    probe = ppr_profiles.word_walk(g, {"9": 1.0, "33": 1.0})
     # a remark's margin: its mean cosine with the objects (the objects' norms are pushed there, exact here)
-    mean_cos = np.mean([walk_scoring.cosine(probe, o) * o.norm / walk_scoring.word_walk(g, s).norm
+    mean_cos = np.mean([ppr_profiles.cosine(probe, o) * o.norm / ppr_profiles.word_walk(g, s).norm
                         for o, s in zip(object_walks, objects)])
     assert bg.word_baseline(probe) == pytest.approx(mean_cos, rel=1e-4)
     # an object's margin: its mean cosine with the words
     item = object_walks[0]
-    assert bg.item_baseline(item) == pytest.approx(np.mean([walk_scoring.cosine(w, item) for w in word_walks]), rel=1e-4)
+    assert bg.item_baseline(item) == pytest.approx(np.mean([ppr_profiles.cosine(w, item) for w in word_walks]), rel=1e-4)
     # the grand mean is the words' mean margin
     assert bg.grand == pytest.approx(np.mean([bg.word_baseline(w) for w in word_walks]), rel=1e-4)
     # a pair exactly as related as its margins predict has lift 1

@@ -23,12 +23,12 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from htask.core import progress
+from htask.ontology.cache import read_arrays, write_arrays
 
 if TYPE_CHECKING:  # pragma: no cover
     import numpy as np
@@ -149,21 +149,9 @@ def _path(memory: SemanticMemory, seeds: dict[str, float]) -> Path:
 
 
 def _read(path: Path) -> ItemWalk | None:
-    import numpy as np
-
-    if not path.exists():
-        return None
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            return ItemWalk(data["field"], float(data["norm"]))
-    except (OSError, ValueError, KeyError):
-        return None
+    arrays = read_arrays(path, ("field", "norm"))
+    return None if arrays is None else ItemWalk(arrays["field"], float(arrays["norm"]))
 
 
 def _write(item: ItemWalk, path: Path) -> None:
-    import numpy as np
-
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.npz")
-    np.savez(tmp, field=item.field, norm=np.array(item.norm))
-    os.replace(tmp, path)
+    write_arrays(path, {"field": item.field, "norm": item.norm})
