@@ -55,15 +55,11 @@ def write_arrays(path: Path, arrays: Mapping[str, Any]) -> None:
     """Write ``arrays`` as one ``.npz`` at ``path``, whole or not at all."""
     import numpy as np
 
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = _temporary(path)
-    try:
+    def write(tmp: Path) -> None:
         with open(tmp, "wb") as handle:
             np.savez(handle, **{name: np.asarray(array) for name, array in arrays.items()})
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+
+    _write_whole(path, write)
 
 
 def read_array_folder(path: Path, names: Sequence[str]) -> dict[str, np.ndarray] | None:
@@ -80,16 +76,39 @@ def write_array_folder(path: Path, arrays: Mapping[str, Any]) -> None:
     """Write ``arrays`` as a folder of ``.npy`` files at ``path``, renamed into place whole."""
     import numpy as np
 
+    def write(tmp: Path) -> None:
+        tmp.mkdir()
+        for name, array in arrays.items():
+            np.save(tmp / f"{name}.npy", np.asarray(array), allow_pickle=False)
+
+    _write_whole(path, write)
+
+
+def _write_whole(path: Path, write: Callable[[Path], None]) -> None:
+    """``write`` into a temporary beside ``path``, then rename it into place; on failure nothing is left.
+
+    A rename that fails because another process put the same cache there first
+    (a folder cannot replace a folder) leaves theirs: it holds the same data.
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = _temporary(path)
-    shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir()
-    for name, array in arrays.items():
-        np.save(tmp / f"{name}.npy", np.asarray(array), allow_pickle=False)
+    remove(tmp)
     try:
+        write(tmp)
         os.replace(tmp, path)
-    except OSError:  # another process wrote the same cache first
-        shutil.rmtree(tmp, ignore_errors=True)
+    except BaseException as exc:
+        remove(tmp)
+        if isinstance(exc, OSError) and path.exists():
+            return
+        raise
+
+
+def remove(path: Path) -> None:
+    """Delete a cache file or array folder (missing is fine)."""
+    if path.is_dir():
+        shutil.rmtree(path, ignore_errors=True)
+    else:
+        path.unlink(missing_ok=True)
 
 
 class Memo(Generic[T]):

@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from htask.core.locking import ExclusiveLock
+from htask.ontology.cache import remove
 
 FOLDERS = ("ppr", "neighbours")
 """The cache folders that hold derived files."""
@@ -117,15 +118,6 @@ def _size(path: Path) -> int:
     return path.stat().st_size
 
 
-def _remove(path: Path) -> None:
-    import shutil
-
-    if path.is_dir():
-        shutil.rmtree(path, ignore_errors=True)
-    else:
-        path.unlink(missing_ok=True)
-
-
 @dataclass
 class GarbageReport:
     kept: int = 0
@@ -160,7 +152,7 @@ def collect_garbage(*, dry_run: bool = False) -> GarbageReport:
                 report.freed_bytes += _size(path)
                 report.removed.append(str(path))
                 if not dry_run:
-                    _remove(path)
+                    remove(path)
         if not dry_run and alive != entries:
             _save(root, alive)
     return report

@@ -2,7 +2,7 @@
 
 The endpoint is read through rdflib's ``SPARQLStore``, so every caller keeps
 using ``memory.graph``; neighbourhoods switch to their SPARQL form (see
-:class:`htask.ontology.neighbours._SparqlAccess`).  Any SPARQL 1.1 server with
+:class:`htask.ontology.store_access.EndpointAccess`).  Any SPARQL 1.1 server with
 the store's data works; ``oxigraph serve-read-only --location <build>/oxigraph``
 serves a local store as it is, and :func:`export_for` writes the part of a store
 that given words' neighbourhoods read, for loading into a fresh server.
@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 
 from htask.core.errors import StoreError
 from htask.ontology import vocab
+from htask.ontology.store_access import local_db
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.neighbours import NeighbourhoodSpec
@@ -65,9 +66,9 @@ def export_for(
 
     from htask.ontology import neighbours
 
-    if memory.db is None:
+    db = local_db(memory)
+    if db is None:
         raise StoreError("export needs a local store")
-    db = memory.db
     spec = spec or neighbours.DEFAULT_SPEC
     n = ox.NamedNode
     p_word, p_synset = n(vocab.P_WORD), n(vocab.P_SYNSET)

@@ -31,6 +31,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
 from htask.ontology import relations, vocab
+from htask.ontology.store_access import local_db
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
@@ -146,10 +147,11 @@ class _Graph:
     def __init__(self, memory: SemanticMemory) -> None:
         import pyoxigraph as ox
 
-        if memory.db is None:
+        db = local_db(memory)
+        if db is None:
             raise ValueError("explanations need a local store")
         self.ox = ox
-        self.db = memory.db
+        self.db = db
         self.p_word = ox.NamedNode(vocab.P_WORD)
         self.p_synset = ox.NamedNode(vocab.P_SYNSET)
         self.p_subj = ox.NamedNode(vocab.P_EDGE_SUBJECT)
@@ -350,7 +352,7 @@ def explain(memory: SemanticMemory, understanding: Understanding, item: str | No
     target = item or understanding.choice.chosen_object
     if target is None:
         return Explanation(None, (), ("no object was chosen, so there is nothing to explain",))
-    if memory.db is None:
+    if local_db(memory) is None:
         return Explanation(target, (), ("explanations need a local store, not a SPARQL endpoint",))
     graph = _Graph(memory)
     seeds = item_seeds(memory, target)

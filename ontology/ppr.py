@@ -398,25 +398,7 @@ def _conceptnet_links(memory: SemanticMemory, link: Any) -> None:
 
 
 def _pairs(memory: SemanticMemory, predicate: str) -> Iterator[tuple[str, str]]:
-    """(subject, object) text of every triple with ``predicate``: Oxigraph patterns, or SPARQL on an endpoint.
+    """(subject, object) text of every triple with ``predicate``, from a local store or an endpoint alike."""
+    from htask.ontology.store_access import access
 
-    An endpoint is read in pages ordered by subject and object, so the graph
-    built from it is the one built from a local store with the same triples.
-    """
-    if memory.db is not None:
-        import pyoxigraph as ox
-
-        for q in memory.db.quads_for_pattern(None, ox.NamedNode(predicate), None, None):
-            yield q.subject.value, q.object.value
-        return
-    from rdflib import URIRef
-
-    page, offset = 200_000, 0
-    while True:
-        rows = list(memory.query(
-            f"SELECT ?s ?o WHERE {{ ?s ?p ?o }} ORDER BY ?s ?o LIMIT {page} OFFSET {offset}", {"p": URIRef(predicate)}))
-        for row in rows:
-            yield str(row.s), str(row.o)
-        if len(rows) < page:
-            return
-        offset += page
+    return access(memory).pairs(predicate)

@@ -7,21 +7,21 @@ from pathlib import Path
 
 import pytest
 
-from htask.ontology import neighbours, synset_graph
+from htask.ontology import store_access, synset_graph
 from htask.ontology.store import open_local
 
 
 @pytest.mark.slow
 def test_cached_graph_equals_the_store_queries_and_survives_a_reload(wordnet_store: Path) -> None:
     memory = open_local(wordnet_store)
-    access = neighbours._access(memory)
-    graph = synset_graph.load(memory, neighbours._SYNSET_PREDICATES, neighbours._SENSE_PREDICATES)
+    access = store_access.access(memory)
+    graph = synset_graph.load(memory, store_access.SYNSET_POINTERS, store_access.SENSE_POINTERS)
     assert len(graph.iris) > 100_000
     sample = random.Random(7).sample(graph.iris, 400)
     for synset in sample:
         assert set(graph.edges([synset])) == set(access.query_synset_edges([synset])), synset
     memory.cache.pop("synset.graph")
-    reloaded = synset_graph.load(memory, neighbours._SYNSET_PREDICATES, neighbours._SENSE_PREDICATES)
+    reloaded = synset_graph.load(memory, store_access.SYNSET_POINTERS, store_access.SENSE_POINTERS)
     assert synset_graph.cache_file(memory).exists()
     assert reloaded.iris == graph.iris
     assert (reloaded.targets == graph.targets).all() and (reloaded.kinds == graph.kinds).all()
