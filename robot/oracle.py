@@ -1,7 +1,7 @@
 """Ground truth, for judging only: true object poses, the verdict on an action, what moved.
 
 Why its own module (the ravens layout): the arm's action program
-(:mod:`htask.robot.pick_place`) decides from perception alone; whether it
+(:mod:`htask.robot.planning`, run by :mod:`htask.robot.execution`) decides from perception alone; whether it
 *succeeded* is a question about the true world state, asked here and nowhere
 else.  Before this the verdict measured the object against the target the
 robot itself had sighted (head-camera noise included), checked only the
@@ -60,22 +60,22 @@ class Oracle:
 
     def object_pose(self, instance: str) -> tuple[np.ndarray, np.ndarray]:
         """(position, quaternion xyzw) of an instance's body in the world frame; KeyError if absent."""
-        body = self._world._body_of_instance.get(instance)
+        body = self._world.bodies.body_of_instance.get(instance)
         if body is None:
             raise KeyError(instance)
         return self._world.object_pose(body)
 
     def pose_or_none(self, instance: str) -> tuple[np.ndarray, np.ndarray] | None:
         """Like :meth:`object_pose`, None for an instance no longer in the world."""
-        body = self._world._body_of_instance.get(instance)
+        body = self._world.bodies.body_of_instance.get(instance)
         return None if body is None else self._world.object_pose(body)
 
     def poses(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        return {name: self._world.object_pose(body) for name, body in self._world._body_of_instance.items()}
+        return {name: self._world.object_pose(body) for name, body in self._world.bodies.body_of_instance.items()}
 
     def positions(self, names: Iterable[str] | None = None) -> dict[str, np.ndarray]:
         """Centre positions of ``names`` (default: every object) that are still in the world."""
-        wanted = self._world._body_of_instance if names is None else names
+        wanted = self._world.bodies.body_of_instance if names is None else names
         out = {}
         for name in wanted:
             pose = self.pose_or_none(name)
@@ -85,7 +85,7 @@ class Oracle:
 
     def body(self, instance: str) -> int:
         """Body id of an instance (evaluation and tests only)."""
-        return self._world._body_of_instance[instance]
+        return self._world.bodies.body_of_instance[instance]
 
 
 @dataclass(frozen=True)

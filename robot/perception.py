@@ -132,8 +132,9 @@ class TagDetector:
         world = self.world
         cam_pos, cam_rot = self.pose()
         candidates = []
-        for body, tag in world._tags().items():
-            position, yaw = world._tag_pose(body)
+        tags = world.bodies
+        for body, tag in tags.tags().items():
+            position, yaw = tags.tag_pose(body)
             if self.in_view(position, cam_pos, cam_rot):
                 candidates.append((body, tag, position, yaw))
         if self.spec.occlusion and candidates:

@@ -65,7 +65,7 @@ class _Reach:
 
     def ok(self, obj: SceneObject, x: float, y: float, yaw_deg: float) -> bool:
         from htask.robot import kinematics as kin
-        from htask.robot.pick_place import CLEARANCE_M, HOVER_M, grasp_depth, grasp_yaws, gripper_yaw
+        from htask.robot.planning import CLEARANCE_M, HOVER_M, grasp_depth, grasp_yaws, gripper_yaw
 
         top = self.table_top + obj.height_m
         grasp = np.array([x, y, top - grasp_depth(obj)])

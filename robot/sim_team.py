@@ -57,7 +57,8 @@ from htask.robot import kinematics as kin
 from htask.robot.faults import Fault, FaultSchedule
 from htask.recipes.team import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, LimitMonitor
-from htask.robot.pick_place import ActionPlan, ArmContext, Planner, Sighting, execute
+from htask.robot.execution import execute
+from htask.robot.planning import ActionPlan, ArmContext, Planner, Sighting
 from htask.robot.trajectory import SampledTrajectory, time_parametrize
 
 if TYPE_CHECKING:
@@ -80,7 +81,7 @@ perception step: the pan is set, read and put back at once (the head carries no 
 
 
 def make_perceive(perception: "Perception", side: str):
-    """A :data:`~htask.robot.pick_place.Perceive` over the tag cameras.
+    """A :data:`~htask.robot.planning.Perceive` over the tag cameras.
 
     The requested camera is tried first; if it does not see the tag (an arm in
     the way), the other cameras are asked, nearest-arm hand camera first, and

@@ -6,11 +6,15 @@ so tests, benchmarks and two worlds in one process never share the global
 PyBullet connection (the ravens layout); its functions are bound to the
 client id once, which keeps the per-call overhead of the hot control loop low.
 
-Separation of concerns (issue 4): the world *simulates*; it does not tell the
-task code where objects are.  The body -> tag map is private and used only by
-:mod:`htask.robot.perception`; the rest of the code finds objects through tag
-detections.  Ground truth for scoring lives in :class:`htask.robot.oracle.Oracle`
-(``world.oracle``), which only evaluation code should read.
+Separation of concerns (issue 4): the world *builds and steps* the physics; it
+does not tell the task code where objects are.  Its parts live by job: the
+objects' bodies and their tags in :mod:`htask.robot.bodies` (``world.bodies``,
+the :class:`~htask.robot.bodies.TagSource` that :mod:`htask.robot.perception`
+reads through its public methods; the rest of the code finds objects through
+tag detections), collision queries in :mod:`htask.robot.collisions`, link and
+frame poses in :mod:`htask.robot.frames`.  Ground truth for scoring lives in
+:class:`htask.robot.oracle.Oracle` (``world.oracle``), which only evaluation
+code should read.
 
 Frames: world x, y equal Baxter's base x, y (the scene frame); Baxter's
 ``base`` frame is at world ``(0, 0, BASE_HEIGHT_M)``.  Use
@@ -90,7 +94,6 @@ objects, table, floor, robot body, other arm); ``in_collision(side, q, margin)``
 from __future__ import annotations
 
 import contextlib
-import math
 import os
 import sys
 from dataclasses import dataclass, field
@@ -104,6 +107,9 @@ from htask.recipes.scene import Scene, SceneObject
 from htask.robot import kinematics as kin
 from htask.robot.limits_check import BAXTER_ARM_LIMITS
 from htask.robot.urdf_frames import merged_frames
+from htask.robot import collisions, frames
+from htask.robot.bodies import Bodies
+from htask.robot.collisions import Proximity
 from htask.robot.oracle import Oracle
 
 URDF_PATH = Path(__file__).resolve().parent / "urdf" / "baxter.urdf"
@@ -111,9 +117,6 @@ TIME_STEP = TIME_STEP_S
 GRAVITY = -9.81
 TABLE_THICKNESS = 0.04
 TABLE_LEG = 0.05
-TAG_SIZE = 0.02  # edge of the square tag plate on each object's top face (visual only)
-TAG_THICKNESS = 0.001
-OBJECT_FRICTION = 1.0
 FINGER_FRICTION = 1.5
 TABLE_FRICTION = 0.6
 ARM_CONTROL_MODES = ("kinematic", "dynamic")
@@ -199,17 +202,6 @@ class _KinematicArm:
     """The positions the last two physics steps received (finite-difference check; empty after a teleport)."""
 
 
-@dataclass(frozen=True)
-class Proximity:
-    """One near or touching pair: an arm link and some other body/link, signed distance in m."""
-
-    arm_link: int
-    other_body: int
-    other_link: int
-    distance: float
-    what: str
-
-
 class World:
     """Floor, table, Baxter and the objects of one scene in a private PyBullet client."""
 
@@ -260,14 +252,14 @@ class World:
         self._frames = merged_frames(URDF_PATH)
         # Every URDF link name -> the physical link carrying it (itself unless merged).
         self._link_index: dict[str, int] = {name: physical[f.body_link] for name, f in self._frames.items()}
-        self._frame_offsets = {name: (f.offset[:3, 3].tolist(), list(f.offset_quaternion))
+        self.frame_offsets = {name: (f.offset[:3, 3].tolist(), list(f.offset_quaternion))
                                for name, f in self._frames.items() if f.merged}
         self._arms = {side: self._arm_handle(side) for side in kin.SIDES}
         # Links that carry collision geometry (dummy frames have none), for collision queries.
-        self._solid_links = {side: tuple(i for i in self._arms[side].link_indices
+        self.solid_links = {side: tuple(i for i in self._arms[side].link_indices
                                          if c.getCollisionShapeData(self.robot, i))
                              for side in kin.SIDES}
-        self._body_links = tuple(sorted({self._link_index[n] for n in ("torso", "pedestal", "screen",
+        self.body_links = tuple(sorted({self._link_index[n] for n in ("torso", "pedestal", "screen",
                                                                        "collision_head_link_1",
                                                                        "collision_head_link_2")}))
         # Gravity compensation, as Baxter's own controller does: an upward force m*g at the centre of mass
@@ -292,13 +284,10 @@ class World:
             for link in sorted(set(self._arms[side].finger_links + self._arms[side].pad_links)):
                 c.changeDynamics(self.robot, link, lateralFriction=FINGER_FRICTION, spinningFriction=0.002,
                                  frictionAnchor=1)
-        # Bodies -> tag ids: private; only perception reads it.
-        self._tag_of_body: dict[int, int] = {}
-        self._body_of_instance: dict[str, int] = {}
-        self._spec_of_body: dict[int, SceneObject] = {}
-        self._tag_offset: dict[int, list[float]] = {}
+        # The objects' bodies and their tags; perception reads the tags through ``world.bodies`` (a TagSource).
+        self.bodies = Bodies(c, pybullet, scene.table.top_height_m, allow_sleep)
         for obj in scene.objects:
-            self._spawn(obj)
+            self.bodies.spawn(obj)
         self.oracle = Oracle(self)
         self.reset()
 
@@ -337,54 +326,7 @@ class World:
 
     def object_spawn_pose(self, obj: SceneObject) -> tuple[list[float], list[float]]:
         """Where a scene object starts: standing on the table top at its x, y and yaw."""
-        z = self.scene.table.top_height_m + obj.height_m / 2
-        quat = self.client.getQuaternionFromEuler([0.0, 0.0, math.radians(obj.yaw_deg)])
-        return [obj.position[0], obj.position[1], z], list(quat)
-
-    def _spawn(self, obj: SceneObject) -> int:
-        """One rigid body per object, with its tag drawn as a second visual shape on the top face.
-
-        Why a plain rigid body (``useMaximalCoordinates``) and no tag link:
-        a one-link Featherstone multibody costs about half again as much per
-        awake contact as a rigid body; the tag has no collision and no mass of
-        its own, so it only needs to be drawn and located
-        (:meth:`_tag_pose`: the body pose times the fixed top-face offset).
-        """
-        c = self.client
-        p = self.p
-        tag_half = [TAG_SIZE / 2, TAG_SIZE / 2, TAG_THICKNESS / 2]
-        if obj.shape == "box":
-            half = [s / 2 for s in obj.size]
-            col = c.createCollisionShape(p.GEOM_BOX, halfExtents=half)
-            shape, radius, length = p.GEOM_BOX, 0.0, 0.0
-            top = obj.size[2] / 2
-        elif obj.shape == "cylinder":
-            radius, length = obj.size
-            half = [0.0, 0.0, 0.0]
-            col = c.createCollisionShape(p.GEOM_CYLINDER, radius=radius, height=length)
-            shape = p.GEOM_CYLINDER
-            top = length / 2
-        else:
-            radius, length, half = obj.size[0], 0.0, [0.0, 0.0, 0.0]
-            col = c.createCollisionShape(p.GEOM_SPHERE, radius=radius)
-            shape = p.GEOM_SPHERE
-            top = radius
-        tag_offset = [0.0, 0.0, top + TAG_THICKNESS / 2]
-        vis = c.createVisualShapeArray([shape, p.GEOM_BOX], radii=[radius, 0.0], lengths=[length, 0.0],
-                                       halfExtents=[half, tag_half], visualFramePositions=[[0.0, 0.0, 0.0], tag_offset])
-        position, quat = self.object_spawn_pose(obj)
-        body = c.createMultiBody(obj.mass_kg, col, vis, position, quat, useMaximalCoordinates=True)
-        c.changeVisualShape(body, -1, shapeIndex=0, rgbaColor=list(obj.colour))
-        c.changeVisualShape(body, -1, shapeIndex=1, rgbaColor=[0.05, 0.05, 0.05, 1.0])
-        self._tag_offset[body] = tag_offset
-        c.changeDynamics(body, -1, lateralFriction=OBJECT_FRICTION, spinningFriction=0.001, rollingFriction=0.0001,
-                         frictionAnchor=1)
-        if self.allow_sleep:
-            c.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING)
-        self._tag_of_body[body] = obj.tag
-        self._body_of_instance[obj.instance] = body
-        self._spec_of_body[body] = obj
-        return body
+        return self.bodies.spawn_pose(obj)
 
     def _arm_handle(self, side: str) -> ArmHandle:
         spec = kin.ARMS[side]
@@ -492,8 +434,8 @@ class World:
         tenth of a second of wall time per run).  The first contact wakes them.
         """
         c = self.client
-        for body, obj in self._spec_of_body.items():
-            position, quat = self.object_spawn_pose(obj)
+        for body, obj in self.bodies.specs.items():
+            position, quat = self.bodies.spawn_pose(obj)
             c.resetBasePositionAndOrientation(body, position, quat)
             c.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0])
             if self.allow_sleep:
@@ -599,25 +541,11 @@ class World:
     # ----------------------------------------------------------------- poses
     def link_pose(self, link: int) -> tuple[np.ndarray, np.ndarray]:
         """World pose (position, quaternion xyzw) of a robot link's URDF frame."""
-        state = self.client.getLinkState(self.robot, link, computeForwardKinematics=True)
-        return np.array(state[4]), np.array(state[5])
+        return frames.link_pose(self, link)
 
     def frame_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         """World pose (position, quaternion xyzw) of the URDF link frame ``name``, merged or not."""
-        link = self._link_index[name]
-        if link >= 0:
-            position, quat = self.link_pose(link)
-        else:  # the base: its URDF frame from the centre-of-mass pose PyBullet reports
-            c = self.client
-            com_pos, com_orn = c.getBasePositionAndOrientation(self.robot)
-            local_pos, local_orn = c.getDynamicsInfo(self.robot, -1)[3:5]
-            inv_pos, inv_orn = c.invertTransform(local_pos, local_orn)
-            position, quat = (np.array(v) for v in c.multiplyTransforms(com_pos, com_orn, inv_pos, inv_orn))
-        offset = self._frame_offsets.get(name)
-        if offset is None:
-            return position, quat
-        pos, orn = self.client.multiplyTransforms(position.tolist(), quat.tolist(), offset[0], offset[1])
-        return np.array(pos), np.array(orn)
+        return frames.frame_pose(self, name)
 
     def endpoint_pose(self, side: str) -> tuple[np.ndarray, np.ndarray]:
         return self.frame_pose(self._arms[side].endpoint_frame)
@@ -629,59 +557,13 @@ class World:
 
     @property
     def object_bodies(self) -> tuple[int, ...]:
-        return tuple(self._tag_of_body)
+        return self.bodies.ids
 
     # ----------------------------------------------------------------- collisions
     def arm_collisions(self, side: str, margin: float = 0.0, q: Sequence[float] | None = None,
                        ignore: Iterable[int] = ()) -> list[Proximity]:
-        """Pairs closer than ``margin`` between this arm and the world.
-
-        Checks the arm's links against every object, the table, the floor, the
-        robot's torso/pedestal/head and the other arm.  With ``q`` the arm is
-        put there for the query and put back afterwards (joint states restored).
-        ``ignore`` lists body ids to skip (e.g. the held object).
-        """
-        c = self.client
-        saved = None
-        joints = self._kinematic[side].joints
-        if q is not None:
-            saved = c.getJointStates(self.robot, joints)
-            c.resetJointStatesMultiDof(self.robot, joints, [[float(v)] for v in q])
-        ignore = set(ignore)
-        other = self._arms["right" if side == "left" else "left"]
-        own = set(self._solid_links[side])
-        found: list[Proximity] = []
-        try:
-            # Arm vs. separate bodies: one query per body covers every robot link; keep this arm's.
-            for body in (self.table, self.ground, *self._tag_of_body):
-                if body in ignore:
-                    continue
-                what = "table" if body == self.table else "floor" if body == self.ground else "object"
-                for cp in c.getClosestPoints(self.robot, body, margin):
-                    if cp[3] in own:
-                        found.append(Proximity(cp[3], body, cp[4], cp[8], what))
-            # Arm vs. the robot's own body and the other arm: exact queries only where the AABBs,
-            # grown by the margin, overlap (a few pairs instead of hundreds).
-            boxes = {link: c.getAABB(self.robot, link) for link in
-                     (*self._solid_links[side], *self._solid_links[other.side], *self._body_links)}
-            shoulders = set(self._solid_links[side][:2])  # the shoulder links sit on the torso by design
-            for link in self._solid_links[side]:
-                lo, hi = boxes[link]
-                for other_link, what in [(b, "body") for b in self._body_links] + \
-                        [(o, "other_arm") for o in self._solid_links[other.side]]:
-                    if what == "body" and link in shoulders:
-                        continue
-                    olo, ohi = boxes[other_link]
-                    if any(lo[k] - margin > ohi[k] or olo[k] - margin > hi[k] for k in range(3)):
-                        continue
-                    for cp in c.getClosestPoints(self.robot, self.robot, margin, linkIndexA=link,
-                                                 linkIndexB=other_link):
-                        found.append(Proximity(link, self.robot, other_link, cp[8], what))
-        finally:
-            if saved is not None:
-                c.resetJointStatesMultiDof(self.robot, joints, [[state[0]] for state in saved],
-                                           targetVelocities=[[state[1]] for state in saved])
-        return found
+        """Pairs closer than ``margin`` between this arm and the world (:func:`htask.robot.collisions.arm_collisions`)."""
+        return collisions.arm_collisions(self, side, margin, q, ignore)
 
     def in_collision(self, side: str, q: Sequence[float] | None = None, margin: float = 0.0,
                      ignore: Iterable[int] = ()) -> bool:
@@ -689,49 +571,25 @@ class World:
 
     def bodies_touching_pads(self, side: str) -> set[int]:
         """Object bodies in contact with both finger pads or blades of ``side`` (grasp check)."""
-        c = self.client
-        arm = self._arms[side]
-        touching = []
-        for finger, pad in zip(arm.finger_links, arm.pad_links):
-            bodies = set()
-            for link in sorted({finger, pad}):
-                for cp in c.getContactPoints(bodyA=self.robot, linkIndexA=link):
-                    if cp[2] in self._tag_of_body:
-                        bodies.add(cp[2])
-            touching.append(bodies)
-        return touching[0] & touching[1]
+        return collisions.bodies_touching_pads(self, side)
 
     def set_finger_contacts(self, side: str, body: int, enabled: bool) -> None:
         """Switch the contact pairs between ``side``'s fingers and ``body`` on or off (grasp code only)."""
-        arm = self._arms[side]
-        for link in sorted(set(arm.finger_links + arm.pad_links)):
-            self.client.setCollisionFilterPair(self.robot, body, link, -1, 1 if enabled else 0)
+        collisions.set_finger_contacts(self, side, body, enabled)
 
-    # ----------------------------------------------------------------- private to perception
-    def _tags(self) -> dict[int, int]:
-        """body -> tag id.  Perception only."""
-        return dict(self._tag_of_body)
-
-    def _tag_pose(self, body: int) -> tuple[np.ndarray, float]:
-        """World position of a body's tag (top-face centre) and its yaw.  Perception only."""
-        c = self.client
-        position, quat = c.getBasePositionAndOrientation(body)
-        tag, _ = c.multiplyTransforms(position, quat, self._tag_offset[body], [0.0, 0.0, 0.0, 1.0])
-        yaw = c.getEulerFromQuaternion(quat)[2]
-        return np.array(tag), float(yaw)
-
+    # ----------------------------------------------------------------- objects
     @property
     def instances(self) -> tuple[str, ...]:
         """Instances still in the world (evaluation, fault injection)."""
-        return tuple(self._body_of_instance)
+        return self.bodies.instances
 
     def has_body(self, body: int) -> bool:
         """Whether an object body is still in the world (it may have been removed mid-run)."""
-        return body in self._spec_of_body
+        return self.bodies.has(body)
 
     def remove_object(self, instance: str) -> None:
         """Take an object out of the world (tests of missing objects, dynamic scenes)."""
-        body = self._body_of_instance[instance]
+        body = self.bodies.body_of_instance[instance]
         c = self.client
         # Nothing may still point at the body when it goes: a grasp constraint or a finger contact filter
         # left on a removed body made the next stepSimulation crash (segfault) once in a few runs.
@@ -742,15 +600,12 @@ class World:
                 self.removed_constraints.add(uid)
         for side in kin.SIDES:
             self.set_finger_contacts(side, body, True)
-        del self._body_of_instance[instance]
-        self._tag_of_body.pop(body)
-        self._spec_of_body.pop(body)
-        self._tag_offset.pop(body)
+        self.bodies.forget(instance)
         c.removeBody(body)
 
     def move_object(self, instance: str, position: Sequence[float], yaw: float = 0.0) -> None:
         """Teleport an object (the 'someone moved it' event of the dynamic environment)."""
-        body = self._body_of_instance[instance]
+        body = self.bodies.body_of_instance[instance]
         quat = self.client.getQuaternionFromEuler([0.0, 0.0, yaw])
         self.client.resetBasePositionAndOrientation(body, list(position), quat)
         self.client.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0])

@@ -15,10 +15,10 @@ from htask.robot.oracle import Expectation, judge, moved_objects, tilt_deg
 
 def test_every_robot_error_kind_is_in_the_one_table() -> None:
     from htask.core import failures
-    from htask.robot import grasp, online, pick_place, sim_team, trajectory
+    from htask.robot import grasp, online, planning, sim_team, trajectory
 
     kinds = set()
-    for module in (errors, failures, grasp, online, pick_place, sim_team, trajectory):
+    for module in (errors, failures, grasp, online, planning, sim_team, trajectory):
         for value in vars(module).values():
             if isinstance(value, type) and issubclass(value, errors.RobotError) and value is not errors.RobotError:
                 kinds.add(value.kind)

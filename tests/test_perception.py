@@ -101,7 +101,7 @@ def test_noise_statistics_match_sigma():
         sigma = 0.01
         perception = Perception(world, seed=3)
         perception.configure("head", sigma_position_m=sigma, sigma_yaw_rad=0.05)
-        truth = world._tag_pose(world.oracle.body("Cheese"))[0]
+        truth = world.bodies.tag_pose(world.oracle.body("Cheese"))[0]
         samples = np.array([perception.detect(["head"])[9].position for _ in range(400)])
         errors = samples - truth
         assert np.abs(errors.mean(axis=0)).max() < 3 * sigma / np.sqrt(400) + 1e-4

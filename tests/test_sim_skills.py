@@ -74,6 +74,25 @@ def test_sandwich_layers_stack_on_the_plate(runs, scene: str) -> None:
     assert heights == sorted(heights) and len(set(order)) == 3
 
 
+def test_coffee_a_skill_taught_by_a_file_completes_in_physics() -> None:
+    """The tutorial's coffee (docs/tutorial.md): mug, coffee poured, then milk OR cream poured, on its table."""
+    from pathlib import Path
+
+    from htask.robot.sim_run import run_skill_in_sim
+
+    scene = resolve_scene(str(Path(__file__).parent / "data" / "coffee-table.yaml"))
+    report = run_skill_in_sim(find_recipe("coffee"), None, scene, robots=2, seed=0).report
+    assert report["success"], report["actions"]
+    assert report["limit_violations"] == 0 and report["arm_proximity_events"] == 0
+    done = [a["object"] for a in report["actions"] if a["success"]]
+    assert done[:2] == ["Mug", "Coffee"] and len(done) == 3 and done[2] in ("Milk", "Cream")  # one alternative
+    assert set(report["moved_objects"]) <= skill_instances("coffee") and "Mug" in report["moved_objects"]
+    for action in report["actions"]:
+        assert action["placement_error_m"] is not None and action["placement_error_m"] < 0.025
+    pours = [a for a in report["actions"] if a["object"] != "Mug"]
+    assert all(a["details"]["pour"]["over_cup"] for a in pours), "tilted over the true mug"
+
+
 def test_unreachable_object_is_a_typed_failure() -> None:
     from htask.robot.sim_run import run_skill_in_sim
 
@@ -94,7 +113,7 @@ def test_unreachable_object_is_a_typed_failure() -> None:
 
 def test_object_moved_during_the_approach_is_followed() -> None:
     """The dynamic environment: the cup is pushed 2.5 cm while the hand descends; Ruckig re-targets."""
-    from htask.robot.pick_place import execute
+    from htask.robot.execution import execute
     from htask.robot.sim_team import SimTeam
     from htask.robot.world import World
 
