@@ -34,7 +34,7 @@ def leaf_potential(cost_s: float) -> float:
     return 1.0 / (1.0 + cost_s)
 
 
-def gather_leaf(sp: "Spreader", copy: "RobotCopy", i: int, time: float, cycle: int, out: list[Event]) -> Gathered:
+def gather_leaf(sp: "Spreader", copy: "RobotCopy", i: int, time: float, tick: int, out: list[Event]) -> Gathered:
     status = sp.team.status[i]
     if status == SUCCEEDED:
         return True, False, 0.0
@@ -47,7 +47,7 @@ def gather_leaf(sp: "Spreader", copy: "RobotCopy", i: int, time: float, cycle: i
     return False, False, leaf_potential(sp.cost(copy.robot, action))
 
 
-def gather_then(sp: "Spreader", copy: "RobotCopy", i: int, time: float, cycle: int, out: list[Event]) -> Gathered:
+def gather_then(sp: "Spreader", copy: "RobotCopy", i: int, time: float, tick: int, out: list[Event]) -> Gathered:
     done_l, failed_l = copy.done, copy.failed
     for c in sp.flat.children[i]:
         if failed_l[c]:
@@ -57,7 +57,7 @@ def gather_then(sp: "Spreader", copy: "RobotCopy", i: int, time: float, cycle: i
     return True, False, 0.0
 
 
-def gather_and(sp: "Spreader", copy: "RobotCopy", i: int, time: float, cycle: int, out: list[Event]) -> Gathered:
+def gather_and(sp: "Spreader", copy: "RobotCopy", i: int, time: float, tick: int, out: list[Event]) -> Gathered:
     done_l, failed_l, pot_l = copy.done, copy.failed, copy.potential
     best = 0.0
     all_done = True
@@ -73,14 +73,14 @@ def gather_and(sp: "Spreader", copy: "RobotCopy", i: int, time: float, cycle: in
     return False, False, best
 
 
-def gather_or(sp: "Spreader", copy: "RobotCopy", i: int, time: float, cycle: int, out: list[Event]) -> Gathered:
+def gather_or(sp: "Spreader", copy: "RobotCopy", i: int, time: float, tick: int, out: list[Event]) -> Gathered:
     done_l, failed_l, pot_l = copy.done, copy.failed, copy.potential
     team = sp.team
     kids = sp.flat.children[i]
     chosen = team.committed[i]
     if chosen is not None and failed_l[chosen]:
         # The chosen alternative failed and cannot recover: fall back.
-        out.append(Event(sp.flat.keys[i], None, COMMITTED, sp.flat.keys[chosen], None, time, cycle, "fallback"))
+        out.append(Event(sp.flat.keys[i], None, COMMITTED, sp.flat.keys[chosen], None, time, tick, "fallback"))
         team.committed[i] = chosen = None
     for c in kids:
         if done_l[c]:
@@ -92,7 +92,7 @@ def gather_or(sp: "Spreader", copy: "RobotCopy", i: int, time: float, cycle: int
     return False, False, max(pot_l[c] for c in kids if not failed_l[c])
 
 
-def gather_skill(sp: "Spreader", copy: "RobotCopy", i: int, time: float, cycle: int, out: list[Event]) -> Gathered:
+def gather_skill(sp: "Spreader", copy: "RobotCopy", i: int, time: float, tick: int, out: list[Event]) -> Gathered:
     """Algorithm 3: the SkillNode takes its potential (and status) from the chosen skill only."""
     chosen = sp.flat.children[i][0]
     return copy.done[chosen], copy.failed[chosen], copy.potential[chosen]

@@ -91,8 +91,9 @@ class Event:
     """One change: ``field`` of ``node`` went from ``old`` to ``new`` at simulated ``time``.
 
     ``robot`` is the robot whose state copy changed, or the robot acting for
-    team-wide fields; ``None`` where no robot is involved.  ``cycle`` is the
-    executor tick the change happened in, so consumers can group stages.
+    team-wide fields; ``None`` where no robot is involved.  ``tick`` is the
+    executor tick the change happened in, so consumers can group stages
+    (written ``"cycle"`` in traces and ``--json``, the format's name for it).
     ``reason`` carries a failure kind (``unreachable``, ``infeasible``, ...).
     ``payload`` carries what the change means beyond its value (module docstring).
     """
@@ -103,13 +104,13 @@ class Event:
     old: Value
     new: Value
     time: float
-    cycle: int = 0
+    tick: int = 0
     reason: str | None = None
     payload: Payload | None = field(default=None, compare=False)
 
     def to_dict(self) -> dict[str, Value | int]:
         doc: dict[str, Value | int] = {
-            "cycle": self.cycle,
+            "cycle": self.tick,  # the trace format's key for the tick
             "time": _round(self.time),
             "node": self.node,
             "robot": self.robot,
@@ -179,6 +180,6 @@ class LogEvents:
     def __call__(self, event: Event) -> None:
         level = logging.DEBUG if event.field in STATE_FIELDS else logging.INFO
         self._log.log(
-            level, "t=%.3f tick %d %s %s %s: %r -> %r%s", event.time, event.cycle, event.node,
+            level, "t=%.3f tick %d %s %s %s: %r -> %r%s", event.time, event.tick, event.node,
             event.robot or "-", event.field, event.old, event.new, f" ({event.reason})" if event.reason else "",
         )

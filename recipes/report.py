@@ -102,7 +102,7 @@ class RunReport:
     reason: str | None
     robots: tuple[str, ...]
     time_s: float
-    cycles: int
+    ticks: int
     actions: tuple[ActionRecord, ...]
     account: WorldAccount | None = None
     events: tuple[Event, ...] | None = None
@@ -119,7 +119,7 @@ class RunReport:
         ended = [e.payload for e in events if isinstance(e.payload, Finished)]
         order = sorted(range(len(ended)), key=lambda i: (ended[i].start_s, i))  # by start; ties: as they ended
         account = next((e.payload for e in reversed(events) if isinstance(e.payload, WorldAccount)), None)
-        return cls(started.skill, end.new == SUCCEEDED, end.reason, started.robots, end.time, end.cycle,
+        return cls(started.skill, end.new == SUCCEEDED, end.reason, started.robots, end.time, end.tick,
                    tuple(ActionRecord.from_finished(ended[i]) for i in order), account,
                    tuple(traced(events)) if keep_events else None)
 
@@ -135,7 +135,7 @@ class RunReport:
             "reason": self.reason,
             "robots": list(self.robots),
             "time": _t(self.time_s),
-            "cycles": self.cycles,
+            "cycles": self.ticks,  # the document's key for the executor's ticks
             "actions": [a.to_json(physics) for a in self.actions],
         }
         if self.events is not None:
@@ -196,7 +196,7 @@ def render_summary(report: RunReport) -> str:
     outcome = "succeeded" if report.success else f"failed ({report.reason})"
     lines = [
         f"Summary: {report.skill} {outcome} in {_t(report.time_s):.1f} s simulated, "
-        f"{report.cycles} ticks, {len(actions)} action(s), {report.succeeded} succeeded, "
+        f"{report.ticks} ticks, {len(actions)} action(s), {report.succeeded} succeeded, "
         f"robots {', '.join(report.robots)}"
     ]
     width = max([len(a.obj) for a in actions] or [0])

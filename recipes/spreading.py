@@ -209,27 +209,27 @@ class Spreader:
 
     # One cycle ---------------------------------------------------------------
 
-    def cycle(self, time: float, cycle: int) -> list[Event]:
+    def cycle(self, time: float, tick: int) -> list[Event]:
         """Spread once for every robot; returns the changes as events."""
         out: list[Event] = []
         for robot in self.robots:
-            self._cycle_one(self.copies[robot], time, cycle, out)
+            self._cycle_one(self.copies[robot], time, tick, out)
         return out
 
-    def _cycle_one(self, copy: RobotCopy, time: float, cycle: int, out: list[Event]) -> None:
+    def _cycle_one(self, copy: RobotCopy, time: float, tick: int, out: list[Event]) -> None:
         keys = self.flat.keys
         robot = copy.robot
         # Potentials and status up: children before parents (reverse preorder).
         for i in self._reverse:
-            done, failed, pot = self._gather[i](self, copy, i, time, cycle, out)
+            done, failed, pot = self._gather[i](self, copy, i, time, tick, out)
             if done != copy.done[i]:
-                out.append(Event(keys[i], robot, DONE, copy.done[i], done, time, cycle))
+                out.append(Event(keys[i], robot, DONE, copy.done[i], done, time, tick))
                 copy.done[i] = done
             if failed != copy.failed[i]:
-                out.append(Event(keys[i], robot, FAILED, copy.failed[i], failed, time, cycle))
+                out.append(Event(keys[i], robot, FAILED, copy.failed[i], failed, time, tick))
                 copy.failed[i] = failed
             if pot != copy.potential[i]:
-                out.append(Event(keys[i], robot, POTENTIAL, copy.potential[i], pot, time, cycle))
+                out.append(Event(keys[i], robot, POTENTIAL, copy.potential[i], pot, time, tick))
                 copy.potential[i] = pot
         # Levels down: the SkillNode's level comes from the skill choice (Algorithm 1).
         new_level = [0.0] * self.flat.size
@@ -242,11 +242,11 @@ class Spreader:
         for i in self._order:
             lv = new_level[i]
             if lv != level[i]:
-                out.append(Event(keys[i], robot, LEVEL, level[i], lv, time, cycle))
+                out.append(Event(keys[i], robot, LEVEL, level[i], lv, time, tick))
                 level[i] = lv
             act = lv > threshold
             if act != active[i]:
-                out.append(Event(keys[i], robot, ACTIVE, active[i], act, time, cycle))
+                out.append(Event(keys[i], robot, ACTIVE, active[i], act, time, tick))
                 active[i] = act
 
     # Helpers the behaviours share -------------------------------------------
@@ -267,7 +267,7 @@ class RunResult:
     skill: str
     success: bool
     reason: str | None
-    cycles: int
+    ticks: int
     time_s: float
     robots: tuple[str, ...]
     report: RunReport
@@ -301,7 +301,7 @@ class Executor:
     tick.  Each tick: apply the actions that ended, spread (every robot's copy),
     fail active leaves no robot can do, and let free robots claim the active
     leaf with the highest potential, re-spreading after each claim so that the
-    other copies see it at once.  Ticks are capped by ``max_cycles``.
+    other copies see it at once.  Ticks are capped by ``max_ticks``.
     """
 
     def __init__(
@@ -310,7 +310,7 @@ class Executor:
         team: RobotTeam,
         *,
         skill: str | None = None,
-        max_cycles: int | None = None,
+        max_ticks: int | None = None,
         threshold: float = ACTIVATION_THRESHOLD,
         root_level: float = ROOT_LEVEL,
     ) -> None:
@@ -325,8 +325,8 @@ class Executor:
         self.spreader = Spreader(self.flat, self.robots, self._cost, threshold=threshold, root_level=root_level)
         leaves = len(self.flat.leaves)
         # Every tick but the first and last ends at least one action, and a leaf runs once.
-        self.max_cycles = max_cycles if max_cycles is not None else 2 * leaves + 4
-        self._cycle = 0
+        self.max_ticks = max_ticks if max_ticks is not None else 2 * leaves + 4
+        self._tick = 0
         self._finished: list[Finished] = []
         self._outcomes: list[Event] = []  # earlier ticks' events that a RunReport reads (_outcome_events)
         self._result: RunResult | None = None
@@ -358,27 +358,27 @@ class Executor:
         """Run one tick; returns its events (none once the run is over)."""
         if self._result is not None:
             return []
-        self._cycle += 1
-        cycle = self._cycle
+        self._tick += 1
+        tick = self._tick
         self._costs.clear()
         out: list[Event] = []
-        if cycle == 1:
-            out.append(Event(SKILL_NODE, None, RUN, None, RUNNING, self.team.now_s, cycle,
+        if tick == 1:
+            out.append(Event(SKILL_NODE, None, RUN, None, RUNNING, self.team.now_s, tick,
                              payload=RunStarted(self.tree.skill, self.robots)))
-        elif cycle > self.max_cycles:
-            self._end(False, f"cycle limit {self.max_cycles} reached", cycle - 1, out)
+        elif tick > self.max_ticks:
+            self._end(False, f"tick limit {self.max_ticks} reached", tick - 1, out)
             return out
         elif self._any_busy():
-            self._apply(self.team.advance(), cycle, out)
-        self._propagate(cycle, out)
+            self._apply(self.team.advance(), tick, out)
+        self._propagate(tick, out)
         done, failed = self._root_state()
         if not self._any_busy():
             if done:
-                self._end(True, None, cycle, out)
+                self._end(True, None, tick, out)
             elif failed:
-                self._end(False, self._failure_reason(), cycle, out)
+                self._end(False, self._failure_reason(), tick, out)
             else:
-                self._end(False, "no robot can continue", cycle, out)
+                self._end(False, "no robot can continue", tick, out)
         self._outcomes.extend(_outcome_events(out))
         return out
 
@@ -395,7 +395,7 @@ class Executor:
 
     # Tick parts ---------------------------------------------------------------
 
-    def _apply(self, finished: list[Finished], cycle: int, out: list[Event]) -> None:
+    def _apply(self, finished: list[Finished], tick: int, out: list[Event]) -> None:
         team = self.spreader.team
         for f in finished:
             i = self.flat.index.get(f.action.node_id)
@@ -403,34 +403,34 @@ class Executor:
                 raise UsageError(f"robot {f.robot} reported an action the executor did not start: {f.action.node_id}")
             new = SUCCEEDED if f.outcome.success else FAILED_STATUS
             reason = None if f.outcome.success else (f.outcome.failure or FAILED_KIND)
-            out.append(Event(self.flat.keys[i], f.robot, STATUS, RUNNING, new, f.end_s, cycle, reason, payload=f))
+            out.append(Event(self.flat.keys[i], f.robot, STATUS, RUNNING, new, f.end_s, tick, reason, payload=f))
             team.status[i] = new
             self._finished.append(f)
 
-    def _propagate(self, cycle: int, out: list[Event]) -> None:
+    def _propagate(self, tick: int, out: list[Event]) -> None:
         sp, flat, team = self.spreader, self.flat, self.spreader.team
         now = self.team.now_s
-        out.extend(sp.cycle(now, cycle))
+        out.extend(sp.cycle(now, tick))
         # Each pass either fails a leaf or claims one, so this loop is bounded by the leaves.
         while True:
-            if self._fail_infeasible(cycle, now, out):
-                out.extend(sp.cycle(now, cycle))
+            if self._fail_infeasible(tick, now, out):
+                out.extend(sp.cycle(now, tick))
                 continue
             claim = self._best_claim()
             if claim is None:
                 return
             robot, i = claim
-            self._commit_path(i, robot, now, cycle, out)
+            self._commit_path(i, robot, now, tick, out)
             team.claimed[i] = robot
             team.status[i] = RUNNING
-            out.append(Event(flat.keys[i], robot, CLAIMED, None, robot, now, cycle))
-            out.append(Event(flat.keys[i], robot, STATUS, PENDING, RUNNING, now, cycle))
+            out.append(Event(flat.keys[i], robot, CLAIMED, None, robot, now, tick))
+            out.append(Event(flat.keys[i], robot, STATUS, PENDING, RUNNING, now, tick))
             action = flat.actions[i]
             assert action is not None
             self.team.begin(robot, action)
-            out.extend(sp.cycle(now, cycle))
+            out.extend(sp.cycle(now, tick))
 
-    def _fail_infeasible(self, cycle: int, now: float, out: list[Event]) -> bool:
+    def _fail_infeasible(self, tick: int, now: float, out: list[Event]) -> bool:
         """An active leaf that every robot finds infeasible fails (so an OR can fall back)."""
         sp, team = self.spreader, self.spreader.team
         changed = False
@@ -443,7 +443,7 @@ class Executor:
             assert action is not None
             if all(self._cost(r, action) == INFEASIBLE for r in self.robots):
                 team.status[i] = FAILED_STATUS
-                out.append(Event(self.flat.keys[i], None, STATUS, PENDING, FAILED_STATUS, now, cycle,
+                out.append(Event(self.flat.keys[i], None, STATUS, PENDING, FAILED_STATUS, now, tick,
                                  self._infeasible_kind(action)))
                 changed = True
         return changed
@@ -464,7 +464,7 @@ class Executor:
                     best = (pot, robot, i)
         return None if best is None else (best[1], best[2])
 
-    def _commit_path(self, leaf: int, robot: str, now: float, cycle: int, out: list[Event]) -> None:
+    def _commit_path(self, leaf: int, robot: str, now: float, tick: int, out: list[Event]) -> None:
         """Every OR above a claimed leaf commits to the alternative holding it."""
         flat, team = self.flat, self.spreader.team
         child, parent = leaf, flat.parents[leaf]
@@ -474,7 +474,7 @@ class Executor:
                 current = team.committed[parent]
                 if current is None:
                     team.committed[parent] = child
-                    out.append(Event(flat.keys[parent], robot, COMMITTED, None, flat.keys[child], now, cycle))
+                    out.append(Event(flat.keys[parent], robot, COMMITTED, None, flat.keys[child], now, tick))
                 elif current != child:  # pragma: no cover - spreading only activates the committed path
                     raise AssertionError(f"OR {flat.keys[parent]} committed elsewhere")
             child, parent = parent, flat.parents[parent]
@@ -513,16 +513,16 @@ class Executor:
             return f"no robot can do {self.flat.keys[i]} ({self.flat.labels[i]}): {kind}"
         return FAILED_KIND
 
-    def _end(self, success: bool, reason: str | None, cycles: int, out: list[Event]) -> None:
+    def _end(self, success: bool, reason: str | None, ticks: int, out: list[Event]) -> None:
         now = self.team.now_s
         out.append(
-            Event(SKILL_NODE, None, RUN, RUNNING, SUCCEEDED if success else FAILED_STATUS, now, max(cycles, 1), reason)
+            Event(SKILL_NODE, None, RUN, RUNNING, SUCCEEDED if success else FAILED_STATUS, now, max(ticks, 1), reason)
         )
         self._result = RunResult(
             skill=self.tree.skill,
             success=success,
             reason=reason,
-            cycles=cycles,
+            ticks=ticks,
             time_s=now,
             robots=self.robots,
             report=RunReport.from_events([*self._outcomes, *_outcome_events(out)]),

@@ -64,7 +64,7 @@ class NodeView:
 @dataclass
 class Stage:
     index: int
-    cycle: int
+    tick: int
     time: float
     notes: list[str]
     views: dict[tuple[str, str], NodeView]
@@ -78,15 +78,15 @@ def stages_from_events(events: Iterable[Event], rows: Sequence[NodeRow], robots:
     status: dict[str, str] = {row.key: "" for row in rows}
     stages: list[Stage] = []
     notes: list[str] = []
-    cycle: int | None = None
+    tick: int | None = None
     time = 0.0
 
     def snapshot() -> None:
-        if cycle is not None and notes:
+        if tick is not None and notes:
             stages.append(
                 Stage(
                     len(stages),
-                    cycle,
+                    tick,
                     time,
                     list(notes),
                     {k: NodeView(**vars(v)) for k, v in views.items()},
@@ -96,9 +96,9 @@ def stages_from_events(events: Iterable[Event], rows: Sequence[NodeRow], robots:
         notes.clear()
 
     for event in events:
-        if event.cycle != cycle:
+        if event.tick != tick:
             snapshot()
-            cycle = event.cycle
+            tick = event.tick
         time = max(time, event.time)
         if event.field in TEAM_FIELDS:
             note = _note(event, labels)
@@ -179,7 +179,7 @@ def render_stages(stages: Sequence[Stage], rows: Sequence[NodeRow], robots: Sequ
     )
     lines: list[str] = []
     for stage in stages:
-        lines.append(f"Stage {stage.index}  (tick {stage.cycle}, t = {stage.time:.1f} s)")
+        lines.append(f"Stage {stage.index}  (tick {stage.tick}, t = {stage.time:.1f} s)")
         lines.extend(f"  - {note}" for note in stage.notes)
         lines.append(head1.rstrip())
         lines.append(head2.rstrip())

@@ -137,7 +137,7 @@ def run_skill_in_sim(chosen: "SkillTree", forest: list["SkillTree"] | None, scen
         recording = None
         if recorder is not None:
             recording = recorder.save_with_time(record)
-        consume(Event(SKILL_NODE, None, ACCOUNT, None, None, team.now_s, result.cycles, payload=WorldAccount(
+        consume(Event(SKILL_NODE, None, ACCOUNT, None, None, team.now_s, result.ticks, payload=WorldAccount(
             moved_objects=tuple(sorted(moved_objects(before, after, MOVED_TOLERANCE_M))),
             limit_violations=team.limit_violations,
             sim_time_s=(world.steps - start_steps) * world.time_step,

@@ -34,7 +34,7 @@ def test_a_failure_kind_travels_on_the_actions_end_event() -> None:
 def test_a_world_account_makes_it_a_physics_report() -> None:
     report, events = _dry_run()
     account = WorldAccount(("Bread1",), 0, 12.5, 0.25, 0, float("inf"))
-    events.append(Event(SKILL_NODE, None, ACCOUNT, None, None, report.time_s, report.cycles, payload=account))
+    events.append(Event(SKILL_NODE, None, ACCOUNT, None, None, report.time_s, report.ticks, payload=account))
     physics = RunReport.from_events(events, keep_events=True)
     doc = physics.to_json()
     assert physics.account == account and doc["moved_objects"] == ["Bread1"] and doc["min_arm_distance_m"] is None

@@ -146,7 +146,7 @@ def test_skill_node_spreads_only_to_the_chosen_skill():
     assert executor.result.success
     assert executor.flat.skills == ("tea", "sandwich")
     assert {a.obj for a in executor.result.report.actions} <= {"Bread1", "Bread2", "Meat", "Lettuce"}
-    first_levels = [e for e in events if e.field == LEVEL and e.cycle == 1 and e.robot == "left"]
+    first_levels = [e for e in events if e.field == LEVEL and e.tick == 1 and e.robot == "left"]
     assert [e.node for e in first_levels[:2]] == [SKILL_NODE, "0"]
 
 
@@ -166,9 +166,9 @@ def test_levels_below_the_threshold_activate_nothing():
 
 
 def test_the_tick_loop_is_bounded():
-    result, team, _ = run(("then", "A", "B", "C"), 1, max_cycles=2)
-    assert not result.success and "cycle limit" in result.reason
-    assert result.cycles == 2
+    result, team, _ = run(("then", "A", "B", "C"), 1, max_ticks=2)
+    assert not result.success and "tick limit" in result.reason
+    assert result.ticks == 2
 
 
 def test_events_carry_only_known_fields_and_the_executor_prints_nothing(capsys):

@@ -66,7 +66,7 @@ def test_invariants_hold_on_random_trees_and_outcomes(shape, robots, data):
     result = executor.result
 
     # It ends, within its bound.
-    assert result is not None and result.cycles <= executor.max_cycles
+    assert result is not None and result.ticks <= executor.max_ticks
 
     # A node runs at most once, on the robot that claimed it, never on two robots.
     started = Counter(action.node_id for _, action, _ in team.started)
