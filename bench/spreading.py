@@ -20,7 +20,8 @@ import time
 from htask.recipes.events import SUCCEEDED
 from htask.recipes.spreading import FlatTree, Spreader
 from htask.recipes.synthetic import random_tree
-from htask.robot.fake import model_duration, robot_names
+from htask.robot.fake import model_duration
+from htask.robot.team_names import robot_names
 
 
 def _finish_one(spreader: Spreader) -> bool:

@@ -20,20 +20,12 @@ from typing import Mapping, Sequence
 
 from htask.core.failures import SCRIPTED_FAILURE, UNREACHABLE
 from htask.recipes.team import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
+from htask.robot.team_names import robot_names
 
 BASE_S = 2.0
 VARIANT_S = {"place": 3.0, "pour": 4.0}
 DEFAULT_VARIANT_S = 3.0
 
-
-
-def robot_names(count: int) -> tuple[str, ...]:
-    """``("left",)`` for one robot, ``("left", "right")`` for two (Baxter's arms), then ``robot3``..."""
-    if count < 1:
-        raise ValueError("a team needs at least one robot")
-    names = ["left", "right"][:count]
-    names += [f"robot{i}" for i in range(3, count + 1)]
-    return tuple(names)
 
 
 def model_duration(action: PickAndPlace) -> float:

@@ -58,6 +58,7 @@ from htask.robot.faults import Fault, FaultSchedule
 from htask.recipes.team import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, LimitMonitor
 from htask.robot.execution import execute
+from htask.robot.team_names import ONE_ROBOT, robot_names
 from htask.robot.planning import ActionPlan, ArmContext, Planner, Sighting
 from htask.robot.trajectory import SampledTrajectory, time_parametrize
 
@@ -74,7 +75,6 @@ PROXIMITY_MARGIN_M = 0.05
 """The documented clearance between the two arms' link geometries, checked every physics step."""
 SOLVER_ITERATIONS = 10
 """PyBullet's default is 50; 10 keeps grasps and stacks stable here at a third of the cost."""
-SINGLE_ROBOT = "baxter"
 LOOK_AROUND_PANS_RAD = (-0.25, 0.25, -0.5, 0.5)
 """Head pans tried when no camera sees a tag (within head_pan's +-1.3963 rad).  The look-around is a
 perception step: the pan is set, read and put back at once (the head carries no load and touches nothing)."""
@@ -172,7 +172,7 @@ class SimTeam:
                                           stacks=self.stacks)
                          for side in kin.SIDES}
         self.planners = {side: Planner(ctx) for side, ctx in self.contexts.items()}
-        self._robots = ("left", "right") if robots == 2 else (SINGLE_ROBOT,)
+        self._robots = robot_names(robots)
         self._running: dict[str, _Running] = {}
         self._handled: list[tuple[str, int, int | None]] = []
         """(object, first step, last step or None while running) of every action begun."""
@@ -267,7 +267,7 @@ class SimTeam:
         try:
             plan = self._plan_for(robot, action)
         except RobotError as exc:
-            side = robot if robot != SINGLE_ROBOT else self._sides_for(action)[0]
+            side = robot if robot != ONE_ROBOT else self._sides_for(action)[0]
             self._running[robot] = _Running(action, side, now, step, 0, None,
                                             ActionOutcome(False, 0.0, exc.kind, str(exc)))
             return
@@ -610,12 +610,12 @@ class SimTeam:
     def _plan_uncached(self, robot: str, action: PickAndPlace) -> ActionPlan | RobotError:
         import time
 
-        sides = self._sides_for(action) if robot == SINGLE_ROBOT else [robot]
+        sides = self._sides_for(action) if robot == ONE_ROBOT else [robot]
         error: RobotError | None = None
         started = time.perf_counter()
         try:
             for side in sides:
-                if robot != SINGLE_ROBOT and not self._targets_in_own_half(side, action):
+                if robot != ONE_ROBOT and not self._targets_in_own_half(side, action):
                     error = error or _OtherHalf(f"{side} arm: {action.obj} or its destination is in the "
                                                 f"other arm's half of the table")
                     continue
@@ -624,7 +624,7 @@ class SimTeam:
                 except RobotError as exc:
                     error = error or exc
                     continue
-                if robot != SINGLE_ROBOT and not self._in_own_half(side, plan):
+                if robot != ONE_ROBOT and not self._in_own_half(side, plan):
                     error = error or _OtherHalf(f"{side} arm: {action.obj} or its destination is in the "
                                                 f"other arm's half of the table")
                     continue
@@ -850,8 +850,3 @@ def _same_place(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
 
 class _OtherHalf(RobotError):
     kind = UNREACHABLE
-
-
-def robot_arm(robot: str, outcome: ActionOutcome) -> str:
-    """The arm that did an action (the robot name, or the arm the single robot chose)."""
-    return str(outcome.details.get("arm", robot))

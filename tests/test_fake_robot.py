@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from htask.robot.fake import BASE_S, VARIANT_S, FakeTeam, RandomPolicy, Scripted, model_duration, robot_names
+from htask.robot.fake import BASE_S, VARIANT_S, FakeTeam, RandomPolicy, Scripted, model_duration
+from htask.robot.team_names import robot_names
 from htask.recipes.team import INFEASIBLE, PickAndPlace, RobotTeam
 
 
@@ -13,7 +14,7 @@ def act(node_id="0.0", obj="Cup", variant="place"):
 
 
 def test_robot_names_follow_baxters_arms():
-    assert robot_names(1) == ("left",)
+    assert robot_names(1) == ("baxter",)  # the whole robot, as in the sim
     assert robot_names(2) == ("left", "right")
     assert robot_names(3) == ("left", "right", "robot3")
     with pytest.raises(ValueError):
@@ -29,7 +30,7 @@ def test_duration_model_is_a_base_plus_a_variant_constant():
     assert model_duration(act(variant="pour")) == BASE_S + VARIANT_S["pour"]
     assert model_duration(act(variant="pour")) > model_duration(act(variant="place"))
     team = FakeTeam(1)
-    assert team.estimate_cost("left", act(variant="pour")) == model_duration(act(variant="pour"))
+    assert team.estimate_cost("baxter", act(variant="pour")) == model_duration(act(variant="pour"))
 
 
 def test_clock_jumps_to_the_earliest_end_and_reports_what_ended():
@@ -55,21 +56,21 @@ def test_simultaneous_ends_come_back_together_in_robot_order():
 
 def test_a_busy_or_unknown_robot_is_refused():
     team = FakeTeam(1)
-    team.begin("left", act())
+    team.begin("baxter", act())
     with pytest.raises(ValueError, match="busy"):
-        team.begin("left", act("0.1", "Tea"))
+        team.begin("baxter", act("0.1", "Tea"))
     with pytest.raises(ValueError, match="unknown robot"):
         team.estimate_cost("right", act())
 
 
 def test_script_by_node_id_wins_over_instance_name_and_lists_are_per_attempt():
     team = FakeTeam(1, script={"Cup": Scripted(duration_s=9.0), "0.0": [Scripted(success=False), Scripted()]})
-    team.begin("left", act("0.0", "Cup"))
+    team.begin("baxter", act("0.0", "Cup"))
     (first,) = team.advance()
-    team.begin("left", act("0.0", "Cup"))
+    team.begin("baxter", act("0.0", "Cup"))
     (second,) = team.advance()
     assert (first.outcome.success, second.outcome.success) == (False, True)
-    assert team.estimate_cost("left", act("0.7", "Cup")) == 9.0
+    assert team.estimate_cost("baxter", act("0.7", "Cup")) == 9.0
 
 
 def test_feasible_for_makes_other_robots_estimate_infeasible():
@@ -85,7 +86,7 @@ def _outcomes(policy: RandomPolicy, n: int = 40):
     team = FakeTeam(1, policy=policy)
     results = []
     for i in range(n):
-        team.begin("left", act(f"0.{i}", f"O{i}"))
+        team.begin("baxter", act(f"0.{i}", f"O{i}"))
         (f,) = team.advance()
         results.append((f.outcome.success, f.end_s - f.start_s))
     return results
