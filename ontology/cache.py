@@ -42,11 +42,17 @@ def read_arrays(path: Path, names: Sequence[str]) -> dict[str, np.ndarray] | Non
     """The named arrays of the ``.npz`` at ``path``, loaded; None when it is missing or unreadable."""
     import numpy as np
 
-    if not path.exists():
-        return None
-    try:
+    def load() -> dict[str, np.ndarray]:
         with np.load(path, allow_pickle=False) as data:
             return {name: data[name] for name in names}
+
+    return _unless_unreadable(load) if path.exists() else None
+
+
+def _unless_unreadable(load: Callable[[], T]) -> T | None:
+    """``load()``, or None when the file it reads is damaged, truncated or foreign."""
+    try:
+        return load()
     except _UNREADABLE:
         return None
 
@@ -66,10 +72,8 @@ def read_array_folder(path: Path, names: Sequence[str]) -> dict[str, np.ndarray]
     """The named ``.npy`` arrays of the folder ``path``, memory-mapped (pages are read as they are touched)."""
     import numpy as np
 
-    try:
-        return {name: np.load(path / f"{name}.npy", mmap_mode="r", allow_pickle=False) for name in names}
-    except _UNREADABLE:
-        return None
+    return _unless_unreadable(lambda: {name: np.load(path / f"{name}.npy", mmap_mode="r", allow_pickle=False)
+                                       for name in names})
 
 
 def write_array_folder(path: Path, arrays: Mapping[str, Any]) -> None:

@@ -176,16 +176,13 @@ class LocalAccess:
                     ws = [float(w.value) for w in self._objects(e, self.p_weight)]
                     if s and rel and o and ws:
                         weights[(s[0].value, rel[0].value, o[0].value)] = max(ws)
-            for q in db.quads_for_pattern(node, None, None, None):
-                p = q.predicate.value
-                if p.startswith(cn_rel):
-                    o = q.object.value
-                    out.append((iri, p, o, weights.get((iri, p, o), 1.0)))
-            for q in db.quads_for_pattern(None, None, node, None):
-                p = q.predicate.value
-                if p.startswith(cn_rel):
-                    s = q.subject.value
-                    out.append((iri, p, s, weights.get((s, p, iri), 1.0)))
+            # Edges leaving the concept, then edges into it: (relation, other end, the stored triple).
+            touching = [(q.predicate.value, q.object.value, (iri, q.predicate.value, q.object.value))
+                        for q in db.quads_for_pattern(node, None, None, None)]
+            touching += [(q.predicate.value, q.subject.value, (q.subject.value, q.predicate.value, iri))
+                         for q in db.quads_for_pattern(None, None, node, None)]
+            out.extend((iri, rel, other, weights.get(triple, 1.0)) for rel, other, triple in touching
+                       if rel.startswith(cn_rel))
         return out
 
     def pairs(self, predicate: str) -> Iterator[tuple[str, str]]:
