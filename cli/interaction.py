@@ -19,6 +19,7 @@ from htask.core.errors import UsageError
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
+    from htask.recipes.report import RunReport
     from htask.recipes.scene import Scene
     from htask.recipes.tree import SkillTree
 
@@ -101,28 +102,27 @@ def decision_lines(turn: Turn) -> list[str]:
 
 def execution_lines(turn: Turn, tree: SkillTree | None) -> list[str]:
     """Fig. 5's stage-by-stage states and the execution summary."""
-    from htask.recipes.report import render_summary
+    from htask.recipes.report import RunReport, render_summary
     from htask.recipes.stages import node_rows, render_stages, stages_from_events
 
     ex = turn.execution
     if ex is None or tree is None:
         return []
+    report = RunReport.from_events(ex.events)
     rows = node_rows(tree)
-    stages = stages_from_events(ex.events, rows, ex.robots)
-    lines = [f"Skill {tree.skill}: {tree.name} - robots {', '.join(ex.robots)}", ""]
-    lines.extend(render_stages(stages, rows, ex.robots).splitlines())
-    lines.extend(render_summary(ex.report).splitlines())
-    lines.extend(world_lines(turn))
+    stages = stages_from_events(ex.events, rows, report.robots)
+    lines = [f"Skill {tree.skill}: {tree.name} - robots {', '.join(report.robots)}", ""]
+    lines.extend(render_stages(stages, rows, report.robots).splitlines())
+    lines.extend(render_summary(report).splitlines())
+    lines.extend(world_lines(report))
     return lines
 
 
-def world_lines(turn: Turn) -> list[str]:
+def world_lines(report: RunReport) -> list[str]:
     """What the simulator saw move, and its limit checks; nothing for a run without a world (the fake team)."""
-    ex = turn.execution
-    if ex is None or "moved_objects" not in ex.report:
-        return []
-    moved = ", ".join(ex.report["moved_objects"]) or "none"
-    return [f"Moved objects: {moved}; joint limit violations: {ex.report.get('limit_violations', 0)}"]
+    from htask.recipes.report import render_world_account
+
+    return [] if report.account is None else [render_world_account(report.account)]
 
 
 def turn_lines(turn: Turn, recipes: Mapping[str, SkillTree]) -> list[str]:
@@ -182,13 +182,14 @@ def compact_understanding_lines(turn: Turn) -> list[str]:
 
 def compact_execution_lines(turn: Turn) -> list[str]:
     """One line per action and the outcome, without the stage tables (``--verbose`` has them)."""
-    from htask.recipes.report import render_summary
+    from htask.recipes.report import RunReport, render_summary
 
     ex = turn.execution
     if ex is None:
         return []
-    summary = render_summary(ex.report).splitlines()
-    return summary[1:] + summary[:1] + world_lines(turn)
+    report = RunReport.from_events(ex.events)
+    summary = render_summary(report).splitlines()
+    return summary[1:] + summary[:1] + world_lines(report)
 
 
 def compact_turn_lines(turn: Turn) -> list[str]:

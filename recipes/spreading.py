@@ -31,6 +31,8 @@ from dataclasses import dataclass, field
 from typing import Callable, Iterator, Sequence
 
 from htask.core.errors import UsageError
+from htask.core.failures import FAILED as FAILED_KIND
+from htask.core.failures import INFEASIBLE_KIND
 from htask.recipes.events import (
     ACTIVE,
     CLAIMED,
@@ -48,9 +50,13 @@ from htask.recipes.events import (
     SUCCEEDED,
     Event,
     EventConsumer,
+    RunStarted,
 )
-from htask.recipes.tree import NodeKind, SkillTree, TaskNode
-from htask.robot.interface import INFEASIBLE, Finished, PickAndPlace, RobotTeam
+from htask.recipes import behaviours as bh
+from htask.recipes import registry as reg
+from htask.recipes.report import RunReport
+from htask.recipes.tree import SkillTree, TaskNode
+from htask.recipes.team import INFEASIBLE, Finished, PickAndPlace, RobotTeam
 
 ROOT_LEVEL = 1.0
 """Activation level the SkillNode gives the chosen skill (Algorithm 2)."""
@@ -60,13 +66,6 @@ ACTIVATION_THRESHOLD = 0.5
 
 SKILL = "skill"
 """Kind name of the SkillNode in :class:`FlatTree` (tree nodes use NodeKind values)."""
-
-
-def leaf_potential(cost_s: float) -> float:
-    """Lower cost means higher potential; an infeasible action has none."""
-    if cost_s == INFEASIBLE or cost_s != cost_s or cost_s < 0:
-        return 0.0
-    return 1.0 / (1.0 + cost_s)
 
 
 # --------------------------------------------------------------------------- structure
@@ -203,33 +202,34 @@ class Spreader:
         self.team = TeamState.fresh(flat.size)
         self._order = tuple(range(flat.size))
         self._reverse = tuple(reversed(self._order))
-        kinds = flat.kinds
-        self._gather = tuple(_GATHER[k] for k in kinds)
-        self._spread = tuple(_SPREAD[k] for k in kinds)
+        # What each node does is its kind's registry entry (the SkillNode's is the executor's own).
+        self.types = tuple(None if k == SKILL else reg.node_type(k) for k in flat.kinds)
+        self._gather = tuple(bh.gather_skill if t is None else t.gather for t in self.types)
+        self._spread = tuple(bh.spread_skill if t is None else t.spread for t in self.types)
 
     # One cycle ---------------------------------------------------------------
 
-    def cycle(self, time: float, cycle: int) -> list[Event]:
+    def cycle(self, time: float, tick: int) -> list[Event]:
         """Spread once for every robot; returns the changes as events."""
         out: list[Event] = []
         for robot in self.robots:
-            self._cycle_one(self.copies[robot], time, cycle, out)
+            self._cycle_one(self.copies[robot], time, tick, out)
         return out
 
-    def _cycle_one(self, copy: RobotCopy, time: float, cycle: int, out: list[Event]) -> None:
+    def _cycle_one(self, copy: RobotCopy, time: float, tick: int, out: list[Event]) -> None:
         keys = self.flat.keys
         robot = copy.robot
         # Potentials and status up: children before parents (reverse preorder).
         for i in self._reverse:
-            done, failed, pot = self._gather[i](self, copy, i, time, cycle, out)
+            done, failed, pot = self._gather[i](self, copy, i, time, tick, out)
             if done != copy.done[i]:
-                out.append(Event(keys[i], robot, DONE, copy.done[i], done, time, cycle))
+                out.append(Event(keys[i], robot, DONE, copy.done[i], done, time, tick))
                 copy.done[i] = done
             if failed != copy.failed[i]:
-                out.append(Event(keys[i], robot, FAILED, copy.failed[i], failed, time, cycle))
+                out.append(Event(keys[i], robot, FAILED, copy.failed[i], failed, time, tick))
                 copy.failed[i] = failed
             if pot != copy.potential[i]:
-                out.append(Event(keys[i], robot, POTENTIAL, copy.potential[i], pot, time, cycle))
+                out.append(Event(keys[i], robot, POTENTIAL, copy.potential[i], pot, time, tick))
                 copy.potential[i] = pot
         # Levels down: the SkillNode's level comes from the skill choice (Algorithm 1).
         new_level = [0.0] * self.flat.size
@@ -242,11 +242,11 @@ class Spreader:
         for i in self._order:
             lv = new_level[i]
             if lv != level[i]:
-                out.append(Event(keys[i], robot, LEVEL, level[i], lv, time, cycle))
+                out.append(Event(keys[i], robot, LEVEL, level[i], lv, time, tick))
                 level[i] = lv
             act = lv > threshold
             if act != active[i]:
-                out.append(Event(keys[i], robot, ACTIVE, active[i], act, time, cycle))
+                out.append(Event(keys[i], robot, ACTIVE, active[i], act, time, tick))
                 active[i] = act
 
     # Helpers the behaviours share -------------------------------------------
@@ -257,140 +257,25 @@ class Spreader:
         return owner is not None and owner != copy.robot
 
 
-# Each gather returns (done, failed, potential) for node i in one robot's copy;
-# each spread hands node i's level to the children it chooses.
-
-
-def _gather_leaf(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
-    status = sp.team.status[i]
-    if status == SUCCEEDED:
-        return True, False, 0.0
-    if status == FAILED_STATUS:
-        return False, True, 0.0
-    if sp.inhibited(copy, i):
-        return False, False, 0.0
-    action = sp.flat.actions[i]
-    assert action is not None
-    return False, False, leaf_potential(sp.cost(copy.robot, action))
-
-
-def _gather_then(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
-    done_l, failed_l = copy.done, copy.failed
-    for c in sp.flat.children[i]:
-        if failed_l[c]:
-            return False, True, 0.0
-        if not done_l[c]:
-            return False, False, copy.potential[c]  # the current step decides
-    return True, False, 0.0
-
-
-def _gather_and(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
-    done_l, failed_l, pot_l = copy.done, copy.failed, copy.potential
-    best = 0.0
-    all_done = True
-    for c in sp.flat.children[i]:
-        if failed_l[c]:
-            return False, True, 0.0
-        if not done_l[c]:
-            all_done = False
-            if pot_l[c] > best:
-                best = pot_l[c]  # what this robot could contribute next
-    if all_done:
-        return True, False, 0.0
-    return False, False, best
-
-
-def _gather_or(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
-    done_l, failed_l, pot_l = copy.done, copy.failed, copy.potential
-    team = sp.team
-    kids = sp.flat.children[i]
-    chosen = team.committed[i]
-    if chosen is not None and failed_l[chosen]:
-        # The chosen alternative failed and cannot recover: fall back.
-        out.append(Event(sp.flat.keys[i], None, COMMITTED, sp.flat.keys[chosen], None, time, cycle, "fallback"))
-        team.committed[i] = chosen = None
-    for c in kids:
-        if done_l[c]:
-            return True, False, 0.0
-    if all(failed_l[c] for c in kids):
-        return False, True, 0.0
-    if chosen is not None:
-        return False, False, pot_l[chosen]
-    return False, False, max(pot_l[c] for c in kids if not failed_l[c])
-
-
-def _gather_skill(sp: Spreader, copy: RobotCopy, i: int, time: float, cycle: int, out: list[Event]):
-    """Algorithm 3: the SkillNode takes its potential (and status) from the chosen skill only."""
-    chosen = sp.flat.children[i][0]
-    return copy.done[chosen], copy.failed[chosen], copy.potential[chosen]
-
-
-def _spread_leaf(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
-    return None
-
-
-def _spread_then(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
-    for c in sp.flat.children[i]:
-        if not copy.done[c]:
-            if not copy.failed[c] and not sp.inhibited(copy, c):
-                level[c] = level[i]
-            return  # strictly in order: only the first unfinished step
-
-
-def _spread_and(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
-    lv = level[i]
-    done_l, failed_l = copy.done, copy.failed
-    for c in sp.flat.children[i]:
-        if not done_l[c] and not failed_l[c] and not sp.inhibited(copy, c):
-            level[c] = lv
-
-
-def _spread_or(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
-    chosen = sp.team.committed[i]
-    if chosen is None:
-        best = -1.0
-        for c in sp.flat.children[i]:
-            if not copy.failed[c] and copy.potential[c] > best:
-                best, chosen = copy.potential[c], c
-    if chosen is not None and not sp.inhibited(copy, chosen):
-        level[chosen] = level[i]
-
-
-def _spread_skill(sp: Spreader, copy: RobotCopy, i: int, level: list[float]) -> None:
-    """Algorithm 2: the level goes only to the chosen skill's child."""
-    level[sp.flat.children[i][0]] = level[i]
-
-
-_GATHER = {
-    SKILL: _gather_skill,
-    NodeKind.THEN.value: _gather_then,
-    NodeKind.AND.value: _gather_and,
-    NodeKind.OR.value: _gather_or,
-    NodeKind.ACTION.value: _gather_leaf,
-}
-_SPREAD = {
-    SKILL: _spread_skill,
-    NodeKind.THEN.value: _spread_then,
-    NodeKind.AND.value: _spread_and,
-    NodeKind.OR.value: _spread_or,
-    NodeKind.ACTION.value: _spread_leaf,
-}
-
-
 # --------------------------------------------------------------------------- tick loop
 
 
 @dataclass(frozen=True)
 class RunResult:
-    """How a run ended.  ``finished`` lists every action that ended, in order."""
+    """How a run ended.  ``report`` is built from the run's events (:meth:`RunReport.from_events`)."""
 
     skill: str
     success: bool
     reason: str | None
-    cycles: int
+    ticks: int
     time_s: float
     robots: tuple[str, ...]
-    finished: tuple[Finished, ...]
+    report: RunReport
+
+
+def _outcome_events(events: Sequence[Event]) -> list[Event]:
+    """The events a :class:`RunReport` reads: those with a payload and the run's own (node SKILL_NODE)."""
+    return [e for e in events if e.payload is not None or e.node == SKILL_NODE]
 
 
 def _pick_skill(skills: SkillTree | Sequence[SkillTree], skill: str | None) -> tuple[SkillTree, tuple[str, ...]]:
@@ -416,7 +301,7 @@ class Executor:
     tick.  Each tick: apply the actions that ended, spread (every robot's copy),
     fail active leaves no robot can do, and let free robots claim the active
     leaf with the highest potential, re-spreading after each claim so that the
-    other copies see it at once.  Ticks are capped by ``max_cycles``.
+    other copies see it at once.  Ticks are capped by ``max_ticks``.
     """
 
     def __init__(
@@ -425,7 +310,7 @@ class Executor:
         team: RobotTeam,
         *,
         skill: str | None = None,
-        max_cycles: int | None = None,
+        max_ticks: int | None = None,
         threshold: float = ACTIVATION_THRESHOLD,
         root_level: float = ROOT_LEVEL,
     ) -> None:
@@ -440,9 +325,10 @@ class Executor:
         self.spreader = Spreader(self.flat, self.robots, self._cost, threshold=threshold, root_level=root_level)
         leaves = len(self.flat.leaves)
         # Every tick but the first and last ends at least one action, and a leaf runs once.
-        self.max_cycles = max_cycles if max_cycles is not None else 2 * leaves + 4
-        self._cycle = 0
+        self.max_ticks = max_ticks if max_ticks is not None else 2 * leaves + 4
+        self._tick = 0
         self._finished: list[Finished] = []
+        self._outcomes: list[Event] = []  # earlier ticks' events that a RunReport reads (_outcome_events)
         self._result: RunResult | None = None
 
     # Costs are asked once per robot, leaf and tick: the world may change between ticks.
@@ -472,26 +358,28 @@ class Executor:
         """Run one tick; returns its events (none once the run is over)."""
         if self._result is not None:
             return []
-        self._cycle += 1
-        cycle = self._cycle
+        self._tick += 1
+        tick = self._tick
         self._costs.clear()
         out: list[Event] = []
-        if cycle == 1:
-            out.append(Event(SKILL_NODE, None, RUN, None, RUNNING, self.team.now_s, cycle))
-        elif cycle > self.max_cycles:
-            self._end(False, f"cycle limit {self.max_cycles} reached", cycle - 1, out)
+        if tick == 1:
+            out.append(Event(SKILL_NODE, None, RUN, None, RUNNING, self.team.now_s, tick,
+                             payload=RunStarted(self.tree.skill, self.robots)))
+        elif tick > self.max_ticks:
+            self._end(False, f"tick limit {self.max_ticks} reached", tick - 1, out)
             return out
         elif self._any_busy():
-            self._apply(self.team.advance(), cycle, out)
-        self._propagate(cycle, out)
+            self._apply(self.team.advance(), tick, out)
+        self._propagate(tick, out)
         done, failed = self._root_state()
         if not self._any_busy():
             if done:
-                self._end(True, None, cycle, out)
+                self._end(True, None, tick, out)
             elif failed:
-                self._end(False, self._failure_reason(), cycle, out)
+                self._end(False, self._failure_reason(), tick, out)
             else:
-                self._end(False, "no robot can continue", cycle, out)
+                self._end(False, "no robot can continue", tick, out)
+        self._outcomes.extend(_outcome_events(out))
         return out
 
     def events(self) -> Iterator[Event]:
@@ -507,42 +395,42 @@ class Executor:
 
     # Tick parts ---------------------------------------------------------------
 
-    def _apply(self, finished: list[Finished], cycle: int, out: list[Event]) -> None:
+    def _apply(self, finished: list[Finished], tick: int, out: list[Event]) -> None:
         team = self.spreader.team
         for f in finished:
             i = self.flat.index.get(f.action.node_id)
             if i is None or team.status[i] != RUNNING or team.claimed[i] != f.robot:
                 raise UsageError(f"robot {f.robot} reported an action the executor did not start: {f.action.node_id}")
             new = SUCCEEDED if f.outcome.success else FAILED_STATUS
-            reason = None if f.outcome.success else (f.outcome.failure or "failed")
-            out.append(Event(self.flat.keys[i], f.robot, STATUS, RUNNING, new, f.end_s, cycle, reason))
+            reason = None if f.outcome.success else (f.outcome.failure or FAILED_KIND)
+            out.append(Event(self.flat.keys[i], f.robot, STATUS, RUNNING, new, f.end_s, tick, reason, payload=f))
             team.status[i] = new
             self._finished.append(f)
 
-    def _propagate(self, cycle: int, out: list[Event]) -> None:
+    def _propagate(self, tick: int, out: list[Event]) -> None:
         sp, flat, team = self.spreader, self.flat, self.spreader.team
         now = self.team.now_s
-        out.extend(sp.cycle(now, cycle))
+        out.extend(sp.cycle(now, tick))
         # Each pass either fails a leaf or claims one, so this loop is bounded by the leaves.
         while True:
-            if self._fail_infeasible(cycle, now, out):
-                out.extend(sp.cycle(now, cycle))
+            if self._fail_infeasible(tick, now, out):
+                out.extend(sp.cycle(now, tick))
                 continue
             claim = self._best_claim()
             if claim is None:
                 return
             robot, i = claim
-            self._commit_path(i, robot, now, cycle, out)
+            self._commit_path(i, robot, now, tick, out)
             team.claimed[i] = robot
             team.status[i] = RUNNING
-            out.append(Event(flat.keys[i], robot, CLAIMED, None, robot, now, cycle))
-            out.append(Event(flat.keys[i], robot, STATUS, PENDING, RUNNING, now, cycle))
+            out.append(Event(flat.keys[i], robot, CLAIMED, None, robot, now, tick))
+            out.append(Event(flat.keys[i], robot, STATUS, PENDING, RUNNING, now, tick))
             action = flat.actions[i]
             assert action is not None
             self.team.begin(robot, action)
-            out.extend(sp.cycle(now, cycle))
+            out.extend(sp.cycle(now, tick))
 
-    def _fail_infeasible(self, cycle: int, now: float, out: list[Event]) -> bool:
+    def _fail_infeasible(self, tick: int, now: float, out: list[Event]) -> bool:
         """An active leaf that every robot finds infeasible fails (so an OR can fall back)."""
         sp, team = self.spreader, self.spreader.team
         changed = False
@@ -555,7 +443,7 @@ class Executor:
             assert action is not None
             if all(self._cost(r, action) == INFEASIBLE for r in self.robots):
                 team.status[i] = FAILED_STATUS
-                out.append(Event(self.flat.keys[i], None, STATUS, PENDING, FAILED_STATUS, now, cycle,
+                out.append(Event(self.flat.keys[i], None, STATUS, PENDING, FAILED_STATUS, now, tick,
                                  self._infeasible_kind(action)))
                 changed = True
         return changed
@@ -576,16 +464,17 @@ class Executor:
                     best = (pot, robot, i)
         return None if best is None else (best[1], best[2])
 
-    def _commit_path(self, leaf: int, robot: str, now: float, cycle: int, out: list[Event]) -> None:
+    def _commit_path(self, leaf: int, robot: str, now: float, tick: int, out: list[Event]) -> None:
         """Every OR above a claimed leaf commits to the alternative holding it."""
         flat, team = self.flat, self.spreader.team
         child, parent = leaf, flat.parents[leaf]
+        types = self.spreader.types
         while parent >= 0:
-            if flat.kinds[parent] == NodeKind.OR.value:
+            if types[parent] is not None and types[parent].commits:
                 current = team.committed[parent]
                 if current is None:
                     team.committed[parent] = child
-                    out.append(Event(flat.keys[parent], robot, COMMITTED, None, flat.keys[child], now, cycle))
+                    out.append(Event(flat.keys[parent], robot, COMMITTED, None, flat.keys[child], now, tick))
                 elif current != child:  # pragma: no cover - spreading only activates the committed path
                     raise AssertionError(f"OR {flat.keys[parent]} committed elsewhere")
             child, parent = parent, flat.parents[parent]
@@ -593,14 +482,17 @@ class Executor:
     def _infeasible_kind(self, action: PickAndPlace) -> str:
         """The team's failure kind for an action no robot can do (``infeasible`` if it gives none)."""
         why = getattr(self.team, "infeasible_kind", None)
-        return str(why(action)) if why is not None else "infeasible"
+        return str(why(action)) if why is not None else INFEASIBLE_KIND
 
     def _unrecovered(self, i: int) -> bool:
-        """No OR above leaf ``i`` recovered from its failure (an OR that did is not why the run failed)."""
+        """No node above leaf ``i`` that needs fewer than all its children (an OR) recovered from its
+        failure (one that did is not why the run failed)."""
         failed = self.spreader.copies[self.robots[0]].failed
+        types = self.spreader.types
         parent = self.flat.parents[i]
         while parent >= 0:
-            if self.flat.kinds[parent] == NodeKind.OR.value and not failed[parent]:
+            kind = types[parent]
+            if kind is not None and kind.needs is not None and not failed[parent]:
                 return False
             parent = self.flat.parents[parent]
         return True
@@ -613,25 +505,25 @@ class Executor:
         infeasible = [i for i in infeasible if self._unrecovered(i)] or infeasible
         if failures:
             last = failures[-1]
-            return f"{last.action.node_id} (PicknPlace {last.action.obj}) failed: {last.outcome.failure or 'failed'}"
+            return f"{last.action.node_id} (PicknPlace {last.action.obj}) failed: {last.outcome.failure or FAILED_KIND}"
         if infeasible:
             i = infeasible[-1]
             action = self.flat.actions[i]
-            kind = self._infeasible_kind(action) if action is not None else "infeasible"
+            kind = self._infeasible_kind(action) if action is not None else INFEASIBLE_KIND
             return f"no robot can do {self.flat.keys[i]} ({self.flat.labels[i]}): {kind}"
-        return "failed"
+        return FAILED_KIND
 
-    def _end(self, success: bool, reason: str | None, cycles: int, out: list[Event]) -> None:
+    def _end(self, success: bool, reason: str | None, ticks: int, out: list[Event]) -> None:
         now = self.team.now_s
         out.append(
-            Event(SKILL_NODE, None, RUN, RUNNING, SUCCEEDED if success else FAILED_STATUS, now, max(cycles, 1), reason)
+            Event(SKILL_NODE, None, RUN, RUNNING, SUCCEEDED if success else FAILED_STATUS, now, max(ticks, 1), reason)
         )
         self._result = RunResult(
             skill=self.tree.skill,
             success=success,
             reason=reason,
-            cycles=cycles,
+            ticks=ticks,
             time_s=now,
             robots=self.robots,
-            finished=tuple(self._finished),
+            report=RunReport.from_events([*self._outcomes, *_outcome_events(out)]),
         )

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
+from htask.core.failures import INFEASIBLE_KIND
 from htask.recipes.events import (
     ACTIVE,
     CLAIMED,
@@ -63,7 +64,7 @@ class NodeView:
 @dataclass
 class Stage:
     index: int
-    cycle: int
+    tick: int
     time: float
     notes: list[str]
     views: dict[tuple[str, str], NodeView]
@@ -77,15 +78,15 @@ def stages_from_events(events: Iterable[Event], rows: Sequence[NodeRow], robots:
     status: dict[str, str] = {row.key: "" for row in rows}
     stages: list[Stage] = []
     notes: list[str] = []
-    cycle: int | None = None
+    tick: int | None = None
     time = 0.0
 
     def snapshot() -> None:
-        if cycle is not None and notes:
+        if tick is not None and notes:
             stages.append(
                 Stage(
                     len(stages),
-                    cycle,
+                    tick,
                     time,
                     list(notes),
                     {k: NodeView(**vars(v)) for k, v in views.items()},
@@ -95,9 +96,9 @@ def stages_from_events(events: Iterable[Event], rows: Sequence[NodeRow], robots:
         notes.clear()
 
     for event in events:
-        if event.cycle != cycle:
+        if event.tick != tick:
             snapshot()
-            cycle = event.cycle
+            tick = event.tick
         time = max(time, event.time)
         if event.field in TEAM_FIELDS:
             note = _note(event, labels)
@@ -130,7 +131,7 @@ def _note(event: Event, labels: dict[str, str]) -> str:
             return f"{who} starts {label} ({event.node}) at {event.time:.1f} s"
         if event.new == "succeeded":
             return f"{who} finished {label} ({event.node}) at {event.time:.1f} s"
-        if event.reason == "infeasible":
+        if event.reason == INFEASIBLE_KIND:
             return f"no robot can do {label} ({event.node}): infeasible"
         return f"{who} failed {label} ({event.node}) at {event.time:.1f} s: {event.reason}"
     if event.field == COMMITTED:
@@ -149,8 +150,8 @@ def _team_status(event: Event, status: dict[str, str]) -> None:
     if event.field == STATUS:
         if event.new == PENDING:
             status[event.node] = ""
-        elif event.reason == "infeasible":
-            status[event.node] = "infeasible"
+        elif event.reason == INFEASIBLE_KIND:
+            status[event.node] = INFEASIBLE_KIND
         else:
             status[event.node] = f"{event.new} {event.robot}" if event.robot else str(event.new)
     elif event.field == COMMITTED:
@@ -178,7 +179,7 @@ def render_stages(stages: Sequence[Stage], rows: Sequence[NodeRow], robots: Sequ
     )
     lines: list[str] = []
     for stage in stages:
-        lines.append(f"Stage {stage.index}  (tick {stage.cycle}, t = {stage.time:.1f} s)")
+        lines.append(f"Stage {stage.index}  (tick {stage.tick}, t = {stage.time:.1f} s)")
         lines.extend(f"  - {note}" for note in stage.notes)
         lines.append(head1.rstrip())
         lines.append(head2.rstrip())

@@ -18,22 +18,14 @@ import random
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
-from htask.robot.interface import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
+from htask.core.failures import SCRIPTED_FAILURE, UNREACHABLE
+from htask.recipes.team import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
+from htask.robot.team_names import robot_names
 
 BASE_S = 2.0
 VARIANT_S = {"place": 3.0, "pour": 4.0}
 DEFAULT_VARIANT_S = 3.0
 
-SCRIPTED_FAILURE = "scripted_failure"
-
-
-def robot_names(count: int) -> tuple[str, ...]:
-    """``("left",)`` for one robot, ``("left", "right")`` for two (Baxter's arms), then ``robot3``..."""
-    if count < 1:
-        raise ValueError("a team needs at least one robot")
-    names = ["left", "right"][:count]
-    names += [f"robot{i}" for i in range(3, count + 1)]
-    return tuple(names)
 
 
 def model_duration(action: PickAndPlace) -> float:
@@ -91,7 +83,7 @@ ScriptEntry = Scripted | Sequence[Scripted]
 
 
 class FakeTeam:
-    """A :class:`~htask.robot.interface.RobotTeam` of scripted robots on one simulated clock.
+    """A :class:`~htask.recipes.team.RobotTeam` of scripted robots on one simulated clock.
 
     ``script`` maps a node id (``"0.1.0"``) or an object instance (``"Tea"``) to a
     :class:`Scripted` or a list of them, one per attempt (the last repeats).  Node
@@ -163,13 +155,13 @@ class FakeTeam:
         if entry is None and self._policy is not None:
             outcome = self._policy.outcome(robot, action, attempt)
             if not self._policy.feasible(robot, action):
-                outcome = ActionOutcome(False, outcome.duration_s, "unreachable")
+                outcome = ActionOutcome(False, outcome.duration_s, UNREACHABLE)
         elif entry is None:
             outcome = ActionOutcome(True, model_duration(action))
         else:
             duration = entry.duration_s if entry.duration_s is not None else model_duration(action)
             if not self._feasible(robot, action, entry):
-                outcome = ActionOutcome(False, duration, "unreachable")
+                outcome = ActionOutcome(False, duration, UNREACHABLE)
             else:
                 outcome = ActionOutcome(entry.success, duration, None if entry.success else entry.failure)
         self._running[robot] = (action, self._now, self._now + outcome.duration_s, outcome)

@@ -1,4 +1,4 @@
-"""Baxter's arms as a :class:`~htask.robot.interface.RobotTeam` over one PyBullet world.
+"""Baxter's arms as a :class:`~htask.recipes.team.RobotTeam` over one PyBullet world.
 
 Robots and arms:
 
@@ -50,13 +50,16 @@ from typing import TYPE_CHECKING, Generator, Sequence
 
 import numpy as np
 
-from htask.core.errors import ObjectNotFound, RobotError, StepLimitExceeded
-from htask.core.failures import Disturbed, failure_kind
+from htask.core.errors import Disturbed, ObjectNotFound, RobotError, StepLimitExceeded
+from htask.core.failures import UNREACHABLE, failure_kind
+from htask.core.rates import CONTROL_RATE_HZ, STEPS_PER_SECOND
 from htask.robot import kinematics as kin
 from htask.robot.faults import Fault, FaultSchedule
-from htask.robot.interface import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
+from htask.recipes.team import INFEASIBLE, ActionOutcome, Finished, PickAndPlace
 from htask.robot.limits_check import BAXTER_ARM_LIMITS, LimitMonitor
-from htask.robot.pick_place import ActionPlan, ArmContext, Planner, Sighting, execute
+from htask.robot.execution import execute
+from htask.robot.team_names import ONE_ROBOT, robot_names
+from htask.robot.planning import ActionPlan, ArmContext, Planner, Sighting
 from htask.robot.trajectory import SampledTrajectory, time_parametrize
 
 if TYPE_CHECKING:
@@ -72,14 +75,13 @@ PROXIMITY_MARGIN_M = 0.05
 """The documented clearance between the two arms' link geometries, checked every physics step."""
 SOLVER_ITERATIONS = 10
 """PyBullet's default is 50; 10 keeps grasps and stacks stable here at a third of the cost."""
-SINGLE_ROBOT = "baxter"
 LOOK_AROUND_PANS_RAD = (-0.25, 0.25, -0.5, 0.5)
 """Head pans tried when no camera sees a tag (within head_pan's +-1.3963 rad).  The look-around is a
 perception step: the pan is set, read and put back at once (the head carries no load and touches nothing)."""
 
 
 def make_perceive(perception: "Perception", side: str):
-    """A :data:`~htask.robot.pick_place.Perceive` over the tag cameras.
+    """A :data:`~htask.robot.planning.Perceive` over the tag cameras.
 
     The requested camera is tried first; if it does not see the tag (an arm in
     the way), the other cameras are asked, nearest-arm hand camera first, and
@@ -170,7 +172,7 @@ class SimTeam:
                                           stacks=self.stacks)
                          for side in kin.SIDES}
         self.planners = {side: Planner(ctx) for side, ctx in self.contexts.items()}
-        self._robots = ("left", "right") if robots == 2 else (SINGLE_ROBOT,)
+        self._robots = robot_names(robots)
         self._running: dict[str, _Running] = {}
         self._handled: list[tuple[str, int, int | None]] = []
         """(object, first step, last step or None while running) of every action begun."""
@@ -233,8 +235,8 @@ class SimTeam:
         for robot in self._robots:
             cached = self._plans.get((robot, action.node_id))
             if cached is not None and isinstance(cached[1], RobotError):
-                return failure_kind(cached[1].kind) or "unreachable", str(cached[1])
-        return "unreachable", f"no arm can plan {action.obj}"
+                return failure_kind(cached[1].kind) or UNREACHABLE, str(cached[1])
+        return UNREACHABLE, f"no arm can plan {action.obj}"
 
     def grasp_error(self, action: PickAndPlace) -> RobotError | None:
         """Why no arm can see and reach ``action``'s object from here (None: some arm can; moves nothing).
@@ -254,7 +256,7 @@ class SimTeam:
 
     def refuse(self, kind: str, message: str) -> None:
         """From now on every action is infeasible with this reason (the pre-start check failed)."""
-        self._refused = (failure_kind(kind) or "unreachable", message)
+        self._refused = (failure_kind(kind) or UNREACHABLE, message)
 
     def begin(self, robot: str, action: PickAndPlace) -> None:
         if robot not in self._robots:
@@ -265,12 +267,12 @@ class SimTeam:
         try:
             plan = self._plan_for(robot, action)
         except RobotError as exc:
-            side = robot if robot != SINGLE_ROBOT else self._sides_for(action)[0]
+            side = robot if robot != ONE_ROBOT else self._sides_for(action)[0]
             self._running[robot] = _Running(action, side, now, step, 0, None,
                                             ActionOutcome(False, 0.0, exc.kind, str(exc)))
             return
         self._plans.pop((robot, action.node_id), None)
-        budget = int(plan.duration_s * 240 * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
+        budget = int(plan.duration_s * CONTROL_RATE_HZ * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
         ctx = self.contexts[plan.side]
         self.plans_used.append(plan)
         program = execute(ctx, plan, self._gate, self._notifier(action))
@@ -306,7 +308,7 @@ class SimTeam:
 
     def settle_motions(self) -> None:
         """Play the team-driven motions (go home, unpark) to their end (after the last action)."""
-        for _ in range(240 * 30):
+        for _ in range(STEPS_PER_SECOND * 30):
             if not self._motions:
                 return
             self._tick_motions()
@@ -373,7 +375,7 @@ class SimTeam:
         if run.action.variant == "pour":
             verdict.details["pour"] = run.pour
             if verdict.success and (run.pour is None or not run.pour["over_cup"]):
-                from htask.core.failures import Misplaced
+                from htask.core.errors import Misplaced
 
                 exc = Misplaced(f"{run.action.obj} was not tilted over {run.action.destination} when it poured"
                                 if run.pour is not None else f"{run.action.obj} never reached the pour")
@@ -428,7 +430,7 @@ class SimTeam:
         run.plan = plan
         run.before = self.world.oracle.positions((run.action.obj,) + plan.keep_still)
         self.plans_used.append(plan)
-        run.budget_steps += int(plan.duration_s * 240 * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
+        run.budget_steps += int(plan.duration_s * CONTROL_RATE_HZ * BUDGET_FACTOR) + BUDGET_SLACK_STEPS
         outcome = yield from execute(self.contexts[plan.side], plan, self._gate, self._notifier(run.action))
         outcome.details["retries"] = run.retries
         outcome.details["first_failure"] = run.first_failure
@@ -487,12 +489,12 @@ class SimTeam:
         history = self.world._kinematic[side].received
         if len(history) < 2:
             return [], []
-        v = (np.asarray(history[0], dtype=float) - np.asarray(history[1], dtype=float)) * 240.0
+        v = (np.asarray(history[0], dtype=float) - np.asarray(history[1], dtype=float)) * CONTROL_RATE_HZ
         if float(np.abs(v).max()) < 1e-6:
             return [], []
         duration = float(np.max(np.abs(v) / (0.9 * BAXTER_ARM_LIMITS.acceleration)))
-        steps = max(1, int(np.ceil(duration * 240.0)))
-        t = np.minimum(np.arange(1, steps + 1) / 240.0, duration)[:, None]
+        steps = max(1, int(np.ceil(duration * CONTROL_RATE_HZ)))
+        t = np.minimum(np.arange(1, steps + 1) / CONTROL_RATE_HZ, duration)[:, None]
         qs = q[None, :] + v[None, :] * t - 0.5 * (v[None, :] / duration) * t * t
         qs = np.clip(qs, BAXTER_ARM_LIMITS.lower, BAXTER_ARM_LIMITS.upper)
         qds = v[None, :] * (1.0 - t / duration)
@@ -608,12 +610,12 @@ class SimTeam:
     def _plan_uncached(self, robot: str, action: PickAndPlace) -> ActionPlan | RobotError:
         import time
 
-        sides = self._sides_for(action) if robot == SINGLE_ROBOT else [robot]
+        sides = self._sides_for(action) if robot == ONE_ROBOT else [robot]
         error: RobotError | None = None
         started = time.perf_counter()
         try:
             for side in sides:
-                if robot != SINGLE_ROBOT and not self._targets_in_own_half(side, action):
+                if robot != ONE_ROBOT and not self._targets_in_own_half(side, action):
                     error = error or _OtherHalf(f"{side} arm: {action.obj} or its destination is in the "
                                                 f"other arm's half of the table")
                     continue
@@ -622,7 +624,7 @@ class SimTeam:
                 except RobotError as exc:
                     error = error or exc
                     continue
-                if robot != SINGLE_ROBOT and not self._in_own_half(side, plan):
+                if robot != ONE_ROBOT and not self._in_own_half(side, plan):
                     error = error or _OtherHalf(f"{side} arm: {action.obj} or its destination is in the "
                                                 f"other arm's half of the table")
                     continue
@@ -736,13 +738,13 @@ class SimTeam:
         for side in kin.SIDES:
             history = self.world._kinematic[side].received
             if len(history) == 2:
-                rates.append(np.abs(np.array(history[0]) - np.array(history[1])) * 240.0)
+                rates.append(np.abs(np.array(history[0]) - np.array(history[1])) * CONTROL_RATE_HZ)
             else:
                 rates.append(BAXTER_ARM_LIMITS.velocity.copy())  # unknown: assume the worst
         room = gaps - PROXIMITY_MARGIN_M
         best = 0
         for k in (2, 4, 8, 16, 32):
-            t = k / 240.0
+            t = k / CONTROL_RATE_HZ
             moves = []
             for mask, rate in zip(masks, rates):
                 turn = np.minimum(rate * t + 0.5 * BAXTER_ARM_LIMITS.acceleration * t * t,
@@ -847,9 +849,4 @@ def _same_place(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
 
 
 class _OtherHalf(RobotError):
-    kind = "unreachable"
-
-
-def robot_arm(robot: str, outcome: ActionOutcome) -> str:
-    """The arm that did an action (the robot name, or the arm the single robot chose)."""
-    return str(outcome.details.get("arm", robot))
+    kind = UNREACHABLE

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from htask.cli.narration import Narration, action_words, activity_line
+from htask.cli.narration import Narration, action_words, activity_line, robot_words
 from htask.recipes.loader import load_builtin_recipes
 from htask.recipes.spreading import Executor
 from htask.robot.fake import FakeTeam
@@ -42,7 +42,7 @@ def test_a_log_gets_one_line_per_action_started(skill: str, robots: int):
     assert len(lines) == len(started) > 0
     for line, event in zip(lines, started):
         data = event.to_dict()
-        assert f"{data['robot']} arm: {action_words(tree, data['node'])}" in line
+        assert f"{robot_words(data['robot'])}: {action_words(tree, data['node'])}" in line
 
 
 def test_a_spinner_follows_both_arms_and_goes_idle_at_the_end():
