@@ -39,7 +39,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named", "names_other", "negated",
             "other_action") + tuple(
-    f"form_{f}" for f in FORMS if f != "narration")
+    f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 MAX_LEAD = 3.0
 MAX_KNOWN = 4
@@ -55,6 +55,7 @@ class Evidence:
     proposed: str | None
     form: Form
     lift: float  # log(lift / bar); 0 when there is no lift (set measures) or no proposal
+    word_lift: float  # the same for the content word whose own walk lifts the proposed skill most
     lead: float
     known: int
     named: tuple[str, ...]  # skills the remark names (by an object or the skill's own name), in remark order
@@ -65,7 +66,8 @@ class Evidence:
         return list(self.values)
 
     def to_json(self) -> dict[str, Any]:
-        return {"form": self.form.to_json(), "lift": round(self.lift, 4), "lead": round(self.lead, 4),
+        return {"form": self.form.to_json(), "lift": round(self.lift, 4), "word_lift": round(self.word_lift, 4),
+                "lead": round(self.lead, 4),
                 "known": self.known, "named": list(self.named), "other_action": self.other_action,
                 "features": {n: round(v, 4) for n, v in zip(FEATURES, self.values)}}
 
@@ -165,13 +167,17 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     uses = {skill: tuple(dict.fromkeys(t.categories)) for skill, t in recipes.items()}
     proposed = proposed or understanding.choice.skill
     bests = skill_scores(understanding, uses)
-    lift = 0.0
+    lift = word_lift = 0.0
     candidates = [i for i, v in understanding.lifts.items() if v is not None and any(i in c for c in uses.values())]
     if proposed is not None and candidates:
         value = skill_bests(understanding.lifts, uses).get(proposed)
         bar = thresholds.min_lift_for(len(candidates))
         if value is not None and bar:
             lift = math.log(max(value, MIN_LIFT_RATIO) / bar)
+        own = [skill_bests(row, uses).get(proposed) for row in understanding.word_lifts.values()]
+        best_own = max((v for v in own if v is not None), default=None)
+        if best_own is not None and bar:
+            word_lift = math.log(max(best_own, MIN_LIFT_RATIO) / bar)
     lead = 0.0
     if proposed is not None and bests.get(proposed, 0.0) > 0:
         others = [v for k, v in bests.items() if k != proposed]
@@ -186,4 +192,5 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]
     values += [float(form.kind == f) for f in FORMS if f != "narration"]
-    return Evidence(proposed, form, lift, lead, known, named, other_action, tuple(values))
+    values += [float(form.past), float(form.first_person), float(form.conditional), word_lift]
+    return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))

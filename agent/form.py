@@ -41,9 +41,13 @@ class Form:
     kind: str  # one of FORMS
     negated: bool
     verb: str | None = None
+    past: bool = False  # the first finite verb is in the past tense: a narrated event, not a present state
+    first_person: bool = False  # the speaker speaks of themselves (I, me, my, we ...)
+    conditional: bool = False  # a declarative with would/could/might ("a tea would be nice", "I could eat")
 
     def to_json(self) -> dict[str, Any]:
-        return {"kind": self.kind, "negated": self.negated, "verb": self.verb}
+        return {"kind": self.kind, "negated": self.negated, "verb": self.verb, "past": self.past,
+                "first_person": self.first_person, "conditional": self.conditional}
 
 
 @lru_cache(maxsize=4096)
@@ -63,7 +67,39 @@ def _words(analysis: Analysis) -> list[str]:
     return [t.text.lower() for t in analysis.tokens if any(c.isalpha() for c in t.text)]
 
 
+FIRST_PERSON = frozenset({"i", "me", "my", "mine", "myself", "we", "us", "our", "ours", "ourselves"})
+CONDITIONAL_MODALS = frozenset({"would", "could", "might"})
+FINITE_TAGS = frozenset({"VBD", "VBP", "VBZ", "MD", "VB"})
+
+
+def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
+    """(past, first_person, conditional) from closed-class words and tags alone.
+
+    *past*: the first finite verb (or modal, or an imperative's base form) is
+    tagged ``VBD`` ("I ate", "the cup was chipped"; "I haven't had" is present
+    perfect).  *first_person*: a first-person pronoun or possessive.
+    *conditional*: *would*, *could* or *might* after the first word of a
+    declarative - the mood of wishing ("a cup of tea would be nice").
+    """
+    words = _words(analysis)
+    past = False
+    for token in analysis.tokens:
+        if token.tag in FINITE_TAGS:
+            past = token.tag == "VBD"
+            break
+    first_person = any(w in FIRST_PERSON for w in words)
+    conditional = bool(words) and words[0] not in INVERTING and any(w in CONDITIONAL_MODALS for w in words[1:])
+    return past, first_person, conditional
+
+
 def remark_form(analysis: Analysis) -> Form:
+    """The remark's form, with the grammar of :func:`grammar_of` (see :func:`_kind_of`)."""
+    form = _kind_of(analysis)
+    past, first_person, conditional = grammar_of(analysis)
+    return Form(form.kind, form.negated, form.verb, past, first_person, conditional)
+
+
+def _kind_of(analysis: Analysis) -> Form:
     """The form of the remark (see the module docstring); the first matching rule wins.
 
     greeting (only formula words) > question (a question mark, a wh-word or an

@@ -220,6 +220,8 @@ LINKING_VERBS = frozenset({"be", "feel", "seem", "get", "look", "become", "appea
                            "remain", "turn", "go", "keep"})
 """Verbs that link a subject to a state: the word after them ("I feel tired") is the content."""
 SUBJECT_PRONOUNS = frozenset({"i", "you", "we", "they", "he", "she"})
+DO_SUPPORT = frozenset({"do", "does", "did"})
+"""Do-support: the word after *do* (adverbs and *not* between: "I don't like ...") is the clause's verb."""
 FUNCTION_WORDS = frozenset("""
 i me my mine myself you your yours yourself we us our ours ourselves they them their theirs he him his she her hers
 it its itself this that these those there here who whom whose which what where when why how
@@ -263,9 +265,9 @@ def _skip_modifiers(tokens: list[Token], j: int, step: int) -> int:
 def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     """Fix the tags that English clause structure decides, where a lexicon tagger guesses from the word alone.
 
-    * after a subject pronoun or a modal (adverbs and *not* between), a word
-      WordNet knows as a verb is the clause's verb ("I like cats", "I need ...",
-      "I could use ...");
+    * after a subject pronoun, a modal or do-support (adverbs and *not*
+      between), a word WordNet knows as a verb is the clause's verb ("I like
+      cats", "I need ...", "I could use ...", "I don't like ...");
     * a sentence-initial word (after *please*) followed by a determiner or a
       pronoun is an imperative verb when WordNet knows it as one ("Water the
       plants", "Brew me a cup");
@@ -284,7 +286,7 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
             continue
         j = _skip_modifiers(out, i - 1, -1)
         before = out[j].text.lower() if j >= 0 else None
-        if (before in SUBJECT_PRONOUNS or before in MODALS or (j >= 0 and out[j].tag == "MD")) \
+        if (before in SUBJECT_PRONOUNS or before in MODALS or before in DO_SUPPORT or (j >= 0 and out[j].tag == "MD")) \
                 and not token.tag.startswith(("VB", "MD")) and morph.has(lower, "v"):
             out[i] = Token(token.text, "VBP" if before not in MODALS else "VB")
             continue

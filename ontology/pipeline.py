@@ -36,6 +36,7 @@ class Understanding:
     choice: Choice
     unknown_words: tuple[str, ...]
     lifts: dict[str, float | None] = field(default_factory=dict)  # ppr: item -> lift of the utterance walk
+    word_lifts: dict[str, dict[str, float]] = field(default_factory=dict)  # ppr: lemma -> item -> its own walk's best lift
 
     @property
     def skill(self) -> str | None:
@@ -96,6 +97,7 @@ def understand(
     chosen_terms: dict[str, str] = {}
     unknown: list[str] = []
     seen: set[str] = set()
+    word_lifts: dict[str, dict[str, float]] = {}
     for word in analysis.words:
         if word.lemma in seen:
             continue
@@ -107,6 +109,14 @@ def understand(
             for item, s in row.items():
                 if s is not None and (best_row[item] is None or s > best_row[item]):  # type: ignore[operator]
                     best_row[item] = s
+            if scorer.measure == "ppr":
+                # Each word's own lift (its walk alone), so one telling word is seen even when others dilute the remark's.
+                own = scorer.lifts(scorer.row_profile(word_terms[text]), item_terms, cosines=row)
+                mine = word_lifts.setdefault(word.lemma, {})
+                for name, term in zip(items, item_terms):
+                    v = own[term.text]
+                    if v is not None and v > mine.get(name, float("-inf")):
+                        mine[name] = v
             top = max((s for s in row.values() if s is not None), default=-1.0)
             if top > best_top:
                 best_term, best_top = text, top
@@ -134,4 +144,5 @@ def understand(
         by_term = scorer.lifts(walk, item_terms, cosines=row)
         lifts = {name: by_term[term.text] for name, term in zip(items, item_terms)}
     choice = choose(choice_pairs, uses)
-    return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, choice, tuple(unknown), lifts)
+    return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, choice, tuple(unknown), lifts,
+                         word_lifts)
