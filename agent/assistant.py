@@ -29,7 +29,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
     from htask.agent.decision import DecisionModel
     from htask.agent.dispatch import Response
-    from htask.ontology.policy import Decision, Thresholds
+    from htask.agent.policy import Decision, Thresholds
     from htask.ontology.store import SemanticMemory
     from htask.recipes.events import Event
     from htask.recipes.scene import Scene
@@ -146,7 +146,7 @@ class Assistant:
         runner: Callable[..., Execution] | None = None,
     ) -> None:
         from htask.agent.decision import DEFAULT_POLICY, check_policy, load_model
-        from htask.ontology.policy import load_thresholds
+        from htask.agent.policy import load_thresholds
         from htask.ontology.similarity import DEFAULT_MEASURE, Scorer
         from htask.recipes.loader import load_builtin_recipes
 
@@ -180,7 +180,7 @@ class Assistant:
     def consider(self, text: str) -> Consideration:
         from htask.agent.decision import decide
         from htask.ontology.objects import skill_uses
-        from htask.ontology.pipeline import understand
+        from htask.agent.choice import understand
 
         u = understand(text, self.scene, self.memory, scorer=self.scorer, uses=skill_uses(self._recipes))
         d = decide(u, self.scene, self._recipes, self.thresholds, self.model, self.policy)
@@ -193,7 +193,7 @@ class Assistant:
         return respond(c.decision, self._recipes, self.scene, c.feeling, c.understanding.choice.chosen_object)
 
     def decide_skill(self, skill: str) -> Decision:
-        from htask.ontology.policy import decide_skill
+        from htask.agent.policy import decide_skill
 
         return decide_skill(skill, self.scene, self._recipes)
 

@@ -33,10 +33,11 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
 from htask.agent import dispatch
+from htask.agent import replies as agent_replies
 from htask.recipes import replies
 
 if TYPE_CHECKING:  # pragma: no cover
-    from htask.ontology.policy import Decision
+    from htask.agent.policy import Decision
     from htask.recipes.tree import SkillTree
 
 IDLE = "idle"
@@ -212,7 +213,7 @@ class Conversation:
         if len(named) > 1:
             trees = [self.agent.recipes[s] for s in named]
             self.pending = Pending(tuple(named), pending.feeling, pending.obj, pending.utterance)
-            return [Reply(replies.question(trees, pending.feeling), "question", None, {"candidates": named})]
+            return [Reply(agent_replies.question(trees, pending.feeling), "question", None, {"candidates": named})]
         # Not an answer: the person said something new.
         self._reset()
         return self._request(text)
@@ -227,7 +228,7 @@ class Conversation:
             self.pending = Pending(others, pending.feeling, pending.obj, pending.utterance)
             self.state = ASKING if others else IDLE
             trees = [self.agent.recipes[s] for s in others]
-            return [Reply(replies.question(trees, pending.feeling), "question", None, {"candidates": list(others)})]
+            return [Reply(agent_replies.question(trees, pending.feeling), "question", None, {"candidates": list(others)})]
         if is_no(words, text):
             self._reset()
             return [Reply(replies.declined_reply(self.agent.recipes[skill]), "cancel", skill)]

@@ -33,7 +33,7 @@ Policies (``--policy``):
     could not happen.)
 
 ``lift``
-    The previous policy (:func:`htask.ontology.policy.decide`): a lift bar
+    The previous policy (:func:`htask.agent.policy.decide`): a lift bar
     and a runner-up ratio, act or ask.
 """
 
@@ -50,8 +50,8 @@ from typing import TYPE_CHECKING, Any
 from htask.agent.evidence import FEATURES, Evidence, gather, named_skills
 from htask.agent.model import Logistic
 from htask.core.errors import InvalidInput, check_choice
-from htask.ontology import policy as lift_policy
-from htask.ontology.policy import (ACT, ASK_LOW, ASK_NOTHING, DECLINE, MISSING, OFFER, Decision, Thresholds,
+from htask.agent import policy as lift_policy
+from htask.agent.policy import (ACT, ASK_LOW, ASK_NOTHING, DECLINE, MISSING, OFFER, Decision, Thresholds,
                                    missing_instances)
 
 if TYPE_CHECKING:  # pragma: no cover

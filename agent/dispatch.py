@@ -1,7 +1,7 @@
 """One dispatch from a decision to what the robot says and does: every front end goes through :func:`respond`.
 
 ``htask say``, ``htask chat`` and the benches all turn a
-:class:`~htask.ontology.policy.Decision` into a :class:`Response` here, so an
+:class:`~htask.agent.policy.Decision` into a :class:`Response` here, so an
 outcome is worded, and acted on, the same way everywhere:
 
 * **act** -> ``accept``: the recipe's accept sentence; ``start`` names the skill to run;
@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from htask.agent import replies as agent_replies
-from htask.ontology.policy import ACT, DECLINE, MISSING, OFFER, Decision, missing_instances
+from htask.agent.policy import ACT, DECLINE, MISSING, OFFER, Decision, missing_instances
 from htask.recipes import replies
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -70,7 +70,7 @@ def respond(decision: Decision, recipes: Mapping[str, SkillTree], scene: Scene,
             text = f"I have no {decision.proposed} here. {text} {agent_replies.can_do(possible)}"
         return Response(MISSING_REPLY, text)
     trees = [recipes[s] for s in decision.candidates if s in recipes]
-    return Response(QUESTION, replies.question(trees, feeling), candidates=tuple(t.skill for t in trees))
+    return Response(QUESTION, agent_replies.question(trees, feeling), candidates=tuple(t.skill for t in trees))
 
 
 def accepted(skill: str, recipes: Mapping[str, SkillTree], feeling: str | None = None,

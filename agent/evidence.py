@@ -34,7 +34,7 @@ from htask.agent.form import FORMS, Form, remark_form
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
-    from htask.ontology.policy import Thresholds
+    from htask.agent.policy import Thresholds
     from htask.recipes.tree import SkillTree
 
 FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named", "names_other", "negated",
@@ -145,7 +145,7 @@ def listed_verbs(recipes: Mapping[str, SkillTree]) -> set[str]:
 def skill_scores(understanding: Understanding, uses: Mapping[str, Sequence[str]]) -> dict[str, float]:
     """Each skill's best score over the pairs Algorithm 1 chose from."""
     from htask.ontology.pipeline import CONTEXT_WORD
-    from htask.ontology.policy import skill_bests
+    from htask.agent.policy import skill_bests
 
     pairs = [p for p in understanding.pairs if p.word == CONTEXT_WORD] or list(understanding.pairs)
     row: dict[str, float | None] = {}
@@ -162,7 +162,7 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     ``proposed`` overrides Algorithm 1's skill (the decision does so when the
     remark names one skill that the table can serve).
     """
-    from htask.ontology.policy import skill_bests
+    from htask.agent.policy import skill_bests
 
     uses = {skill: tuple(dict.fromkeys(t.categories)) for skill, t in recipes.items()}
     proposed = proposed or understanding.choice.skill

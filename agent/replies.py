@@ -37,6 +37,34 @@ def offer(tree: SkillTree, feeling: str | None, obj: str | None) -> str:
     return f"{accept[:-1] if accept.endswith('.') else accept}? Shall I {_phrase(tree)}?"
 
 
+def alternatives(trees: Sequence[SkillTree]) -> str:
+    """The skills' names as one verb phrase, each named once: "make a sandwich or tea".
+
+    When every name starts with the same verb ("Make a sandwich", "Make tea"),
+    the verb is said once; otherwise each name is said whole ("make tea or
+    assemble a salad").
+    """
+    phrases = [_phrase(t) for t in trees]
+    heads = {p.split(" ", 1)[0] for p in phrases}
+    if len(phrases) > 1 and len(heads) == 1 and all(" " in p for p in phrases):
+        verb = heads.pop()
+        rests = [p.split(" ", 1)[1] for p in phrases]
+        return f"{verb} {', '.join(rests[:-1])} or {rests[-1]}"
+    return phrases[0] if len(phrases) == 1 else ", ".join(phrases[:-1]) + f" or {phrases[-1]}"
+
+
+def question(candidates: Sequence[SkillTree], feeling: str | None = None) -> str:
+    """The open question: "I'm not sure what you would like. Should I make a sandwich or tea?".
+
+    Each candidate is named once, in its recipe's words.  With one candidate or
+    none, the recipes' own question (:func:`htask.recipes.replies.question`:
+    the recipe's ``ask`` template, or what the robot can do).
+    """
+    if len(candidates) < 2:
+        return replies.question(candidates, feeling)
+    return f"I'm not sure what you would like. Should I {alternatives(candidates)}?"
+
+
 def decline(possible: Sequence[SkillTree]) -> str:
     """The remark asks for an action no skill does: say so, and say what the robot can do."""
     return f"Sorry, that is not something I can do. {can_do(possible)}"

@@ -68,7 +68,7 @@ class Bench:
     """One store, its scorer per scene, the recipes and the lift calibration: what every remark is run through."""
 
     def __init__(self, memory: Any) -> None:
-        from htask.ontology.policy import load_thresholds
+        from htask.agent.policy import load_thresholds
         from htask.ontology.similarity import Scorer
         from htask.recipes.loader import load_builtin_recipes
         from htask.recipes.scene import resolve_scene
@@ -81,7 +81,7 @@ class Bench:
 
     def understand(self, text: str, scene: str) -> Any:
         from htask.ontology.objects import skill_uses
-        from htask.ontology.pipeline import understand
+        from htask.agent.choice import understand
 
         return understand(text, self.scenes[scene], self.memory, scorer=self.scorer, uses=skill_uses(self.recipes))
 
@@ -156,7 +156,7 @@ def best_thresholds(rows: Sequence[Row], probs: Sequence[float]) -> tuple[float,
 def calibrate(memory: Any) -> dict[str, Any]:
     from htask.agent.evidence import FEATURES
     from htask.agent.model import fit
-    from htask.ontology.policy import store_key
+    from htask.agent.policy import store_key
 
     bench = Bench(memory)
     remarks = development()

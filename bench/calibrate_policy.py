@@ -6,7 +6,7 @@ A fixed, seeded sample of WordNet lemmas (single alphabetic words of at least
 three letters; nouns, verbs and adjectives; the scene's own item names left
 out) is scored against the scene's items with the same scorer ``htask say``
 uses.  Random words are what "nothing in particular was asked for" looks like,
-so :mod:`htask.ontology.policy` sets
+so :mod:`htask.agent.policy` sets
 
 * ``min_score`` = the 95th percentile of their best skill scores, and
 * ``max_ratio`` = the 95th percentile of their second-skill / best-skill
@@ -18,7 +18,7 @@ For ``ppr`` the strength check is on the *lift* instead
 scored against ``NULL_OBJECTS`` random objects (nouns made as ``objects.ttl``
 makes objects, a different seed from the background's), and ``min_lift`` per
 table size ``k`` is the 95th percentile of the best lift on random tables of
-``k`` of those objects (:func:`htask.ontology.policy.lift_thresholds`).
+``k`` of those objects (:func:`htask.agent.policy.lift_thresholds`).
 
 With ``--write`` the numbers and their provenance (sample size, seed,
 population, the store's manifest sources and counts, the items, the null
@@ -91,7 +91,7 @@ def lift_null(memory: Any, scorer: Any, word_terms: list[Any]) -> Any:
 
 
 def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> dict[str, Any]:
-    from htask.ontology import policy
+    from htask.agent import policy
     from htask.ontology.objects import skill_uses
     from htask.ontology.similarity import Scorer
 
@@ -132,7 +132,7 @@ def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> di
             "lift_null": {"remarks": int(lifts.shape[0]), "objects": objects, "object_seed": NULL_OBJECT_SEED,
                           "pair_quantiles": {str(q): round(float(np.percentile(lifts, q)), 4) for q in QUANTILES}},
         }
-        min_score = None  # the lift replaces the raw score's check (htask.ontology.policy)
+        min_score = None  # the lift replaces the raw score's check (htask.agent.policy)
         rule.pop("min_score")
     return {
         "measure": measure,
@@ -164,13 +164,13 @@ def calibrate(memory: Any, scene: Any, measure: str, size: int, seed: int) -> di
 
 
 def write(entry: dict[str, Any], path: Path) -> None:
-    from htask.ontology.policy import POLICY_FORMAT
+    from htask.agent.policy import POLICY_FORMAT
 
     doc: dict[str, Any] = {"format": POLICY_FORMAT, "calibrations": []}
     if path.exists():
         doc = json.loads(path.read_text(encoding="utf-8"))
     doc["format"] = POLICY_FORMAT  # format 2 adds min_lift; format-1 entries read the same
-    doc["description"] = ("Thresholds of htask.ontology.policy, set from a null distribution of random WordNet "
+    doc["description"] = ("Thresholds of htask.agent.policy, set from a null distribution of random WordNet "
                           "lemmas by `python -m bench.calibrate_policy --write`; do not edit by hand.")
     keep = [e for e in doc.get("calibrations", [])
             if (e.get("measure"), e.get("store")) != (entry["measure"], entry["store"])]
@@ -180,8 +180,8 @@ def write(entry: dict[str, Any], path: Path) -> None:
 
 def main(argv: list[str]) -> None:
     from htask.ontology.objects import skill_uses
-    from htask.ontology.pipeline import understand
-    from htask.ontology.policy import decide, policy_path, thresholds_of
+    from htask.agent.choice import understand
+    from htask.agent.policy import decide, policy_path, thresholds_of
     from htask.ontology.similarity import DEFAULT_MEASURE
     from htask.ontology.store import open_memory
     from htask.recipes.loader import load_builtin_recipes

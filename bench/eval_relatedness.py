@@ -59,8 +59,8 @@ def relatedness(memory, measure: str, pairs: list[tuple[str, str, float]]) -> di
 
 def checks(memory, measure: str) -> tuple[int, int, list[str]]:  # noqa: ANN001
     from htask.ontology.objects import skill_uses
-    from htask.ontology.choice import skill_of
-    from htask.ontology.pipeline import understand
+    from htask.agent.choice import skill_of
+    from htask.agent.choice import understand
     from htask.ontology.similarity import Scorer
     from htask.recipes.scene import resolve_scene
 

@@ -48,7 +48,7 @@ def example_sentences(size: int, seed: int) -> list[str]:
 
 
 def cell(kind: str, skill: str | None, label: str) -> str:
-    from htask.ontology.policy import ACT, DECLINE, MISSING, OFFER
+    from htask.agent.policy import ACT, DECLINE, MISSING, OFFER
 
     if kind == ACT:
         return "act right" if skill == label else "act wrong"

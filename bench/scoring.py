@@ -40,7 +40,7 @@ def _vocabulary(n: int) -> list[str]:
 
 def utterance_ms(memory, measure: str) -> list[float]:  # noqa: ANN001
     """Per-utterance time of analysis + scoring + choice, item profiles warm, words cold."""
-    from htask.ontology.pipeline import understand
+    from htask.agent.choice import understand
     from htask.ontology.similarity import Scorer
     from htask.recipes.scene import resolve_scene
 
@@ -69,8 +69,8 @@ def decision_ms(memory, remarks: int = 40) -> tuple[list[float], list[float]]:  
     from bench.remarks import development
     from htask.agent.decision import decide, load_model
     from htask.ontology.objects import skill_uses
-    from htask.ontology.pipeline import understand
-    from htask.ontology.policy import load_thresholds
+    from htask.agent.choice import understand
+    from htask.agent.policy import load_thresholds
     from htask.ontology.similarity import Scorer
     from htask.recipes.loader import load_builtin_recipes
     from htask.recipes.scene import resolve_scene

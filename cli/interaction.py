@@ -138,7 +138,7 @@ def weak_memory_hint(turn: Turn, store_kind: str) -> str | None:
     only weakly (docs/similarity-eval.md); ConceptNet's common sense is what
     the paper's memory had.
     """
-    from htask.ontology.policy import ASK_LOW, OFFER
+    from htask.agent.policy import ASK_LOW, OFFER
 
     decision = turn.decision
     if decision is None or decision.kind not in (ASK_LOW, OFFER) or "conceptnet" in store_kind:

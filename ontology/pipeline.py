@@ -1,23 +1,38 @@
-"""The understanding pipeline as one library call: analysis -> scores -> choice.
+"""Perception as one library call: analysis -> scores (and, with ``ppr``, lifts).
 
-``htask say`` calls :func:`understand`; so does the end-to-end path that hands
-the chosen skill to the robot.  Nothing here prints.
+The skill choice (the paper's Algorithm 1) is the agent's:
+:func:`htask.agent.choice.understand` calls :func:`perceive` and fills in the
+:class:`Understanding`'s ``choice``.  Nothing here prints.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
-from htask.core.errors import UsageError
 from htask.ontology.analysis import Analysis, analyze
-from htask.ontology.choice import Choice, ScoredPair, choose, shares
 from htask.ontology.similarity import DEFAULT_MEASURE, Scorer
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.store import SemanticMemory
     from htask.recipes.scene import Scene
+
+
+@dataclass(frozen=True)
+class ScoredPair:
+    """The similarity of one utterance word (or term) to one object category."""
+
+    word: str
+    item: str
+    score: float | None
+
+
+def shares(row: Mapping[str, float | None]) -> dict[str, float]:
+    """Each known item's share of the row's total score (0..1); all 0 when the row sums to 0."""
+    known = {item: s for item, s in row.items() if s is not None}
+    total = sum(known.values())
+    return {item: (s / total if total > 0 else 0.0) for item, s in known.items()}
 
 
 CONTEXT_WORD = "(utterance)"
@@ -33,7 +48,7 @@ class Understanding:
     measure: str
     pairs: tuple[ScoredPair, ...]  # one per (content word, item); the word's best term's score
     terms: dict[str, str]  # content word lemma -> the term that scored it
-    choice: Choice
+    choice: Any  # htask.agent.choice.Choice: Algorithm 1's, once the agent has chosen (None from perceive)
     unknown_words: tuple[str, ...]
     lifts: dict[str, float | None] = field(default_factory=dict)  # ppr: item -> lift of the utterance walk
     word_lifts: dict[str, dict[str, float]] = field(default_factory=dict)  # ppr: lemma -> item -> its own walk's best lift
@@ -66,27 +81,23 @@ class Understanding:
         }
 
 
-def understand(
+def perceive(
     utterance: str,
     scene: Scene,
     memory: SemanticMemory,
     *,
     measure: str = DEFAULT_MEASURE,
     scorer: Scorer | None = None,
-    uses: Mapping[str, Sequence[str]] | None = None,
 ) -> Understanding:
-    """Analyse ``utterance``, score its content words against ``scene``'s items, choose a skill.
+    """Analyse ``utterance`` and score its content words against ``scene``'s items (``choice`` is None).
 
     A content word with several terms (``thirsty`` and ``thirst``) is scored by
     each term and keeps, per item, the best; the term that gave the word's top
-    score is reported in ``terms``.  ``uses`` (skill -> categories,
-    :func:`htask.ontology.objects.skill_uses` of the recipes) is required for a
-    choice: the ontology does not load recipes itself.  With ``ppr`` the choice uses one walk seeded by
-    all content words together (reported as the word ``(utterance)``); the
-    set measures choose over the per-word pairs, as the paper's Algorithm 1.
+    score is reported in ``terms``.  With ``ppr`` one more walk is seeded by
+    all content words together (reported as the word ``(utterance)``), with
+    its lifts, and each word's own walk gives its lifts (``word_lifts``).
+    The choice is :func:`htask.agent.choice.understand`'s.
     """
-    if uses is None:
-        raise UsageError("understand() needs uses: skill_uses(recipes) of the recipes the robot knows")
     analysis = analyze(utterance)
     scorer = scorer or Scorer(memory, measure)
     items = tuple(scene.categories)
@@ -125,7 +136,6 @@ def understand(
         else:
             chosen_terms[word.lemma] = best_term
         pairs.extend(ScoredPair(word.lemma, item, best_row[item]) for item in items)
-    choice_pairs = pairs
     lifts: dict[str, float | None] = {}
     if scorer.measure == "ppr" and chosen_terms:
         # A walk can start from the whole remark at once (UKB's context
@@ -138,11 +148,9 @@ def understand(
                 seeds[term] = seeds.get(term, 0.0) + 1.0 / (len(word.terms) * len(analysis.words))
         walk = scorer.context_walk(seeds)
         row = scorer.scores(walk, item_terms)
-        choice_pairs = [ScoredPair(CONTEXT_WORD, name, row[term.text]) for name, term in zip(items, item_terms)]
-        pairs.extend(choice_pairs)
+        pairs.extend(ScoredPair(CONTEXT_WORD, name, row[term.text]) for name, term in zip(items, item_terms))
         # How much more related than chance: what the policy weighs (htask.ontology.background).
         by_term = scorer.lifts(walk, item_terms, cosines=row)
         lifts = {name: by_term[term.text] for name, term in zip(items, item_terms)}
-    choice = choose(choice_pairs, uses)
-    return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, choice, tuple(unknown), lifts,
+    return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, None, tuple(unknown), lifts,
                          word_lifts)

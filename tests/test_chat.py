@@ -10,7 +10,7 @@ import pytest
 
 from htask.agent import dispatch
 from htask.agent.conversation import ASKING, CONFIRMING, IDLE, Conversation, match_skills, words_of
-from htask.ontology import policy
+from htask.agent import policy
 from htask.recipes.loader import load_builtin_recipes
 from htask.recipes.scene import resolve_scene
 
@@ -55,12 +55,19 @@ def texts(replies) -> list[str]:
     return [r.text for r in replies]
 
 
+def assert_names_each_once(question: str) -> None:
+    """The open question names tea and the sandwich once each, in the recipes' words, the shared verb once."""
+    assert question.startswith("I'm not sure what you would like. Should I make ") and question.endswith("?")
+    assert question.count("tea") == 1 and question.count("a sandwich") == 1 and question.count("make") == 1
+    assert "(" not in question
+
+
 def test_vague_request_asks_then_an_answer_acts() -> None:
     agent = ScriptedAgent({}, feeling="peckish")
     talk = Conversation(agent)
     question = talk.hear("I fancy something")
     assert talk.state == ASKING and question[0].kind == "question"
-    assert "make tea (tea)" in question[0].text and "make a sandwich (sandwich)" in question[0].text
+    assert_names_each_once(question[0].text)
     answer = talk.hear("tea, please")
     assert [r.kind for r in answer] == ["accept", "done"]
     assert answer[0].text == "You sound peckish. I'll make you a cup of tea."
@@ -163,7 +170,7 @@ def test_chat_asks_then_acts_on_the_answer(chat) -> None:
     assert result.code == 0, result.stderr
     said = robot_lines(result.stdout)
     assert len(said) == 2
-    assert "make tea (tea)" in said[0] and "make a sandwich (sandwich)" in said[0]
+    assert_names_each_once(said[0])
     assert said[1] == "I'll make you a cup of tea."
     assert "you> " not in result.stderr + result.stdout  # piped in: no prompts (they are for a terminal)
 
@@ -236,3 +243,18 @@ def test_a_request_no_skill_does_is_declined_with_what_the_robot_can_do() -> Non
     said = talk.hear("Mow the lawn")
     assert [r.kind for r in said] == ["decline"] and talk.state == IDLE
     assert "make tea" in said[0].text and "make a sandwich" in said[0].text
+
+
+def test_the_open_question_names_each_candidate_once_in_the_recipes_words() -> None:
+    from types import SimpleNamespace
+
+    from htask.agent.replies import question
+    from htask.recipes.loader import load_builtin_recipes
+
+    recipes = load_builtin_recipes()
+    text = question([recipes["sandwich"], recipes["tea"]])
+    assert text == "I'm not sure what you would like. Should I make a sandwich or tea?"
+    salad = SimpleNamespace(name="Assemble a salad", skill="salad", replies={})
+    assert question([recipes["tea"], salad]).endswith("Should I make tea or assemble a salad?")
+    assert question([recipes["coffee"], recipes["sandwich"], recipes["tea"]]).endswith(
+        "Should I make coffee, a sandwich or tea?")

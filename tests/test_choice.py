@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from htask.ontology.choice import ScoredPair, choose, shares, skill_of
+from htask.agent.choice import ScoredPair, choose, shares, skill_of
 from htask.ontology.objects import load_object_concepts, objects_path, skill_use_triples, skill_uses
 
 USES = {"tea": ("cup", "tea", "sugar"), "sandwich": ("bread", "meat", "lettuce", "cheese")}

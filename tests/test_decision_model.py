@@ -87,3 +87,12 @@ def test_layers_ontology_imports_no_recipes_and_bench_no_cli() -> None:
             "print(bad)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]", out.stdout + out.stderr
+
+
+def test_the_choice_and_the_lift_policy_live_in_agent() -> None:
+    """Issue 11 item 7: Algorithm 1 and the lift policy are the agent's; the ontology only perceives and scores."""
+    import importlib.util
+
+    assert importlib.util.find_spec("htask.agent.choice") and importlib.util.find_spec("htask.agent.policy")
+    assert importlib.util.find_spec("htask.ontology.choice") is None
+    assert importlib.util.find_spec("htask.ontology.policy") is None

@@ -90,7 +90,7 @@ def test_explain_on_the_real_store(request) -> None:
     from _store_access import store_location
 
     from htask.ontology.explain import explain
-    from htask.ontology.pipeline import understand
+    from htask.agent.choice import understand
     from htask.ontology.store import open_memory
     from htask.recipes.scene import resolve_scene
 

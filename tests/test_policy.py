@@ -8,8 +8,8 @@ from types import SimpleNamespace
 
 import pytest
 
-from htask.ontology import policy
-from htask.ontology.choice import ScoredPair, choose
+from htask.agent import policy
+from htask.agent.choice import ScoredPair, choose
 from htask.recipes.loader import load_builtin_recipes
 from htask.recipes.scene import resolve_scene
 

@@ -71,7 +71,7 @@ def _check(kind: str, measure: str, name: str, ok: bool) -> None:
 @pytest.mark.parametrize("measure", ["jaccard", "ppr"])
 @pytest.mark.parametrize("statement", list(STATEMENTS))
 def test_statement_chooses_the_papers_skill(request, kind: str, measure: str, statement: str) -> None:
-    from htask.ontology.pipeline import understand
+    from htask.agent.choice import understand
     from htask.ontology.store import open_memory
     from htask.recipes.scene import resolve_scene
 

@@ -1,6 +1,6 @@
 """``htask say TEXT``: from a remark to a skill (and, with a robot, to the robot doing it).
 
-The understanding itself is one library call, :func:`htask.ontology.pipeline.understand`;
+The understanding itself is one library call, :func:`htask.agent.choice.understand`;
 the decision and the reply are :mod:`htask.agent` (one dispatch with ``htask chat``);
 the whole end-to-end path - decision, reply, robot, stage display, explanation -
 is :func:`htask.cli.interaction.run_say`; this module only parses options.

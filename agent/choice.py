@@ -1,4 +1,4 @@
-"""Skill choice: the paper's Algorithm 1.
+"""Skill choice: the paper's Algorithm 1, and the understanding it completes.
 
 Given the scores of the utterance's words against the objects on the table,
 the best-scoring object picks the skill whose recipe uses it.  Objects that no
@@ -10,21 +10,28 @@ The paper reports each item's score as its share of the row ("Tea 30.64%"):
 :func:`shares` gives those, and the choice's ``confidence`` is the chosen
 object's share of its word's row.  A score of ``None`` means the word is not
 in the semantic memory; it never takes part in a choice.
+
+:func:`understand` is the whole understanding of a remark: the lingual
+perception and scores of :func:`htask.ontology.pipeline.perceive`, then this
+choice (the ontology scores, the agent chooses).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
+from htask.core.errors import UsageError
+from htask.ontology.pipeline import CONTEXT_WORD, ScoredPair, Understanding, perceive, shares
+from htask.ontology.similarity import DEFAULT_MEASURE
 
-@dataclass(frozen=True)
-class ScoredPair:
-    """The similarity of one utterance word (or term) to one object category."""
+if TYPE_CHECKING:  # pragma: no cover
+    from htask.ontology.similarity import Scorer
+    from htask.ontology.store import SemanticMemory
+    from htask.recipes.scene import Scene
 
-    word: str
-    item: str
-    score: float | None
+__all__ = ["Choice", "ScoredPair", "choose", "shares", "skill_of", "understand"]
 
 
 @dataclass(frozen=True)
@@ -38,13 +45,6 @@ class Choice:
     score: float | None = None
     skipped: tuple[str, ...] = field(default=())
     reason: str = ""
-
-
-def shares(row: Mapping[str, float | None]) -> dict[str, float]:
-    """Each known item's share of the row's total score (0..1); all 0 when the row sums to 0."""
-    known = {item: s for item, s in row.items() if s is not None}
-    total = sum(known.values())
-    return {item: (s / total if total > 0 else 0.0) for item, s in known.items()}
 
 
 def skill_of(uses: Mapping[str, Sequence[str]]) -> dict[str, str]:
@@ -82,3 +82,27 @@ def choose(pairs: Sequence[ScoredPair], uses: Mapping[str, Sequence[str]]) -> Ch
         return Choice(None, None, 0.0, skipped=tuple(skipped),
                       reason="the related objects are used by no skill: " + ", ".join(skipped))
     return Choice(None, None, 0.0, reason="no object on the table is related to the utterance")
+
+
+def understand(
+    utterance: str,
+    scene: Scene,
+    memory: SemanticMemory,
+    *,
+    measure: str = DEFAULT_MEASURE,
+    scorer: Scorer | None = None,
+    uses: Mapping[str, Sequence[str]] | None = None,
+) -> Understanding:
+    """Perceive and score ``utterance`` on ``scene`` (:func:`htask.ontology.pipeline.perceive`), then choose.
+
+    ``uses`` (skill -> categories, :func:`htask.ontology.objects.skill_uses` of
+    the recipes) is required: the ontology does not load recipes itself.  With
+    ``ppr`` Algorithm 1 chooses over the walk from the whole utterance (the
+    word ``(utterance)``), with the set measures over the per-word pairs, as
+    the paper's.
+    """
+    if uses is None:
+        raise UsageError("understand() needs uses: skill_uses(recipes) of the recipes the robot knows")
+    perceived = perceive(utterance, scene, memory, measure=measure, scorer=scorer)
+    pairs = [p for p in perceived.pairs if p.word == CONTEXT_WORD] or list(perceived.pairs)
+    return replace(perceived, choice=choose(pairs, uses))
