@@ -1,7 +1,7 @@
 """The decision and dialogue layer: what the robot does with what it understood.
 
-``ontology/`` understands a remark (analysis, scores, Algorithm 1's choice);
-this package decides - act, offer, ask, decline or say what is missing - with
+``ontology/`` perceives a remark (analysis, scores, lifts); this package
+chooses (Algorithm 1, :mod:`htask.agent.choice`) and decides - act, offer, ask, decline or say what is missing - with
 a model calibrated on labelled remarks, and holds the conversation and the
 replies.  It may use every other layer; no other layer imports it.
 """

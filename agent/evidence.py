@@ -15,7 +15,11 @@ One :class:`Evidence` per understood remark on one table:
   object's sense: "espresso" names coffee), and whether it names another
   skill's; the robot's own objects and skills are the only project-written
   knowledge here;
-* the remark's form (:mod:`htask.agent.form`) and whether it is negated;
+* ``word_lift``: the same as ``lift`` for the content word whose own walk
+  lifts the proposed skill most (``Understanding.word_lifts``): one telling
+  word is not drowned by the others;
+* the remark's form (:mod:`htask.agent.form`), whether it is negated, and its
+  grammar: past tense, first person, conditional mood;
 * ``asks_for_named``: a request or desire, not negated, that names the
   proposed skill ("I'd like a cheese sandwich") - naming an object in a
   narration ("the bread went stale") is no request;

@@ -1,5 +1,9 @@
 """The remark's form - question, request, greeting, feeling, desire, narration - from grammar alone.
 
+With it, three facts of grammar (:func:`grammar_of`): the tense of its first
+finite verb, whether the speaker speaks of themselves, and the conditional
+mood of wishing.
+
 A decision needs to know *how* something was said as well as what it is
 about: "I am cold" states a condition, "Wash the dishes" asks for an action,
 "Hello" asks for nothing.  Everything here is closed-class English (wh-words,

@@ -267,7 +267,10 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
 
     * after a subject pronoun, a modal or do-support (adverbs and *not*
       between), a word WordNet knows as a verb is the clause's verb ("I like
-      cats", "I need ...", "I could use ...", "I don't like ...");
+      cats", "I need ...", "I could use ...", "I don't like ..."); right after a
+      subject pronoun, a participle (or an *-ed* form tagged otherwise) is the
+      simple past, since no auxiliary came before it ("they used ...", "we
+      baked ...");
     * a sentence-initial word (after *please*) followed by a determiner or a
       pronoun is an imperative verb when WordNet knows it as one ("Water the
       plants", "Brew me a cup");
@@ -286,6 +289,11 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
             continue
         j = _skip_modifiers(out, i - 1, -1)
         before = out[j].text.lower() if j >= 0 else None
+        if before in SUBJECT_PRONOUNS and morph.has(lower, "v") and (
+                token.tag == "VBN" or (not token.tag.startswith(("VB", "MD")) and lower.endswith("ed")
+                                       and morph.lemma(lower, "v") != lower)):
+            out[i] = Token(token.text, "VBD")  # "they used ...", "we baked ...": no auxiliary, so the simple past
+            continue
         if (before in SUBJECT_PRONOUNS or before in MODALS or before in DO_SUPPORT or (j >= 0 and out[j].tag == "MD")) \
                 and not token.tag.startswith(("VB", "MD")) and morph.has(lower, "v"):
             out[i] = Token(token.text, "VBP" if before not in MODALS else "VB")

@@ -35,3 +35,22 @@ def test_a_request_names_its_verb_and_negation_is_seen() -> None:
 def test_verbs_of_wanting_come_from_wordnet() -> None:
     assert is_desire_verb("want") and is_desire_verb("crave") and is_desire_verb("need")
     assert not is_desire_verb("paint") and not is_desire_verb("run")
+
+
+@pytest.mark.parametrize("text,past,first,conditional", [
+    ("We baked bread on Sunday", True, True, False),
+    ("Our neighbours have not eaten since noon", False, True, False),  # present perfect
+    ("The kettle was broken", True, False, False),
+    ("A glass of juice would be lovely", False, False, True),
+    ("I could murder a pizza", False, True, True),
+    ("Would you pass the salt", False, False, False),  # a question's inverted modal is no mood
+    ("Fetch my slippers", False, True, False),
+])
+def test_tense_person_and_mood(text: str, past: bool, first: bool, conditional: bool) -> None:
+    form = remark_form(analyze(text))
+    assert (form.past, form.first_person, form.conditional) == (past, first, conditional)
+
+
+def test_do_support_makes_the_next_word_the_verb() -> None:
+    form = remark_form(analyze("They don't like olives"))
+    assert form.kind == "desire" and form.negated

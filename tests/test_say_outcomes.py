@@ -44,6 +44,14 @@ def test_naming_a_skill_this_table_cannot_serve_says_what_is_missing(cli, reques
 
 
 @pytest.mark.slow
+def test_a_negated_feeling_or_want_is_asked_about_never_started(cli, request) -> None:
+    for text in ("My cousin is not hungry", "We do not want any biscuits"):
+        doc = say(cli, request, text)
+        assert doc["decision"]["kind"] == "ask_low_score" and doc["skill"] is None, doc["decision"]
+        assert "negated" in doc["decision"]["reason"]
+
+
+@pytest.mark.slow
 def test_policy_paper_always_acts_on_the_best_object(cli, request) -> None:
     doc = say(cli, request, "The bicycle is in the shed", "--policy", "paper")
     assert doc["decision"]["policy"] == "paper"
