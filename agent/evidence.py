@@ -15,7 +15,11 @@ One :class:`Evidence` per understood remark on one table:
   object's sense: "espresso" names coffee), and whether it names another
   skill's; the robot's own objects and skills are the only project-written
   knowledge here;
-* the remark's form (:mod:`htask.agent.form`) and whether it is negated;
+* ``word_lift``: the same as ``lift`` for the content word whose own walk
+  lifts the proposed skill most (``Understanding.word_lifts``): one telling
+  word is not drowned by the others;
+* the remark's form (:mod:`htask.agent.form`), whether it is negated, and its
+  grammar: past tense, first person, conditional mood;
 * ``asks_for_named``: a request or desire, not negated, that names the
   proposed skill ("I'd like a cheese sandwich") - naming an object in a
   narration ("the bread went stale") is no request;
@@ -34,12 +38,12 @@ from htask.agent.form import FORMS, Form, remark_form
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
-    from htask.ontology.policy import Thresholds
+    from htask.agent.policy import Thresholds
     from htask.recipes.tree import SkillTree
 
 FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named", "names_other", "negated",
             "other_action") + tuple(
-    f"form_{f}" for f in FORMS if f != "narration")
+    f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 MAX_LEAD = 3.0
 MAX_KNOWN = 4
@@ -55,6 +59,7 @@ class Evidence:
     proposed: str | None
     form: Form
     lift: float  # log(lift / bar); 0 when there is no lift (set measures) or no proposal
+    word_lift: float  # the same for the content word whose own walk lifts the proposed skill most
     lead: float
     known: int
     named: tuple[str, ...]  # skills the remark names (by an object or the skill's own name), in remark order
@@ -65,7 +70,8 @@ class Evidence:
         return list(self.values)
 
     def to_json(self) -> dict[str, Any]:
-        return {"form": self.form.to_json(), "lift": round(self.lift, 4), "lead": round(self.lead, 4),
+        return {"form": self.form.to_json(), "lift": round(self.lift, 4), "word_lift": round(self.word_lift, 4),
+                "lead": round(self.lead, 4),
                 "known": self.known, "named": list(self.named), "other_action": self.other_action,
                 "features": {n: round(v, 4) for n, v in zip(FEATURES, self.values)}}
 
@@ -143,7 +149,7 @@ def listed_verbs(recipes: Mapping[str, SkillTree]) -> set[str]:
 def skill_scores(understanding: Understanding, uses: Mapping[str, Sequence[str]]) -> dict[str, float]:
     """Each skill's best score over the pairs Algorithm 1 chose from."""
     from htask.ontology.pipeline import CONTEXT_WORD
-    from htask.ontology.policy import skill_bests
+    from htask.agent.policy import skill_bests
 
     pairs = [p for p in understanding.pairs if p.word == CONTEXT_WORD] or list(understanding.pairs)
     row: dict[str, float | None] = {}
@@ -160,18 +166,22 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     ``proposed`` overrides Algorithm 1's skill (the decision does so when the
     remark names one skill that the table can serve).
     """
-    from htask.ontology.policy import skill_bests
+    from htask.agent.policy import skill_bests
 
     uses = {skill: tuple(dict.fromkeys(t.categories)) for skill, t in recipes.items()}
     proposed = proposed or understanding.choice.skill
     bests = skill_scores(understanding, uses)
-    lift = 0.0
+    lift = word_lift = 0.0
     candidates = [i for i, v in understanding.lifts.items() if v is not None and any(i in c for c in uses.values())]
     if proposed is not None and candidates:
         value = skill_bests(understanding.lifts, uses).get(proposed)
         bar = thresholds.min_lift_for(len(candidates))
         if value is not None and bar:
             lift = math.log(max(value, MIN_LIFT_RATIO) / bar)
+        own = [skill_bests(row, uses).get(proposed) for row in understanding.word_lifts.values()]
+        best_own = max((v for v in own if v is not None), default=None)
+        if best_own is not None and bar:
+            word_lift = math.log(max(best_own, MIN_LIFT_RATIO) / bar)
     lead = 0.0
     if proposed is not None and bests.get(proposed, 0.0) > 0:
         others = [v for k, v in bests.items() if k != proposed]
@@ -186,4 +196,5 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]
     values += [float(form.kind == f) for f in FORMS if f != "narration"]
-    return Evidence(proposed, form, lift, lead, known, named, other_action, tuple(values))
+    values += [float(form.past), float(form.first_person), float(form.conditional), word_lift]
+    return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))

@@ -1,18 +1,17 @@
-"""The understanding pipeline as one library call: analysis -> scores -> choice.
+"""Perception as one library call: analysis -> scores (and, with ``ppr``, lifts).
 
-``htask say`` calls :func:`understand`; so does the end-to-end path that hands
-the chosen skill to the robot.  Nothing here prints.
+The skill choice (the paper's Algorithm 1) is the agent's:
+:func:`htask.agent.choice.understand` calls :func:`perceive` and fills in the
+:class:`Understanding`'s ``choice``.  Nothing here prints.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
-from htask.core.errors import UsageError
 from htask.ontology.analysis import Analysis, analyze
-from htask.ontology.choice import Choice, ScoredPair, choose, shares
 from htask.ontology.similarity import DEFAULT_MEASURE, Scorer
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -30,6 +29,22 @@ class Scene(Protocol):
     def categories(self) -> list[str]: ...
 
 
+@dataclass(frozen=True)
+class ScoredPair:
+    """The similarity of one utterance word (or term) to one object category."""
+
+    word: str
+    item: str
+    score: float | None
+
+
+def shares(row: Mapping[str, float | None]) -> dict[str, float]:
+    """Each known item's share of the row's total score (0..1); all 0 when the row sums to 0."""
+    known = {item: s for item, s in row.items() if s is not None}
+    total = sum(known.values())
+    return {item: (s / total if total > 0 else 0.0) for item, s in known.items()}
+
+
 CONTEXT_WORD = "(utterance)"
 """The ``word`` of the scores a walk from the whole utterance gives (``ppr`` only)."""
 
@@ -43,9 +58,10 @@ class Understanding:
     measure: str
     pairs: tuple[ScoredPair, ...]  # one per (content word, item); the word's best term's score
     terms: dict[str, str]  # content word lemma -> the term that scored it
-    choice: Choice
+    choice: Any  # htask.agent.choice.Choice: Algorithm 1's, once the agent has chosen (None from perceive)
     unknown_words: tuple[str, ...]
     lifts: dict[str, float | None] = field(default_factory=dict)  # ppr: item -> lift of the utterance walk
+    word_lifts: dict[str, dict[str, float]] = field(default_factory=dict)  # ppr: lemma -> item -> its own walk's best lift
 
     @property
     def skill(self) -> str | None:
@@ -75,27 +91,23 @@ class Understanding:
         }
 
 
-def understand(
+def perceive(
     utterance: str,
     scene: Scene,
     memory: SemanticMemory,
     *,
     measure: str = DEFAULT_MEASURE,
     scorer: Scorer | None = None,
-    uses: Mapping[str, Sequence[str]] | None = None,
 ) -> Understanding:
-    """Analyse ``utterance``, score its content words against ``scene``'s items, choose a skill.
+    """Analyse ``utterance`` and score its content words against ``scene``'s items (``choice`` is None).
 
     A content word with several terms (``thirsty`` and ``thirst``) is scored by
     each term and keeps, per item, the best; the term that gave the word's top
-    score is reported in ``terms``.  ``uses`` (skill -> categories,
-    :func:`htask.ontology.objects.skill_uses` of the recipes) is required for a
-    choice: the ontology does not load recipes itself.  With ``ppr`` the choice uses one walk seeded by
-    all content words together (reported as the word ``(utterance)``); the
-    set measures choose over the per-word pairs, as the paper's Algorithm 1.
+    score is reported in ``terms``.  With ``ppr`` one more walk is seeded by
+    all content words together (reported as the word ``(utterance)``), with
+    its lifts, and each word's own walk gives its lifts (``word_lifts``).
+    The choice is :func:`htask.agent.choice.understand`'s.
     """
-    if uses is None:
-        raise UsageError("understand() needs uses: skill_uses(recipes) of the recipes the robot knows")
     analysis = analyze(utterance)
     scorer = scorer or Scorer(memory, measure)
     items = tuple(scene.categories)
@@ -106,6 +118,7 @@ def understand(
     chosen_terms: dict[str, str] = {}
     unknown: list[str] = []
     seen: set[str] = set()
+    word_lifts: dict[str, dict[str, float]] = {}
     for word in analysis.words:
         if word.lemma in seen:
             continue
@@ -117,6 +130,14 @@ def understand(
             for item, s in row.items():
                 if s is not None and (best_row[item] is None or s > best_row[item]):  # type: ignore[operator]
                     best_row[item] = s
+            if scorer.measure == "ppr":
+                # Each word's own lift (its walk alone), so one telling word is seen even when others dilute the remark's.
+                own = scorer.lifts(scorer.row_profile(word_terms[text]), item_terms, cosines=row)
+                mine = word_lifts.setdefault(word.lemma, {})
+                for name, term in zip(items, item_terms):
+                    v = own[term.text]
+                    if v is not None and v > mine.get(name, float("-inf")):
+                        mine[name] = v
             top = max((s for s in row.values() if s is not None), default=-1.0)
             if top > best_top:
                 best_term, best_top = text, top
@@ -125,7 +146,6 @@ def understand(
         else:
             chosen_terms[word.lemma] = best_term
         pairs.extend(ScoredPair(word.lemma, item, best_row[item]) for item in items)
-    choice_pairs = pairs
     lifts: dict[str, float | None] = {}
     # A walk can start from the whole remark at once (UKB's context personalisation):
     # each content word's terms share one word's mass, so a generic verb ("make")
@@ -139,10 +159,9 @@ def understand(
     walk = scorer.context_walk(seeds) if chosen_terms else None
     if walk is not None:
         row = scorer.scores(walk, item_terms)
-        choice_pairs = [ScoredPair(CONTEXT_WORD, name, row[term.text]) for name, term in zip(items, item_terms)]
-        pairs.extend(choice_pairs)
+        pairs.extend(ScoredPair(CONTEXT_WORD, name, row[term.text]) for name, term in zip(items, item_terms))
         # How much more related than chance: what the policy weighs (htask.ontology.background).
         by_term = scorer.lifts(walk, item_terms, cosines=row)
         lifts = {name: by_term[term.text] for name, term in zip(items, item_terms)}
-    choice = choose(choice_pairs, uses)
-    return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, choice, tuple(unknown), lifts)
+    return Understanding(analysis, items, scorer.measure, tuple(pairs), chosen_terms, None, tuple(unknown), lifts,
+                         word_lifts)

@@ -31,9 +31,7 @@ ALLOWED: dict[str, frozenset[str]] = {
 }
 """Layer -> the layers it may import (besides itself)."""
 
-KNOWN_TYPE_ONLY: dict[str, frozenset[str]] = {
-    "htask.ontology.policy": frozenset({"htask.recipes.scene", "htask.recipes.tree"}),
-}
+KNOWN_TYPE_ONLY: dict[str, frozenset[str]] = {}
 """Annotation-only imports (under ``if TYPE_CHECKING:``) left in files that another
 piece of work owns (issue 12's report lists them); each is named exactly, so no
 new one slips through."""
