@@ -94,7 +94,13 @@ def missing_reply(tree: SkillTree, missing: Sequence[tuple[str, str]]) -> str:
 
     ``missing`` holds (instance, category) pairs.
     """
-    things = [f"{category} (for {instance})" for instance, category in missing]
+    wanted: dict[str, list[str]] = {}
+    for instance, category in missing:
+        wanted.setdefault(category, []).append(instance)
+    # An instance is named only where its name says more than its category ("bread (for Bread1 and
+    # Bread2)"); "mug (for Mug)" says the same word twice.
+    things = [category if [i.lower() for i in instances] == [category.lower()]
+              else f"{category} (for {' and '.join(instances)})" for category, instances in wanted.items()]
     listed = things[0] if len(things) == 1 else ", ".join(things[:-1]) + f" and {things[-1]}"
     return f"I would {_phrase(tree)}, but I can't see any {listed} on the table, so I won't start."
 

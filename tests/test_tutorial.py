@@ -59,7 +59,7 @@ def test_chat_says_what_is_missing_for_coffee_on_table_1(cli, request, monkeypat
     assert result.code == 0, result.stderr
     said = [line for line in result.stdout.splitlines() if line.startswith("robot> ")]
     assert "coffee" not in said[0]  # not offered: table-1 has none of its things
-    assert "mug (for Mug)" in said[1] and "won't start" in said[1]
+    assert "any mug, coffee and milk on the table" in said[1] and "won't start" in said[1]
 
 
 def _yaml_blocks_after(text: str, marker: str) -> list[str]:
