@@ -2,7 +2,7 @@
 
 One :class:`Assistant` holds what stays fixed for a session - the scene, the
 open store, the recipes, the policy and its calibration, the robot settings -
-and answers remarks with :class:`Turn` values.  ``say`` makes one turn;
+and answers remarks with :class:`RemarkOutcome` values.  ``say`` makes one turn;
 ``chat`` drives :class:`htask.agent.conversation.Conversation` with the
 assistant as its agent; both go through one dispatch
 (:func:`htask.agent.dispatch.respond`) and one run path (:meth:`Assistant.perform`).
@@ -57,7 +57,7 @@ class Execution:
 
 
 @dataclass
-class Consideration:
+class DecidedRemark:
     """A request understood and decided, before anything moves."""
 
     understanding: Understanding
@@ -66,10 +66,10 @@ class Consideration:
 
 
 @dataclass
-class Turn:
+class RemarkOutcome:
     """Everything one remark led to (``htask say``)."""
 
-    consideration: Consideration
+    decided: DecidedRemark
     reply: str
     execution: Execution | None = None
     outcome: str | None = None
@@ -80,10 +80,10 @@ class Turn:
 
     @property
     def decision(self) -> Decision:
-        return self.consideration.decision
+        return self.decided.decision
 
     def to_json(self) -> dict[str, Any]:
-        u = self.consideration.understanding
+        u = self.decided.understanding
         doc = u.to_json()
         doc["skill"] = self.started  # null unless the robot starts a skill
         doc["decision"] = self.decision.to_json()
@@ -177,16 +177,16 @@ class Assistant:
 
     # -- understanding and deciding
 
-    def consider(self, text: str) -> Consideration:
+    def consider(self, text: str) -> DecidedRemark:
         from htask.agent.decision import decide
         from htask.ontology.objects import skill_uses
         from htask.agent.choice import understand
 
         u = understand(text, self.scene, self.memory, scorer=self.scorer, uses=skill_uses(self._recipes))
         d = decide(u, self.scene, self._recipes, self.thresholds, self.model, self.policy)
-        return Consideration(u, d, feeling_of(u))
+        return DecidedRemark(u, d, feeling_of(u))
 
-    def respond(self, c: Consideration) -> Response:
+    def respond(self, c: DecidedRemark) -> Response:
         """The one dispatch (:func:`htask.agent.dispatch.respond`) for a considered remark."""
         from htask.agent.dispatch import respond
 
@@ -231,7 +231,7 @@ class Assistant:
 
     # -- one remark, end to end
 
-    def say(self, text: str, *, explain: bool = False, accept_offers: bool = False) -> Turn:
+    def say(self, text: str, *, explain: bool = False, accept_offers: bool = False) -> RemarkOutcome:
         """Consider ``text``, reply, and act when the reply starts a skill (an offer too, with ``accept_offers``)."""
         from htask.agent.dispatch import OFFERED, accepted
         from htask.recipes import replies
@@ -241,7 +241,7 @@ class Assistant:
         obj = c.understanding.choice.chosen_object
         if response.kind == OFFERED and accept_offers and response.offered is not None:
             response = accepted(response.offered, self._recipes, c.feeling, obj)
-        turn = Turn(c, response.text, response_kind=response.kind)
+        turn = RemarkOutcome(c, response.text, response_kind=response.kind)
         if response.start is not None:
             turn.started = response.start
             turn.execution = self.perform(response.start, c.feeling, obj)

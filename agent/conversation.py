@@ -65,7 +65,7 @@ class Agent(Protocol):
         """Understand a request; the result has ``.decision`` and ``.feeling``."""
         ...
 
-    def respond(self, consideration: Any) -> dispatch.Response:
+    def respond(self, decided: Any) -> dispatch.Response:
         """The one dispatch's reply to a considered request."""
         ...
 

@@ -36,12 +36,12 @@ def main(argv: list[str]) -> None:
     print(f"{'statement':<28} {'decision':<16} {'skill':<9} {'decide s':>8} {'sim s':>7} {'wall s':>7} {'x real':>7}")
     for i, text in enumerate(STATEMENTS):
         started = time.perf_counter()
-        consideration = assistant.consider(text)
+        decided = assistant.consider(text)
         decide_s = time.perf_counter() - started
-        d = consideration.decision
+        d = decided.decision
         sim = wall = None
         if d.skill is not None:
-            run = assistant.perform(d.skill, consideration.feeling, consideration.understanding.choice.chosen_object)
+            run = assistant.perform(d.skill, decided.feeling, decided.understanding.choice.chosen_object)
             if run is not None:
                 sim, wall = run.report.get("sim_time_s"), run.report.get("wall_time_s")
         ratio = f"{sim / wall:7.1f}" if sim and wall else f"{'-':>7}"

@@ -13,7 +13,7 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from htask.agent.assistant import LIBRARY_ROBOTS, ROBOTS, Assistant, Consideration, Execution, Turn, feeling_of
+from htask.agent.assistant import LIBRARY_ROBOTS, ROBOTS, Assistant, DecidedRemark, Execution, RemarkOutcome, feeling_of
 from htask.cli.options import check_choice
 from htask.core.errors import UsageError
 
@@ -23,7 +23,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from htask.recipes.scene import Scene
     from htask.recipes.tree import SkillTree
 
-__all__ = ["Assistant", "Consideration", "Execution", "LIBRARY_ROBOTS", "ROBOTS", "Turn", "feeling_of",
+__all__ = ["Assistant", "DecidedRemark", "Execution", "LIBRARY_ROBOTS", "ROBOTS", "RemarkOutcome", "feeling_of",
            "compact_turn_lines", "run_say", "turn_lines", "understanding_lines"]
 
 COLUMNS = 80
@@ -52,9 +52,9 @@ def score_table_lines(understanding: Understanding) -> list[str]:
     return format_table(table, rich=False)
 
 
-def understanding_lines(turn: Turn) -> list[str]:
+def understanding_lines(turn: RemarkOutcome) -> list[str]:
     """Content words, score table, chosen object and skill with the paper's percentages, decision."""
-    c = turn.consideration
+    c = turn.decided
     u, d = c.understanding, c.decision
     words = ", ".join(
         f"{w.text} ({w.lemma}, {w.pos})" + (f" -> {u.terms[w.lemma]}" if u.terms.get(w.lemma, w.lemma) != w.lemma else "")
@@ -92,7 +92,7 @@ def understanding_lines(turn: Turn) -> list[str]:
     return lines + decision_lines(turn)
 
 
-def decision_lines(turn: Turn) -> list[str]:
+def decision_lines(turn: RemarkOutcome) -> list[str]:
     """The decision, and the notes that come with it (both the compact and the full text end with these)."""
     d = turn.decision
     line = (f"Decision: act - skill {d.skill} ({d.policy} policy)" if d.skill is not None
@@ -100,7 +100,7 @@ def decision_lines(turn: Turn) -> list[str]:
     return [line] + [f"  note: {n}" for n in turn.notes]
 
 
-def execution_lines(turn: Turn, tree: SkillTree | None) -> list[str]:
+def execution_lines(turn: RemarkOutcome, tree: SkillTree | None) -> list[str]:
     """Fig. 5's stage-by-stage states and the execution summary."""
     from htask.recipes.report import RunReport, render_summary
     from htask.recipes.stages import node_rows, render_stages, stages_from_events
@@ -125,13 +125,13 @@ def world_lines(report: RunReport) -> list[str]:
     return [] if report.account is None else [render_world_account(report.account)]
 
 
-def turn_lines(turn: Turn, recipes: Mapping[str, SkillTree]) -> list[str]:
+def turn_lines(turn: RemarkOutcome, recipes: Mapping[str, SkillTree]) -> list[str]:
     """The whole text of ``htask say --verbose``."""
     skill = turn.started
     return _account(turn, understanding_lines(turn), execution_lines(turn, recipes.get(skill) if skill else None))
 
 
-def _account(turn: Turn, understood: list[str], run: list[str]) -> list[str]:
+def _account(turn: RemarkOutcome, understood: list[str], run: list[str]) -> list[str]:
     """A turn's text in its order: what was understood, the explanation, the reply, the run, the outcome."""
     lines = list(understood)
     if turn.explanation is not None:
@@ -156,9 +156,9 @@ def _fit(line: str, width: int = COLUMNS) -> list[str]:
     return textwrap.wrap(line, width, subsequent_indent=indent, break_on_hyphens=False) or [line]
 
 
-def compact_understanding_lines(turn: Turn) -> list[str]:
+def compact_understanding_lines(turn: RemarkOutcome) -> list[str]:
     """The few lines a person reads first: what was heard, the best match, the decision."""
-    c = turn.consideration
+    c = turn.decided
     u, d = c.understanding, c.decision
     words = ", ".join(f"{w.lemma} ({w.pos})" for w in u.analysis.words) or "none"
     lines = [f"Heard: {u.analysis.text}", f"Content words: {words}"]
@@ -180,7 +180,7 @@ def compact_understanding_lines(turn: Turn) -> list[str]:
     return lines + decision_lines(turn)
 
 
-def compact_execution_lines(turn: Turn) -> list[str]:
+def compact_execution_lines(turn: RemarkOutcome) -> list[str]:
     """One line per action and the outcome, without the stage tables (``--verbose`` has them)."""
     from htask.recipes.report import RunReport, render_summary
 
@@ -192,7 +192,7 @@ def compact_execution_lines(turn: Turn) -> list[str]:
     return summary[1:] + summary[:1] + world_lines(report)
 
 
-def compact_turn_lines(turn: Turn) -> list[str]:
+def compact_turn_lines(turn: RemarkOutcome) -> list[str]:
     """The default text of ``htask say``: every line within :data:`COLUMNS` columns."""
     run = []
     if turn.execution is not None:
@@ -203,7 +203,7 @@ def compact_turn_lines(turn: Turn) -> list[str]:
 # --------------------------------------------------------------------------- `htask say`
 
 
-def weak_memory_hint(turn: Turn, store_kind: str) -> str | None:
+def weak_memory_hint(turn: RemarkOutcome, store_kind: str) -> str | None:
     """A note when the robot asks for want of evidence and the store has no ConceptNet to give it more.
 
     WordNet alone ties everyday needs ("hungry") to the table's objects
@@ -247,7 +247,7 @@ def run_say(
     runner: Callable[..., Execution] | None = None,
     recipe_dirs: Sequence[Path] = (),
     verbose: bool = False,
-) -> Turn:
+) -> RemarkOutcome:
     """The whole of ``htask say``: understand, decide, reply, act, and print; raises TaskFailed if the run fails.
 
     The text is :func:`compact_turn_lines` (80 columns); ``verbose`` prints

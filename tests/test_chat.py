@@ -37,8 +37,8 @@ class ScriptedAgent:
         return SimpleNamespace(decision=self.table.get(text, decision(policy.ASK_NOTHING)), feeling=self.feeling,
                                understanding=SimpleNamespace(choice=choice))
 
-    def respond(self, consideration) -> dispatch.Response:
-        return dispatch.respond(consideration.decision, RECIPES, TABLE_1, consideration.feeling, None)
+    def respond(self, decided) -> dispatch.Response:
+        return dispatch.respond(decided.decision, RECIPES, TABLE_1, decided.feeling, None)
 
     def decide_skill(self, skill: str) -> policy.Decision:
         return policy.decide_skill(skill, TABLE_1, RECIPES)  # coffee: missing on table-1
@@ -125,7 +125,7 @@ def test_confirm_asks_before_acting() -> None:
 def test_missing_objects_are_reported_not_started() -> None:
     agent = ScriptedAgent({"coffee please": decision(policy.MISSING, "coffee", (), (("Mug", "mug"),))})
     out = Conversation(agent).hear("coffee please")
-    assert out[0].kind == "missing" and "mug (for Mug)" in out[0].text and agent.performed == []
+    assert out[0].kind == "missing" and "any mug, coffee and milk" in out[0].text and agent.performed == []
 
 
 def test_several_requests_and_goodbye() -> None:
