@@ -32,6 +32,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from htask.agent.policy import Decision, Thresholds
     from htask.ontology.store import SemanticMemory
     from htask.recipes.events import Event
+    from htask.recipes.report import RunReport
     from htask.recipes.scene import Scene
     from htask.recipes.tree import SkillTree
 
@@ -41,19 +42,20 @@ LIBRARY_ROBOTS = ROBOTS + ("fake",)
 
 @dataclass
 class Execution:
-    """A finished run: the ``htask run --json`` document, and the events behind the stage display."""
+    """A finished run: its typed report (built from the events alone), and the events behind the stage display."""
 
     skill: str
-    report: dict[str, Any]
+    report: RunReport
     events: list[Event]
     robots: tuple[str, ...]
 
     @property
     def success(self) -> bool:
-        return bool(self.report.get("success"))
+        return self.report.success
 
     def to_json(self) -> dict[str, Any]:
-        return self.report
+        """The ``htask run --json`` document of the run."""
+        return self.report.to_json()
 
 
 @dataclass
@@ -260,14 +262,13 @@ class Assistant:
 
 
 def _run_fake(tree: SkillTree, forest: list[SkillTree], robots: int) -> Execution:
-    from htask.recipes.report import build_run_report
     from htask.recipes.spreading import Executor
     from htask.robot.fake import FakeTeam
 
     team = FakeTeam(robots)
     events: list[Event] = []
     result = Executor(forest, team, skill=tree.skill).run(events.append)
-    return Execution(tree.skill, build_run_report(result), events, tuple(result.robots))
+    return Execution(tree.skill, result.report, events, tuple(result.robots))
 
 
 def _run_sim(tree: SkillTree, forest: list[SkillTree], scene: Scene, robots: int, seed: int,
@@ -276,4 +277,4 @@ def _run_sim(tree: SkillTree, forest: list[SkillTree], scene: Scene, robots: int
     from htask.robot.sim_run import run_skill_in_sim
 
     run = run_skill_in_sim(tree, forest, scene, robots=robots, seed=seed, gui=gui, record=record, on_event=on_event)
-    return Execution(tree.skill, run.report, list(run.events), tuple(run.result.robots))
+    return Execution(tree.skill, run.run_report, list(run.events), tuple(run.result.robots))

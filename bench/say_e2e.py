@@ -43,7 +43,8 @@ def main(argv: list[str]) -> None:
         if d.skill is not None:
             run = assistant.perform(d.skill, decided.feeling, decided.understanding.choice.chosen_object)
             if run is not None:
-                sim, wall = run.report.get("sim_time_s"), run.report.get("wall_time_s")
+                doc = run.to_json()
+                sim, wall = doc.get("sim_time_s"), doc.get("wall_time_s")
         ratio = f"{sim / wall:7.1f}" if sim and wall else f"{'-':>7}"
         note = "  (first: loads NLTK)" if i == 0 else ""
         sim_text = f"{sim:7.1f}" if sim is not None else f"{'-':>7}"

@@ -102,13 +102,13 @@ def decision_lines(turn: RemarkOutcome) -> list[str]:
 
 def execution_lines(turn: RemarkOutcome, tree: SkillTree | None) -> list[str]:
     """Fig. 5's stage-by-stage states and the execution summary."""
-    from htask.recipes.report import RunReport, render_summary
+    from htask.recipes.report import render_summary
     from htask.recipes.stages import node_rows, render_stages, stages_from_events
 
     ex = turn.execution
     if ex is None or tree is None:
         return []
-    report = RunReport.from_events(ex.events)
+    report = ex.report
     rows = node_rows(tree)
     stages = stages_from_events(ex.events, rows, report.robots)
     lines = [f"Skill {tree.skill}: {tree.name} - robots {', '.join(report.robots)}", ""]
@@ -182,12 +182,12 @@ def compact_understanding_lines(turn: RemarkOutcome) -> list[str]:
 
 def compact_execution_lines(turn: RemarkOutcome) -> list[str]:
     """One line per action and the outcome, without the stage tables (``--verbose`` has them)."""
-    from htask.recipes.report import RunReport, render_summary
+    from htask.recipes.report import render_summary
 
     ex = turn.execution
     if ex is None:
         return []
-    report = RunReport.from_events(ex.events)
+    report = ex.report
     summary = render_summary(report).splitlines()
     return summary[1:] + summary[:1] + world_lines(report)
 
@@ -287,5 +287,5 @@ def run_say(
         for line in lines:
             stdout.print(line, markup=False, highlight=False)
     if turn.execution is not None and not turn.execution.success:
-        raise TaskFailed(f"skill {turn.execution.skill} failed: {turn.execution.report.get('reason')}")
+        raise TaskFailed(f"skill {turn.execution.skill} failed: {turn.execution.report.reason}")
     return turn

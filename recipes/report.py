@@ -180,16 +180,6 @@ def report_from_json(doc: Mapping[str, Any]) -> RunReport:
                      doc["cycles"], actions, account)
 
 
-def build_run_report(result: Any, events: Iterable[Event] | None = None) -> dict[str, Any]:
-    """The ``--json`` document of ``result`` (a :class:`~htask.recipes.spreading.RunResult`).
-
-    Kept for ``agent/assistant.py`` (another piece of work owns it), which
-    stores the document: new code builds a :class:`RunReport` and renders it.
-    """
-    report = result.report if events is None else RunReport.from_events(events, keep_events=True)
-    return report.to_json()
-
-
 def render_summary(report: RunReport) -> str:
     """A few lines for people: outcome, simulated time, and each action on its robot."""
     actions = report.actions

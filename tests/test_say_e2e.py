@@ -212,7 +212,7 @@ def test_tree_order_objects_and_done(say, sim_cache, scene: str, text: str, skil
     tree = RECIPES[skill]
     run = next(ex for (sk, source, _, _), ex in sim_cache.cache.items()
                if sk == skill and source.endswith(f"{scene}.yaml"))
-    report = run.report
+    report = run.to_json()
     spans = {a["node"]: (a["start"], a["end"]) for a in report["actions"] if a["success"]}
     assert then_order_violations(tree.root, spans) == []
     # only this skill's objects move, and every object it placed (not poured) did move
