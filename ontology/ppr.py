@@ -51,7 +51,7 @@ ITERATIONS = 30
 # A word's walk norm comes from a local push down to this residual per unit of
 # out-degree (Andersen, Chung & Lang 2006); bench.scoring reports its error.
 PUSH_EPSILON = 3e-5
-GRAPH_FORMAT = 5  # 5: a folder of memory-mapped .npy arrays, IRIs as a sorted blob
+GRAPH_FORMAT = 6  # 6: nodes numbered in build order (a new store's graph comes from its build's triple tap); 5: .npy folder
 _GLOSS_TOKEN = re.compile(r"[a-z][a-z'-]*[a-z]|[a-z]")
 # Closed-class words of glosses, which WordNet's morphology would otherwise map
 # to unrelated senses ("a" the vitamin, "an" the letter name, "or" gold).
@@ -237,7 +237,7 @@ _MEMO: Memo[WalkGraph] = Memo(keep=1)
 
 
 def cache_file(memory: SemanticMemory) -> Path:
-    """The graph's cache folder (``graph@<store key>.v5``)."""
+    """The graph's cache folder (``graph@<store key>.v<GRAPH_FORMAT>``)."""
     return memory.derived_cache_file("ppr", "graph", GRAPH_FORMAT).with_suffix("")
 
 
