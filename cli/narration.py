@@ -13,14 +13,14 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
+from htask.robot.team_names import ARMS
+
 if TYPE_CHECKING:  # pragma: no cover
     from htask.recipes.tree import SkillTree
 
-ARMS = frozenset({"left", "right"})
-"""Robot names that are Baxter's arms: said as "left arm"."""
-
 
 def robot_words(robot: str) -> str:
+    """A robot as a person says it: Baxter's arms as "left arm", any other robot by its name."""
     return f"{robot} arm" if robot in ARMS else robot
 
 
@@ -33,7 +33,7 @@ def action_words(tree: SkillTree, node_id: str) -> str | None:
     """The action of leaf ``node_id`` as a phrase ("pouring Tea into Cup"), or None for a node without one."""
     try:
         node = tree.node(node_id)
-    except (KeyError, ValueError):
+    except KeyError:
         return None
     action = getattr(node, "action", None)
     if action is None:

@@ -90,8 +90,8 @@ def narrated_run(tree: SkillTree, title: str) -> Iterator[Callable[[Any], None]]
     """An event callback that says what the robot is doing (:mod:`htask.cli.narration`) while a run lasts.
 
     On a terminal, a spinner whose text follows the robot's current actions and
-    vanishes at the end; in a log or a pipe, one line each time an action starts
-    or ends, since a spinner there would only show when the run is over.
+    vanishes at the end; in a log or a pipe, one line each time an action starts,
+    since a spinner there would only show when the run is over.
     """
     from htask.cli.narration import Narration
     from htask.cli.output import note, stderr
