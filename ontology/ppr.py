@@ -241,20 +241,16 @@ def cache_file(memory: SemanticMemory) -> Path:
     return memory.derived_cache_file("ppr", "graph", GRAPH_FORMAT).with_suffix("")
 
 
-def prepare_graph(memory: SemanticMemory, pairs: PairSource) -> None:
-    """Compute and cache the walk graph of a store just built, from the triples its build kept (``pairs``)."""
-    path = cache_file(memory)
-    if not path.exists():
-        with progress.stage("walk graph (once per store)"):
-            graph = build_graph(memory, pairs)
-        _write(graph, path)
+def load_graph(memory: SemanticMemory, pairs: PairSource | None = None) -> WalkGraph:
+    """The walk graph of ``memory``: from the open store, this process, the disk cache, or built.
 
-
-def load_graph(memory: SemanticMemory) -> WalkGraph:
-    """The walk graph of ``memory``: from the open store, this process, the disk cache, or built."""
+    A build passes ``pairs``, the triples it kept on their way into the new
+    store (:mod:`htask.ontology.triple_tap`), so the graph is made without
+    reading them back out.
+    """
     def build() -> WalkGraph:
         with progress.stage("walk graph (once per store)"):
-            return build_graph(memory)
+            return build_graph(memory, pairs)
 
     return load_derived(memory, cache_file(memory), _read, build, _write, name="ppr.graph", memo=_MEMO)
 

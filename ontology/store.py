@@ -330,7 +330,7 @@ def _prepare_walk_graph(store_dir: Path, tap: PredicateTap) -> None:
     if not len(tap):
         return  # nothing flowed past it (a build whose loading was replaced, as tests do)
     try:
-        ppr.prepare_graph(open_local(store_dir), tap.pairs)
+        ppr.load_graph(open_local(store_dir), tap.pairs)
     except OSError:
         pass
 
