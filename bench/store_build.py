@@ -7,7 +7,11 @@ not carry over) into a temporary store.  The ConceptNet import's time is the
 ``phase_seconds``); its RSS is that whole build's peak.  CPU seconds are shown
 too, since wall time on a shared machine says little on its own.
 
-    python -m bench.store_build [--conceptnet FILE]
+    python -m bench.store_build [--conceptnet FILE] [--baseline]
+
+``--baseline`` also builds WordNet + ConceptNet with the pieces written and
+loaded in one thread (the loader before ``ontology/bulk_loading`` overlapped
+them), in the same run, so the two walls compare on the same machine load.
 
 Without ``--conceptnet`` it uses the default store's ConceptNet 4, fetched from
 the package index (and cached) first; the fetch and conversion are timed too.
@@ -38,6 +42,13 @@ _CHILD = """
 import json, resource, sys, time
 from pathlib import Path
 from htask.ontology import store
+if sys.argv[3] == "one-thread":
+    from htask.ontology import bulk_loading
+    import pyoxigraph as ox
+    def one_thread(db, made, depth=2):
+        for piece in made:
+            db.bulk_load(piece, ox.RdfFormat.N_TRIPLES)
+    bulk_loading.load_overlapped = one_thread
 t = time.time()
 m = store.build(Path(sys.argv[1]), Path(sys.argv[2]) if sys.argv[2] else None)
 u = resource.getrusage(resource.RUSAGE_SELF)
@@ -51,9 +62,9 @@ def _child(code: str, *args: str) -> dict:
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def _run(conceptnet: Path | None) -> dict:
+def _run(conceptnet: Path | None, loader: str = "overlapped") -> dict:
     with tempfile.TemporaryDirectory(prefix="htask-bench-") as tmp:
-        return _child(_CHILD, str(Path(tmp) / "store"), str(conceptnet or ""))
+        return _child(_CHILD, str(Path(tmp) / "store"), str(conceptnet or ""), loader)
 
 
 def _verdict(seconds: float, rss: float) -> str:
@@ -83,6 +94,9 @@ def main(argv: list[str]) -> None:
     cn = both["phases"]["conceptnet"]
     print(f"{'  ConceptNet 4 import phase':<28}{cn:>9.1f}{'':>9}{both['rss_mb']:>10.0f}{both['triples'] - wn['triples']:>12,}  {_verdict(cn, both['rss_mb'])}")
     print(f"{'WordNet + ConceptNet 4':<28}{both['wall']:>9.1f}{both['cpu']:>9.1f}{both['rss_mb']:>10.0f}{both['triples']:>12,}")
+    if "--baseline" in argv:
+        one = _run(conceptnet, "one-thread")
+        print(f"{'  same, one-thread loader':<28}{one['wall']:>9.1f}{one['cpu']:>9.1f}{one['rss_mb']:>10.0f}{one['triples']:>12,}  (baseline)")
 
 
 if __name__ == "__main__":

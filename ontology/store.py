@@ -156,22 +156,6 @@ class BuildStats:
         }
 
 
-def _load_in_pieces(db: pyoxigraph.Store, chunks: Iterator[str], per_piece: int) -> None:
-    """Bulk-load N-Triples text ``per_piece`` chunks at a time.
-
-    One bulk load of everything buffers over a gigabyte inside Oxigraph; pieces
-    of a few hundred thousand triples keep the peak well under that at the same
-    speed (each piece becomes its own sorted files, merged by RocksDB later).
-    """
-    import pyoxigraph as ox
-
-    while True:
-        piece = "".join(itertools.islice(chunks, per_piece))
-        if not piece:
-            return
-        db.bulk_load(piece.encode("utf-8"), ox.RdfFormat.N_TRIPLES)
-
-
 def _wordnet_lines(stats: BuildStats, progress: Progress | None, known_words: set[str]) -> Iterator[str]:
     from htask.ontology import wordnet_source
 
@@ -368,12 +352,19 @@ def _record_stored_triples(build_dir: Path, manifest: dict[str, Any]) -> None:
     (build_dir / CHECK_NAME).write_text(json.dumps({"stored_triples": count}) + "\n", encoding="utf-8")
 
 
+def _timed(phase: str, phases: dict[str, float], made: Iterator[bytes]) -> Iterator[bytes]:
+    """``made``, noting in ``phases`` how long it took to write (its loading overlaps the next phase)."""
+    t0 = time.time()
+    yield from made
+    phases[phase] = round(time.time() - t0, 2)
+
+
 def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, started: float,
                 tap: PredicateTap | None = None) -> dict[str, Any]:
     """The store's files in ``tmp``; ``tap`` sees every N-Triples chunk on its way into Oxigraph."""
     import pyoxigraph as ox
 
-    from htask.ontology import wordnet_source
+    from htask.ontology import bulk_loading, wordnet_source
 
     def flowing(chunks: Iterator[str]) -> Iterator[str]:
         return chunks if tap is None else tap.tapped(chunks)
@@ -390,15 +381,17 @@ def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, s
     phases: dict[str, float] = {}
     try:
         # ConceptNet first: a corrupt or truncated file then fails the build in
-        # seconds, not after the WordNet half.
+        # seconds, not after the WordNet half.  One thread writes both sources'
+        # pieces in that order while this one loads them (bulk_loading).
+        made: list[Iterator[bytes]] = []
         if conceptnet is not None:
-            t0 = time.time()
-            _load_in_pieces(db, flowing(_conceptnet_lines(Path(conceptnet), stats, progress, words)), per_piece=50_000)
-            phases["conceptnet"] = round(time.time() - t0, 2)
+            made.append(_timed("conceptnet", phases, bulk_loading.pieces(
+                flowing(_conceptnet_lines(Path(conceptnet), stats, progress, words)), per_piece=50_000)))
+        made.append(_timed("wordnet", phases, bulk_loading.pieces(
+            flowing(_wordnet_lines(stats, progress, words)), per_piece=12_000)))  # ~250k triples a piece
+        bulk_loading.load_overlapped(db, itertools.chain.from_iterable(made))
+        if conceptnet is not None:
             sources[-1]["edges_kept"] = stats.conceptnet_edges
-        t0 = time.time()
-        _load_in_pieces(db, flowing(_wordnet_lines(stats, progress, words)), per_piece=12_000)  # ~250k triples a piece
-        phases["wordnet"] = round(time.time() - t0, 2)
         manifest: dict[str, Any] = {
             "format": FORMAT_VERSION,
             "htask_version": _htask_version(),
@@ -469,14 +462,27 @@ class SemanticMemory:
     """An open store: rdflib's API for reading, plus pyoxigraph's for fast pattern lookups.
 
     ``db`` is None for a SPARQL endpoint; code that wants speed checks it and
-    falls back to SPARQL through ``graph`` otherwise.
+    falls back to SPARQL through ``graph`` otherwise.  A local store's rdflib
+    view is made on first use: importing rdflib's SPARQL machinery (through
+    oxrdflib) costs a fifth of a second, and a remark's analysis and scoring
+    read through ``db`` alone.
     """
 
-    graph: rdflib.Graph
     location: str
     manifest: dict[str, Any]
     db: pyoxigraph.Store | None = None
     cache: dict[Any, Any] = field(default_factory=dict)
+    rdf: rdflib.Graph | None = None
+    """rdflib's view (an endpoint's, or one made on first use of :attr:`graph`)."""
+
+    @property
+    def graph(self) -> rdflib.Graph:
+        """The store through rdflib's API (over oxrdflib for a local store)."""
+        if self.rdf is None:
+            if self.db is None:
+                raise StoreError(f"{self.location}: no rdflib view and no database")
+            self.rdf = rdflib_view(self.db)
+        return self.rdf
 
     @property
     def is_endpoint(self) -> bool:
@@ -512,12 +518,22 @@ def _existing_build(store_dir: Path) -> Path:
     raise StoreError(f"no semantic memory store at {store_dir} (run `htask ontology build`)")
 
 
-def open_local(store_dir: Path) -> SemanticMemory:
-    """Open a built store read-only; StoreError when it is missing or unreadable."""
-    import pyoxigraph as ox
+def rdflib_view(db: pyoxigraph.Store) -> rdflib.Graph:
+    """An Oxigraph database as an rdflib graph (oxrdflib), on the default graph.
+
+    The default graph's identifier, so rdflib's queries run on the data, not on
+    an empty named graph.
+    """
     import rdflib
     from oxrdflib import OxigraphStore
     from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
+
+    return rdflib.Graph(store=OxigraphStore(store=db), identifier=DATASET_DEFAULT_GRAPH_ID)
+
+
+def open_local(store_dir: Path) -> SemanticMemory:
+    """Open a built store read-only; StoreError when it is missing or unreadable."""
+    import pyoxigraph as ox
 
     build_dir = _existing_build(store_dir)
     manifest = read_manifest(build_dir)
@@ -525,9 +541,7 @@ def open_local(store_dir: Path) -> SemanticMemory:
         db = ox.Store.read_only(str(build_dir / "oxigraph"))
     except (OSError, RuntimeError, ValueError) as exc:  # RocksDB: "Corruption: ...", "IO error: ..."
         raise damaged(store_dir, str(exc)) from exc
-    # The default graph's identifier, so rdflib's queries run on the data, not on an empty named graph.
-    graph = rdflib.Graph(store=OxigraphStore(store=db), identifier=DATASET_DEFAULT_GRAPH_ID)
-    memory = SemanticMemory(graph=graph, location=str(store_dir), manifest=manifest, db=db)
+    memory = SemanticMemory(location=str(store_dir), manifest=manifest, db=db)
     from htask.ontology import lexicon
 
     lexicon.share(memory)  # WordNet questions of this process are answered from the store from now on
