@@ -37,7 +37,7 @@ def open_endpoint(url: str, timeout: float = 30.0) -> SemanticMemory:
     # Query the endpoint's own default graph: without this rdflib sends the
     # graph's identifier as default-graph-uri, and the server answers from an empty graph.
     graph.default_union = True
-    memory = SemanticMemory(graph=graph, location=url, manifest={}, db=None)
+    memory = SemanticMemory(location=url, manifest={}, db=None, rdf=graph)
     query = f"SELECT ?m ?json WHERE {{ ?m <{vocab.schema('manifestJson')}> ?json }}"
     try:
         rows = list(memory.query(query, {"m": rdflib.URIRef(vocab.MANIFEST)}))

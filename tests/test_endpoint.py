@@ -105,9 +105,6 @@ def test_ppr_over_the_endpoint_equals_ppr_over_a_local_store_of_the_same_triples
         endpoint, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:  # noqa: ANN001
     """The default measure works on ``--store URL``: its walk graph is read through SPARQL."""
     import pyoxigraph as ox
-    import rdflib
-    from oxrdflib import OxigraphStore
-    from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
 
     from htask.ontology.similarity import Scorer
     from htask.ontology.store import SemanticMemory
@@ -118,8 +115,7 @@ def test_ppr_over_the_endpoint_equals_ppr_over_a_local_store_of_the_same_triples
     export_for(local, WORDS, data)
     db = ox.Store(str(tmp_path / "db"))
     db.bulk_load(path=str(data), format=ox.RdfFormat.N_TRIPLES)
-    same = SemanticMemory(rdflib.Graph(store=OxigraphStore(store=db), identifier=DATASET_DEFAULT_GRAPH_ID),
-                          str(tmp_path / "db"), local.manifest, db)
+    same = SemanticMemory(str(tmp_path / "db"), local.manifest, db)
     words, items = ["thirst", "drink"], ["tea", "cup", "sugar"]
     here = Scorer(same, "ppr").table(words, items).to_json()
     there = Scorer(open_endpoint(url), "ppr").table(words, items).to_json()

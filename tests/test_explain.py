@@ -45,7 +45,7 @@ def mini_memory(with_conceptnet: bool) -> SemanticMemory:
         _edge(db, "a", "thirsty", "RelatedTo", "drink")
         _edge(db, "b", "drink", "IsA", "tea")
         _edge(db, "c", "thirsty", "NotIsA", "tea")  # negated: must not be a one-step shortcut
-    return SemanticMemory(graph=None, location="memory", manifest={}, db=db)  # type: ignore[arg-type]
+    return SemanticMemory(location="memory", manifest={}, db=db)
 
 
 SEEDS = [vocab.synset("tea.n.01"), vocab.concept("tea")]

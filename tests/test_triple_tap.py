@@ -51,7 +51,7 @@ def test_the_graph_from_the_tap_is_the_graph_from_the_store():
     chunks = _chunks()
     db = ox.Store()
     db.bulk_load("".join(chunks).encode("utf-8"), ox.RdfFormat.N_TRIPLES)
-    memory = SemanticMemory(graph=None, location="memory", manifest={}, db=db)  # type: ignore[arg-type]
+    memory = SemanticMemory(location="memory", manifest={}, db=db)
     tap = PredicateTap(ppr.graph_predicates())
     for chunk in chunks:
         tap(chunk)
