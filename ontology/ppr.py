@@ -33,7 +33,7 @@ import re
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 from htask.core import progress
 from htask.ontology import relations, vocab
@@ -62,23 +62,66 @@ GLOSS_STOPWORDS = frozenset(
 )
 
 
+class CsrRows(Protocol):
+    """A sparse matrix by rows (compressed sparse row arrays): what the local push reads.
+
+    SciPy's ``csr_matrix`` is one; so is :class:`CsrArrays`, the arrays as read
+    from the cache, without importing SciPy (a quarter of a second per
+    process, which a remark's push does not need).
+    """
+
+    data: np.ndarray
+    indices: np.ndarray
+    indptr: np.ndarray
+    shape: tuple[int, int]
+
+
+@dataclass(frozen=True)
+class CsrArrays:
+    data: np.ndarray
+    indices: np.ndarray
+    indptr: np.ndarray
+    shape: tuple[int, int]
+
+    def consistent(self) -> bool:
+        """The checks SciPy makes of CSR arrays it is given (lengths and dimensions; not every index)."""
+        n_rows, n_cols = self.shape
+        return (self.indptr.ndim == 1 and len(self.indptr) == n_rows + 1 and len(self.indices) == len(self.data)
+                and int(self.indptr[0]) == 0 and int(self.indptr[-1]) == len(self.indices) and n_cols >= 0)
+
+
 @dataclass
 class WalkGraph:
     """The walk's one-step matrix over the store's nodes, and the node index.
 
-    ``spread`` is row-stochastic: row ``u`` says where node ``u``'s mass goes
-    in one step.  A forward walk multiplies by its transpose; the *field* of a
-    walk (below) multiplies by ``spread`` itself; the local push reads its rows.
+    ``rows`` is row-stochastic: row ``u`` says where node ``u``'s mass goes in
+    one step.  A forward walk multiplies by its transpose; the *field* of a
+    walk (below) multiplies by the matrix itself (:attr:`spread`, SciPy's, made
+    on first use); the local push reads its rows.
     """
 
     index: Mapping[str, int]  # a dict while built, a NodeIndex over the cache's arrays once read
-    spread: sp.csr_matrix
+    rows: CsrRows
     # word node -> its senses' synset nodes and tag counts, so a word's seeds
     # need no store lookup: (indptr over nodes, synset indexes, counts).
     senses: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
     _scratch: Any = field(default=None, repr=False, compare=False)  # push buffers, reused
     _names: list[str] | None = field(default=None, repr=False, compare=False)
     _batch: dict[str, Any] | None = field(default=None, repr=False, compare=False)
+    _matrix: Any = field(default=None, repr=False, compare=False)
+
+    @property
+    def spread(self) -> sp.csr_matrix:
+        """:attr:`rows` as SciPy's matrix, for the matrix products of whole walks."""
+        if self._matrix is None:
+            if hasattr(self.rows, "tocsr"):
+                self._matrix = self.rows
+            else:
+                import scipy.sparse as sp
+
+                r = self.rows
+                self._matrix = sp.csr_matrix((r.data, r.indices, r.indptr), shape=r.shape, copy=False)
+        return self._matrix
 
     def word_senses(self, word_iri: str) -> list[tuple[str, int]]:
         """(synset IRI, tag count) for each WordNet sense of the word node ``word_iri``."""
@@ -186,7 +229,7 @@ class WalkGraph:
         known = {self.index[iri]: w for iri, w in seeds.items() if iri in self.index and w > 0}
         if not known:
             return None
-        indptr, indices, data = self.spread.indptr, self.spread.indices, self.spread.data
+        indptr, indices, data = self.rows.indptr, self.rows.indices, self.rows.data
         if self._scratch is None:
             self._scratch = (np.zeros(self.size), np.zeros(self.size), {}, np.zeros(self.size, dtype=np.int64))
         residual, estimate, thresholds, slot = self._scratch
@@ -261,21 +304,17 @@ _ARRAYS = ("data", "indices", "indptr", "shape", "names_blob", "names_offsets", 
 
 def _read(path: Path) -> WalkGraph | None:
     """The graph from its cache folder, memory-mapped: pages are read as a remark touches them."""
-    import scipy.sparse as sp
-
     a = read_array_folder(path, _ARRAYS)
     if a is None:
         return None
-    try:
-        matrix = sp.csr_matrix((a["data"], a["indices"], a["indptr"]), shape=tuple(int(n) for n in a["shape"]),
-                               copy=False)
-    except ValueError:
+    rows = CsrArrays(a["data"], a["indices"], a["indptr"], tuple(int(n) for n in a["shape"]))  # type: ignore[arg-type]
+    if len(rows.shape) != 2 or not rows.consistent():
         return None
     index = NodeIndex(a["names_blob"], a["names_offsets"], a["names_order"])
     senses = (a["sense_indptr"], a["sense_synsets"], a["sense_counts"])
-    if len(index) != matrix.shape[0] or len(senses[0]) != len(index) + 1:
+    if len(index) != rows.shape[0] or len(senses[0]) != len(index) + 1:
         return None
-    return WalkGraph(index, matrix, senses)
+    return WalkGraph(index, rows, senses)
 
 
 def _write(graph: WalkGraph, path: Path) -> None:
@@ -283,7 +322,7 @@ def _write(graph: WalkGraph, path: Path) -> None:
     import numpy as np
 
     index = graph.index if isinstance(graph.index, NodeIndex) else NodeIndex.from_names(_names_in_order(graph.index))
-    m = graph.spread
+    m = graph.rows
     assert graph.senses is not None
     write_array_folder(path, {
         "data": m.data, "indices": m.indices, "indptr": m.indptr, "shape": np.array(m.shape),
