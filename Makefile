@@ -32,6 +32,9 @@ $(VENV)/.installed: pyproject.toml $(VENV)/.system-deps
 	@[ -x $(BIN)/python ] || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e '.[test]'
+	@# An editable install leaves htask's own modules uncompiled; compile them now, as pip does
+	@# for a wheel, so no command pays for it (PYTHONDONTWRITEBYTECODE would make every one pay).
+	$(BIN)/python -m compileall -q agent bench cli core ontology recipes robot > /dev/null
 	@touch $@
 
 # Regenerate every golden output (tests/golden/); review the diff before committing.

@@ -8,6 +8,11 @@ fastest and the slowest wall time.  ``python -c pass`` runs in the same
 session as the floor: what any Python process costs on this machine now.  The
 goal (issue 14): ``say --robot none`` and ``analyze`` at most 1.0 s median on a
 warm store, 0.5 s as the aim.
+
+``PYTHONDONTWRITEBYTECODE`` (set on some CI machines) stops Python from
+caching htask's compiled modules, so every process would compile them again
+(about 0.15 s); the setup (``make setup``) compiles them once, as pip does for
+an installed wheel, and the bench prints whether the variable is set.
 """
 
 from __future__ import annotations
@@ -44,7 +49,8 @@ def main(argv: list[str]) -> None:
     runs = int(argv[argv.index("--runs") + 1]) if "--runs" in argv else 10
     store = argv[argv.index("--store") + 1] if "--store" in argv else None
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    print(f"load average at start: {load:.2f}; {runs} runs per command after one warm-up")
+    print(f"load average at start: {load:.2f}; {runs} runs per command after one warm-up; "
+          f"PYTHONDONTWRITEBYTECODE {'set' if os.environ.get('PYTHONDONTWRITEBYTECODE') else 'unset'}")
     print(f"{'command':<42}{'median s':>10}{'min s':>8}{'max s':>8}  goal {GOAL_S} s (aim {AIM_S} s)")
     for label, command in _commands(store):
         _time(command)  # warm-up: store, caches and the OS file cache
