@@ -5,10 +5,14 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pytest
 
 from htask.cli.main import run as run_cli
+
+if TYPE_CHECKING:  # pragma: no cover
+    from _approx_text import Tolerance
 
 REPO = Path(__file__).resolve().parents[1]
 GOLDEN_DIR = Path(__file__).resolve().parent / "golden"
@@ -44,8 +48,9 @@ def golden():
     diff is then reviewed like code, never accepted blindly.
     """
 
-    def check(name: str, actual: str, *, measured: bool = False) -> None:
-        """``measured``: the text carries a physics run's numbers, compared by :mod:`_approx_text`."""
+    def check(name: str, actual: str, *, measured: bool | Tolerance = False) -> None:
+        """``measured``: the text carries measurements, compared by :mod:`_approx_text` within a
+        :class:`~_approx_text.Tolerance` (``True``: a physics run's, :data:`~_approx_text.PHYSICS`)."""
         path = GOLDEN_DIR / name
         if REGENERATE:
             path.parent.mkdir(parents=True, exist_ok=True)
@@ -57,10 +62,11 @@ def golden():
         if measured:
             import json
 
-            from _approx_text import json_mismatch, mismatch
+            from _approx_text import PHYSICS, json_mismatch, mismatch
 
-            problem = (json_mismatch(json.loads(expected), json.loads(actual)) if name.endswith(".json")
-                       else mismatch(expected, actual))
+            tolerance = PHYSICS if measured is True else measured
+            problem = (json_mismatch(json.loads(expected), json.loads(actual), tolerance) if name.endswith(".json")
+                       else mismatch(expected, actual, tolerance))
             assert problem is None, f"output differs from {path.relative_to(REPO)}: {problem} (run `make golden`)"
             return
         assert actual == expected, f"output differs from {path.relative_to(REPO)} (run `make golden` to review)"

@@ -1,4 +1,4 @@
-"""The comparison behind physics goldens: it forgives a measurement's last digits, nothing else."""
+"""The comparison behind measured goldens: it forgives a measurement's last digits, nothing else."""
 
 from __future__ import annotations
 
@@ -34,3 +34,19 @@ def test_json_floats_drift_within_their_margins_and_nothing_else_does():
         assert json_mismatch(doc, changed) is not None, key
     assert json_mismatch(doc, {**doc, "time": 31.0}) is not None
     assert json_mismatch(doc, {"actions": doc["actions"], "time": 29.667}) is not None  # key order is output order
+
+
+def test_walk_scores_may_round_the_other_way_in_their_last_digit_and_no_more():
+    from _approx_text import WALK, json_mismatch
+
+    table = "hot      0.1149  0.0195\nhungry   0.0091  0.2210\n"
+    assert mismatch(table, table.replace("0.1149", "0.1148"), WALK) is None  # a rounding flip
+    for changed in (table.replace("0.1149", "0.1147"), table.replace("0.0091", "0.0093"),
+                    table.replace("hungry", "thirst"), table.replace("0.2210", "0.2310")):
+        assert mismatch(table, changed, WALK) is not None, changed
+    doc = {"rows": [{"word": "hot", "scores": {"Tea": 0.114875, "Bread": 0.009116}, "best": "Tea"}]}
+    drifted = {"rows": [{"word": "hot", "scores": {"Tea": 0.114874, "Bread": 0.009115}, "best": "Tea"}]}
+    assert json_mismatch(doc, drifted, WALK) is None
+    moved = {"rows": [{"word": "hot", "scores": {"Tea": 0.114905, "Bread": 0.009116}, "best": "Tea"}]}
+    assert json_mismatch(doc, moved, WALK) is not None  # 3e-5: beyond 0.01% and the last place
+    assert json_mismatch(doc, {"rows": [{**drifted["rows"][0], "best": "Bread"}]}, WALK) is not None

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import pytest
 
+from _approx_text import WALK
 from bench.policy_eval import Evaluator, cell, confusion, example_sentences, statements
 from bench.remarks import development
 from htask.ontology.store import open_memory
@@ -38,7 +39,7 @@ def test_development_outcomes_are_pinned(request, golden, kind: str) -> None:
     rows = [(r.scene, r.label, r.text) for r in development()]
     counts, lines = confusion(ev, rows)
     assert sum(counts.values()) == len(rows)
-    golden(f"policy/development-{kind}.txt", "\n".join(lines) + "\n")
+    golden(f"policy/development-{kind}.txt", "\n".join(lines) + "\n", measured=WALK)
 
 
 @pytest.mark.slow

@@ -6,6 +6,7 @@ import json
 
 import pytest
 
+from _approx_text import WALK
 from _store_access import store_location
 
 STATEMENTS = {
@@ -52,7 +53,7 @@ def test_say_none_golden(cli, golden, request, statement: str) -> None:
     if doc["skill"] is not None:
         assert SKILL_OF[doc["chosen_object"]] == doc["skill"]
         assert 0 < doc["confidence"] <= 1
-    golden(f"say/{_slug(statement)}.json", result.stdout)
+    golden(f"say/{_slug(statement)}.json", result.stdout, measured=WALK)
     # asking or offering for want of evidence on a WordNet-only store says where more evidence comes from (stderr only)
     hinted = "ontology build --conceptnet" in result.stderr
     assert hinted == (doc["decision"]["kind"] in ("ask_low_score", "offer")), result.stderr

@@ -6,6 +6,7 @@ import json
 
 import pytest
 
+from _approx_text import WALK
 from _store_access import store_location
 
 ITEMS = ["bread", "cheese", "cup", "lettuce", "meat", "sugar", "tea", "teapot"]
@@ -22,10 +23,10 @@ def test_score_table_golden(cli, golden, store, measure: str) -> None:
     kind, location = store
     text = cli("score", "--store", location, "--measure", measure)
     assert text.code == 0, text.stderr
-    golden(f"score/{kind}-{measure}.txt", text.stdout)
+    golden(f"score/{kind}-{measure}.txt", text.stdout, measured=WALK)
     doc = cli("score", "--store", location, "--measure", measure, "--json")
     assert doc.code == 0, doc.stderr
-    golden(f"score/{kind}-{measure}.json", doc.stdout)
+    golden(f"score/{kind}-{measure}.json", doc.stdout, measured=WALK)
     table = json.loads(doc.stdout)
     assert table["measure"] == measure and table["items"] == ITEMS
     assert [r["word"] for r in table["rows"]][:3] == ["hot", "hungry", "thirst"]
