@@ -16,7 +16,8 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 SHARED_CONCEPTNET = REPO.parent / "shared" / "conceptnet" / "conceptnet4-en.csv.gz"
-BUILDER_MODULES = ("vocab", "relations", "wordnet_source", "conceptnet_source", "conceptnet4", "store", "ntriples")
+BUILDER_MODULES = ("vocab", "relations", "wordnet_source", "conceptnet_source", "conceptnet4", "store", "ntriples",
+                   "bulk_loading")
 
 
 def _key(extra: list[str]) -> str:
@@ -39,7 +40,8 @@ def _built(request: pytest.FixtureRequest, label: str, conceptnet: Path | None) 
     root = Path(request.config.cache.mkdir("htask-stores"))
     location = root / f"{label}-{_key(extra)}"
     if store.current_build(location) is None:
-        store.build(location, conceptnet)
+        # Test processes running side by side (pytest -n) build it once: the others wait for the lock.
+        store.build(location, conceptnet, only_if_missing=True)
     return location
 
 

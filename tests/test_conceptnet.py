@@ -128,7 +128,7 @@ def test_sparql_access_agrees_on_conceptnet_weights(conceptnet_store: Path) -> N
     from dataclasses import replace
 
     memory = open_local(conceptnet_store)
-    as_endpoint = replace(memory, db=None, cache={})
+    as_endpoint = replace(memory, db=None, cache={}, rdf=memory.graph)  # SPARQL through rdflib only
     for word in ("tea", "thirst", "cold"):
         a, b = neighbourhood(memory, word), neighbourhood(as_endpoint, word)
         assert a.hops == b.hops and a.weights == b.weights

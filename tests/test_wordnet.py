@@ -161,7 +161,7 @@ def test_sparql_access_agrees_with_pattern_access(wordnet_store: Path) -> None:
     from dataclasses import replace
 
     memory = open_local(wordnet_store)
-    as_endpoint = replace(memory, db=None, cache={})
+    as_endpoint = replace(memory, db=None, cache={}, rdf=memory.graph)  # SPARQL through rdflib only
     for word in ("tea", "hungry", "cold", 'x" . ?s ?p ?o . "'):
         a, b = neighbourhood(memory, word), neighbourhood(as_endpoint, word)
         assert a.hops == b.hops and a.weights == b.weights
