@@ -13,7 +13,7 @@ from __future__ import annotations
 import itertools
 import queue
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -21,6 +21,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 _END = object()
 _WAIT_S = 0.1  # how often a blocked writer checks whether the loader gave up
+_ABANDON_S = 2.0  # after a failed load, how long to wait for a writer busy with other work
 
 
 def pieces(chunks: Iterator[str], per_piece: int) -> Iterator[bytes]:
@@ -38,14 +39,23 @@ def pieces(chunks: Iterator[str], per_piece: int) -> Iterator[bytes]:
         yield piece.encode("utf-8")
 
 
+def then(action: Callable[[], None]) -> Iterator[bytes]:
+    """No pieces; ``action`` runs when the writer reaches this point of the stream.
+
+    Put last, it does Python work while Oxigraph still loads the pieces queued
+    before it: the two overlap as the writing and loading do.
+    """
+    action()
+    yield from ()
+
+
 def load_overlapped(db: pyoxigraph.Store, made: Iterator[bytes], depth: int = 2) -> None:
     """Bulk-load every piece of ``made``, producing them in a second thread.
 
     At most ``depth`` pieces wait between the threads, which bounds memory.
     An exception in the writer (a corrupt source) is raised here, as it would
     be without the thread; an exception here (a full disk, Ctrl-C) stops the
-    writer at its next piece before this returns, so no thread outlives a
-    failed build.
+    writer at its next piece before this returns.
     """
     import pyoxigraph as ox
 
@@ -73,14 +83,18 @@ def load_overlapped(db: pyoxigraph.Store, made: Iterator[bytes], depth: int = 2)
 
     writer = threading.Thread(target=write, name="htask-ntriples-writer", daemon=True)
     writer.start()
+    loaded = False
     try:
         while True:
             item = waiting.get()
             if item is _END:
                 break
             db.bulk_load(item, ox.RdfFormat.N_TRIPLES)
+        loaded = True
     finally:
         stop.set()
-        writer.join()
+        # A writer between pieces stops at once; one inside a long step (a ``then`` action)
+        # is left to finish alone after a failure, a daemon that holds nothing of the store.
+        writer.join(None if loaded else _ABANDON_S)
     if failures:
         raise failures[0]

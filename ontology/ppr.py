@@ -284,16 +284,30 @@ def cache_file(memory: SemanticMemory) -> Path:
     return memory.derived_cache_file("ppr", "graph", GRAPH_FORMAT).with_suffix("")
 
 
-def load_graph(memory: SemanticMemory, pairs: PairSource | None = None) -> WalkGraph:
+GRAPH_STAGE = "walk graph (once per store)"
+
+
+def graph_from_pairs(pairs: PairSource) -> WalkGraph:
+    """The walk graph of the triples a build kept (:mod:`htask.ontology.triple_tap`), as a progress stage."""
+    with progress.stage(GRAPH_STAGE):
+        return build_graph(None, pairs)
+
+
+def load_graph(memory: SemanticMemory, pairs: PairSource | None = None, made: WalkGraph | None = None) -> WalkGraph:
     """The walk graph of ``memory``: from the open store, this process, the disk cache, or built.
 
     A build passes ``pairs``, the triples it kept on their way into the new
     store (:mod:`htask.ontology.triple_tap`), so the graph is made without
-    reading them back out.
+    reading them back out - or ``made``, the graph it already made of them
+    while Oxigraph loaded its last pieces.
     """
     def build() -> WalkGraph:
-        with progress.stage("walk graph (once per store)"):
-            return build_graph(memory, pairs)
+        if made is not None:
+            return made
+        if pairs is not None:
+            return graph_from_pairs(pairs)
+        with progress.stage(GRAPH_STAGE):
+            return build_graph(memory)
 
     return load_derived(memory, cache_file(memory), _read, build, _write, name="ppr.graph", memo=_MEMO)
 
@@ -377,12 +391,14 @@ PairSource = Callable[[str], Iterable[tuple[str, str]]]
 """(subject, object) text of every triple with a predicate: the store's, or a build's tap."""
 
 
-def build_graph(memory: SemanticMemory, pairs: PairSource | None = None) -> WalkGraph:
+def build_graph(memory: SemanticMemory | None, pairs: PairSource | None = None) -> WalkGraph:
     """Read the store's senses, pointers, glosses and ConceptNet edges into a walk matrix.
 
     ``pairs`` gives the triples of each predicate when they are at hand already
     (a build's tap); by default they are read from ``memory``.
     """
+    if memory is None and pairs is None:
+        raise ValueError("build_graph needs a store or the triples' pairs")
     import numpy as np
     import scipy.sparse as sp
 
@@ -408,7 +424,7 @@ def build_graph(memory: SemanticMemory, pairs: PairSource | None = None) -> Walk
         weights.extend((w, w))
 
     def pattern(p: str) -> Iterable[tuple[str, str]]:
-        return _pairs(memory, p) if pairs is None else pairs(p)
+        return pairs(p) if pairs is not None else _pairs(memory, p)  # type: ignore[arg-type]
 
     sense_synset = dict(pattern(vocab.P_SYNSET))
     sense_count = {s: int(c) for s, c in pattern(vocab.P_COUNT)}

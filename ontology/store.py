@@ -39,6 +39,7 @@ from htask.ontology import vocab
 if TYPE_CHECKING:  # pragma: no cover
     import pyoxigraph
     import rdflib
+    from htask.ontology import ppr
     from htask.ontology.triple_tap import PredicateTap
 
 MANIFEST_NAME = "manifest.json"
@@ -279,9 +280,18 @@ def build(
         from htask.ontology.triple_tap import PredicateTap
 
         tap = PredicateTap(ppr.graph_predicates())
+        made: list[ppr.WalkGraph] = []
+
+        def graph_while_loading() -> None:
+            try:
+                if len(tap):
+                    made.append(ppr.graph_from_pairs(tap.pairs))
+            except Exception:  # noqa: BLE001 - the store is complete without it; made again after the swap
+                made.clear()
+
         try:
             tmp.mkdir()
-            manifest = _build_into(tmp, conceptnet, progress, started, tap)
+            manifest = _build_into(tmp, conceptnet, progress, started, tap, graph_while_loading)
             _record_stored_triples(tmp, manifest)
             os.replace(tmp, final)
             _swap_current(store_dir, final)
@@ -296,17 +306,19 @@ def build(
                                  "the previous store, if any, is unchanged") from exc
             raise
         _prune(store_dir)
-        _prepare_walk_graph(store_dir, tap)
+        _prepare_walk_graph(store_dir, tap, made[0] if made else None)
     from htask.ontology.derived import collect_garbage
 
     collect_garbage()  # caches of stores that are gone; this one's stay if its data did not change
     return manifest
 
 
-def _prepare_walk_graph(store_dir: Path, tap: PredicateTap) -> None:
-    """The new store's walk graph, from the triples the build kept: no second pass over the store.
+def _prepare_walk_graph(store_dir: Path, tap: PredicateTap, made: ppr.WalkGraph | None) -> None:
+    """Write the new store's walk graph, made from the triples the build kept: no second pass over the store.
 
-    The store is complete without it; a graph that cannot be written now is
+    ``made`` is the graph the writer made while Oxigraph loaded the last
+    pieces; without it (it failed) the graph is made from the tap now.  The
+    store is complete without it; a graph that cannot be written now is
     computed from the store when first needed.
     """
     from htask.ontology import ppr
@@ -314,7 +326,7 @@ def _prepare_walk_graph(store_dir: Path, tap: PredicateTap) -> None:
     if not len(tap):
         return  # nothing flowed past it (a build whose loading was replaced, as tests do)
     try:
-        ppr.load_graph(open_local(store_dir), tap.pairs)
+        ppr.load_graph(open_local(store_dir), tap.pairs, made)
     except OSError:
         pass
 
@@ -360,8 +372,12 @@ def _timed(phase: str, phases: dict[str, float], made: Iterator[bytes]) -> Itera
 
 
 def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, started: float,
-                tap: PredicateTap | None = None) -> dict[str, Any]:
-    """The store's files in ``tmp``; ``tap`` sees every N-Triples chunk on its way into Oxigraph."""
+                tap: PredicateTap | None = None, after_sources: Callable[[], None] | None = None) -> dict[str, Any]:
+    """The store's files in ``tmp``; ``tap`` sees every N-Triples chunk on its way into Oxigraph.
+
+    ``after_sources`` runs in the writing thread once every source is written,
+    while Oxigraph loads the last pieces (the walk graph is made there).
+    """
     import pyoxigraph as ox
 
     from htask.ontology import bulk_loading, wordnet_source
@@ -389,6 +405,8 @@ def _build_into(tmp: Path, conceptnet: Path | None, progress: Progress | None, s
                 flowing(_conceptnet_lines(Path(conceptnet), stats, progress, words)), per_piece=50_000)))
         made.append(_timed("wordnet", phases, bulk_loading.pieces(
             flowing(_wordnet_lines(stats, progress, words)), per_piece=12_000)))  # ~250k triples a piece
+        if after_sources is not None:
+            made.append(bulk_loading.then(after_sources))
         bulk_loading.load_overlapped(db, itertools.chain.from_iterable(made))
         if conceptnet is not None:
             sources[-1]["edges_kept"] = stats.conceptnet_edges

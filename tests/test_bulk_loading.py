@@ -58,3 +58,22 @@ def test_a_failing_load_stops_the_writer(tmp_path) -> None:
         bulk_loading.load_overlapped(ox.Store(str(tmp_path / "db")), endless(), depth=2)
     assert not _writer_threads()
     assert len(written) < 10  # it stopped within the queue's depth, instead of writing forever
+
+
+def test_then_runs_its_action_in_order_while_earlier_pieces_still_load(tmp_path) -> None:
+    order: list[str] = []
+
+    def piece_source() -> Iterator[bytes]:
+        for i in range(3):
+            order.append(f"piece {i}")
+            yield f"<http://example.org/{i}> <http://example.org/p> \"x\" .\n".encode()
+
+    def action() -> None:
+        order.append("action")
+
+    import itertools
+
+    db = ox.Store(str(tmp_path / "db"))
+    bulk_loading.load_overlapped(db, itertools.chain(piece_source(), bulk_loading.then(action)))
+    assert order == ["piece 0", "piece 1", "piece 2", "action"]
+    assert len(db) == 3

@@ -130,7 +130,7 @@ def test_check_verifies_source_checksums(tmp_path):
 def tiny_builds(monkeypatch):
     """``store.build`` with its loading step replaced by a tiny database (what is tested is around it)."""
 
-    def fake_build_into(tmp: Path, conceptnet, progress, started, tap=None):  # noqa: ANN001
+    def fake_build_into(tmp: Path, conceptnet, progress, started, tap=None, after_sources=None):  # noqa: ANN001
         return _tiny_build(tmp, record_exact=False)
 
     monkeypatch.setattr(store, "_build_into", fake_build_into)
@@ -155,7 +155,7 @@ def test_a_failed_build_leaves_the_previous_store_and_no_temporaries(tmp_path, t
     root = tiny_store(tmp_path / "store")
     before = store.current_build(root)
 
-    def full_disk(tmp, conceptnet, progress, started, tap=None):  # noqa: ANN001
+    def full_disk(tmp, conceptnet, progress, started, tap=None, after_sources=None):  # noqa: ANN001
         (tmp / "oxigraph").mkdir()
         (tmp / "oxigraph" / "000001.sst").write_bytes(b"half")
         raise RuntimeError("IO error: No space left on device: While appending to file: 000001.sst")
