@@ -15,8 +15,10 @@ APT_PACKAGES := python3-venv python3-dev wordnet-base wordnet-sense-index
 demo: setup
 	$(BIN)/htask say "I am hungry"
 
+# The suite runs on every core, at most four (pytest-xdist): each test process holds its own
+# WordNet reader and walk graphs, about 1.5 GB; the stores are built once for all of them.
 test: setup
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto --maxprocesses 4
 
 setup: system-deps $(VENV)/.installed
 
