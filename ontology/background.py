@@ -101,35 +101,52 @@ class Background:
 # --------------------------------------------------------------------------- the samples
 
 
-def lemma_population(graph: WalkGraph) -> list[str]:
-    """Every eligible WordNet lemma of the graph, sorted, so a seed always draws the same sample."""
-    names: list[str] = []
-    for iri in graph.index:
+Senses = dict[str, list[tuple[str, int]]]
+"""lemma -> its WordNet senses in the graph, (synset IRI, tag count)."""
+
+
+def lemma_senses(graph: WalkGraph) -> Senses:
+    """Every eligible WordNet lemma of the graph, sorted, with its senses: a seed always draws the same sample.
+
+    It walks the index in row order and reads each word's senses by row: a
+    lookup by IRI is a binary search of the memory-mapped names, and the
+    graph has a quarter of a million words.
+    """
+    found: Senses = {}
+    for row, iri in enumerate(graph.index):  # a NodeIndex, like the dict a build makes, iterates in row order
         if not iri.startswith(vocab.WORD):
             continue
         text = vocab.word_text(iri)
         if len(text) < 3 or not text.isalpha() or not text.islower():
             continue
-        if any(vocab.synset_parts(synset)[1] in CONTENT_POS for synset, _ in graph.word_senses(iri)):
-            names.append(text)
-    return sorted(names)
+        senses = graph.row_senses(row)
+        if any(vocab.synset_parts(synset)[1] in CONTENT_POS for synset, _ in senses):
+            found[text] = senses
+    return dict(sorted(found.items()))
 
 
-def random_lemmas(graph: WalkGraph, size: int, seed: int, exclude: frozenset[str] = frozenset()) -> list[str]:
+def lemma_population(graph: WalkGraph) -> list[str]:
+    """Every eligible WordNet lemma of the graph, sorted."""
+    return list(lemma_senses(graph))
+
+
+def random_lemmas(graph: WalkGraph, size: int, seed: int, exclude: frozenset[str] = frozenset(),
+                  senses: Senses | None = None) -> list[str]:
     """A seeded sample of :func:`lemma_population`, leaving out ``exclude`` (a scene's item names)."""
-    population = [w for w in lemma_population(graph) if w not in exclude]
+    population = [w for w in (senses if senses is not None else lemma_senses(graph)) if w not in exclude]
     return random.Random(seed).sample(population, min(size, len(population)))
 
 
-def random_objects(graph: WalkGraph, size: int, seed: int) -> list[tuple[str, dict[str, float]]]:
+def random_objects(graph: WalkGraph, size: int, seed: int,
+                   senses: Senses | None = None) -> list[tuple[str, dict[str, float]]]:
     """A seeded sample of nouns made into objects: (noun, restart seeds), as ``objects.ttl`` makes them."""
     with_concepts = any(iri.startswith(vocab.CN_CONCEPT_EN) for iri in graph.index)
     rng = random.Random(seed)
     noun_senses: dict[str, list[tuple[str, int]]] = {}  # noun -> its noun senses (synset, tag count)
-    for word in lemma_population(graph):
-        senses = [(s, c) for s, c in graph.word_senses(vocab.word(word)) if vocab.synset_parts(s)[1] == "n"]
-        if senses:
-            noun_senses[word] = senses
+    for word, word_senses in (senses if senses is not None else lemma_senses(graph)).items():
+        nouns_of = [(s, c) for s, c in word_senses if vocab.synset_parts(s)[1] == "n"]
+        if nouns_of:
+            noun_senses[word] = nouns_of
     nouns = list(noun_senses)
     rng.shuffle(nouns)
     out: list[tuple[str, dict[str, float]]] = []
@@ -152,8 +169,9 @@ def random_objects(graph: WalkGraph, size: int, seed: int) -> list[tuple[str, di
 def compute_background(graph: WalkGraph, seeds_of: Callable[[str], dict[str, float]],
                        objects: int = OBJECT_SAMPLE, words: int = WORD_SAMPLE) -> Background:
     """The two margins from the seeded samples (``seeds_of`` gives a word's restart seeds, as the scorer does)."""
-    return margins(graph, [seeds for _, seeds in random_objects(graph, objects, OBJECT_SEED)],
-                   [seeds_of(word) for word in random_lemmas(graph, words, WORD_SEED)])
+    senses = lemma_senses(graph)
+    return margins(graph, [seeds for _, seeds in random_objects(graph, objects, OBJECT_SEED, senses)],
+                   [seeds_of(word) for word in random_lemmas(graph, words, WORD_SEED, senses=senses)])
 
 
 def margins(graph: WalkGraph, object_seeds: list[dict[str, float]], word_seeds: list[dict[str, float]]) -> Background:

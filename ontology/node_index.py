@@ -22,7 +22,11 @@ class NodeIndex(Mapping[str, int]):
     """A read-only ``{iri: row}`` over (blob, offsets, sorted order) arrays."""
 
     def __init__(self, blob: np.ndarray, offsets: np.ndarray, order: np.ndarray) -> None:
-        self.blob, self.offsets, self.order = blob, offsets, order
+        import numpy as np
+
+        # Plain ndarray views of the (memory-mapped) arrays: still no copy, but an element or a
+        # slice of a np.memmap goes through Python-level hooks, ten times slower per lookup.
+        self.blob, self.offsets, self.order = np.asarray(blob), np.asarray(offsets), np.asarray(order)
         self._size = len(offsets) - 1
 
     @classmethod

@@ -126,7 +126,11 @@ class WalkGraph:
     def word_senses(self, word_iri: str) -> list[tuple[str, int]]:
         """(synset IRI, tag count) for each WordNet sense of the word node ``word_iri``."""
         i = self.index.get(word_iri)
-        if i is None or self.senses is None:
+        return [] if i is None else self.row_senses(i)
+
+    def row_senses(self, i: int) -> list[tuple[str, int]]:
+        """:meth:`word_senses` of the node in row ``i`` (none for a node that is not a word)."""
+        if self.senses is None:
             return []
         indptr, synsets, counts = self.senses
         lo, hi = int(indptr[i]), int(indptr[i + 1])

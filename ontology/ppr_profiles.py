@@ -104,6 +104,9 @@ def cosine(word: WordWalk | None, item: ItemWalk | None) -> float | None:
     return float(word.mass @ item.field[word.nodes]) / (word.norm * item.norm)
 
 
+OBJECT_FIELDS_STAGE = "object fields (once per store)"
+
+
 def item_walks(memory: SemanticMemory, graph: WalkGraph, seeds: list[dict[str, float]],
                persist: list[bool]) -> list[ItemWalk | None]:
     """Item profiles for each seed set, batched; those marked ``persist`` are cached on disk.
@@ -124,9 +127,12 @@ def item_walks(memory: SemanticMemory, graph: WalkGraph, seeds: list[dict[str, f
             out[i] = cached
         else:
             todo.append(i)
+    # The objects' fields are made once per store, and even a table's eight take seconds (30 steps
+    # of a 2.7-million-edge product, forward and back), so they are a stage; --items words are quick.
+    announce = any(persist[i] for i in todo)
     for start in range(0, len(todo), 32):
-        if persist and len(todo) > 8:  # a handful is quick; a new store's objects take seconds
-            progress.report("object fields (once per store)", start, len(todo))
+        if announce:
+            progress.report(OBJECT_FIELDS_STAGE, start, len(todo))
         chunk = todo[start:start + 32]
         walks = graph.personalized_many([seeds[i] for i in chunk])
         fields = graph.fields(walks)
@@ -135,8 +141,8 @@ def item_walks(memory: SemanticMemory, graph: WalkGraph, seeds: list[dict[str, f
             out[i] = item
             if persist[i]:
                 _write(item, _path(memory, seeds[i]))
-    if persist and len(todo) > 8:
-        progress.report("object fields (once per store)", len(todo), len(todo))
+    if announce:
+        progress.report(OBJECT_FIELDS_STAGE, len(todo), len(todo))
     return out
 
 
