@@ -51,7 +51,7 @@ ITERATIONS = 30
 # A word's walk norm comes from a local push down to this residual per unit of
 # out-degree (Andersen, Chung & Lang 2006); bench.scoring reports its error.
 PUSH_EPSILON = 3e-5
-GRAPH_FORMAT = 6  # 6: nodes numbered in build order (a new store's graph comes from its build's triple tap); 5: .npy folder
+GRAPH_FORMAT = 7  # 7: nodes numbered in IRI order, however the graph is made; 6: in build order; 5: .npy folder
 _GLOSS_TOKEN = re.compile(r"[a-z][a-z'-]*[a-z]|[a-z]")
 # Closed-class words of glosses, which WordNet's morphology would otherwise map
 # to unrelated senses ("a" the vitamin, "an" the letter name, "or" gold).
@@ -457,18 +457,37 @@ def build_graph(memory: SemanticMemory | None, pairs: PairSource | None = None) 
     _conceptnet_links(pattern, link)
 
     n = len(index)
-    adjacency = sp.csr_matrix((np.asarray(weights, dtype=np.float64), (rows, cols)), shape=(n, n))
+    index, renumber = _canonical(index)
+    adjacency = sp.csr_matrix((np.asarray(weights, dtype=np.float64), (renumber[rows], renumber[cols])), shape=(n, n))
     adjacency.sum_duplicates()
     out_weight = np.asarray(adjacency.sum(axis=1)).ravel()
     out_weight[out_weight == 0] = 1.0
     # Row-stochastic: row j spreads node j's mass over its neighbours.
     spread = (sp.diags(1.0 / out_weight) @ adjacency).tocsr()
-    word_senses.sort()
+    word_senses = sorted((int(renumber[w]), int(renumber[t]), c) for w, t, c in word_senses)
     sense_indptr = np.zeros(n + 1, dtype=np.int64)
     np.add.at(sense_indptr, np.asarray([w for w, _, _ in word_senses], dtype=np.int64) + 1, 1)
     senses = (np.cumsum(sense_indptr), np.asarray([t for _, t, _ in word_senses], dtype=np.int32),
               np.asarray([c for _, _, c in word_senses], dtype=np.int32))
     return WalkGraph(index, spread, senses)
+
+
+def _canonical(index: dict[str, int]) -> tuple[dict[str, int], np.ndarray]:
+    """Nodes numbered in the order of their IRIs, and the map from the order they were met in.
+
+    The walk's local push settles nodes in index order, and the background
+    sums in it, so the numbering shows in the last digits of every score and
+    in about 0.1% of a lift: numbered as met, a graph read from the store and
+    one from a build's tap gave different lifts for the same store.  Sorted
+    by IRI, every way of making a store's graph gives the same matrix.
+    """
+    import numpy as np
+
+    names = _names_in_order(index)
+    order = sorted(range(len(names)), key=names.__getitem__)
+    renumber = np.empty(len(names), dtype=np.int64)
+    renumber[np.asarray(order, dtype=np.int64)] = np.arange(len(names), dtype=np.int64)
+    return {names[old]: new for new, old in enumerate(order)}, renumber
 
 
 def _conceptnet_links(pattern: PairSource, link: Any) -> None:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import numpy as np
 import pyoxigraph as ox
 
 from htask.ontology import ntriples, ppr, vocab
@@ -56,8 +55,10 @@ def test_the_graph_from_the_tap_is_the_graph_from_the_store():
     for chunk in chunks:
         tap(chunk)
     from_store, from_tap = ppr.build_graph(memory), ppr.build_graph(memory, tap.pairs)
+    # The same nodes with the same numbers - in IRI order, whatever order the triples came in -
+    # and the same matrix, entry for entry.
     names = sorted(from_store.index, key=from_store.index.__getitem__)
-    assert sorted(names) == sorted(from_tap.index)
-    perm = np.array([from_tap.index[name] for name in names])
-    assert abs(from_tap.spread[perm][:, perm] - from_store.spread).max() == 0.0
+    assert names == sorted(from_tap.index, key=from_tap.index.__getitem__) == sorted(names)
+    assert abs(from_tap.spread - from_store.spread).max() == 0.0
     assert from_store.spread.nnz > 6  # senses, the hypernym, gloss words and the weighted edge all linked
+    assert from_tap.word_senses(vocab.word("tea")) == from_store.word_senses(vocab.word("tea")) != []
