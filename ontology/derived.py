@@ -10,7 +10,8 @@ different one never reads another's.
 Caches of stores that no longer exist would pile up (a walk graph is 40-75 MB),
 so every store whose caches are written is recorded in ``<cache>/stores.json``
 (key -> location), and :func:`collect_garbage` removes the files of keys whose
-store is gone or now holds other data, and files of older naming schemes.
+store is gone or now holds other data, files that a newer format of the same
+cache supersedes, and files of older naming schemes.
 ``htask ontology gc`` runs it, and so does every build.
 """
 
@@ -50,6 +51,36 @@ def store_key(manifest: dict[str, Any], endpoint: str | None = None) -> str:
 
 def cache_path(folder: str, stem: str, key: str, format_version: int) -> Path:
     return _cache_dir() / folder / f"{stem}@{key}.v{format_version}.npz"
+
+
+def _name_parts(path: Path) -> tuple[str, str, int] | None:
+    """(stem, store key, format version) of a derived file's name; None for a name of an older scheme."""
+    name = path.name[:-len(".npz")] if path.name.endswith(".npz") else path.name
+    stem, at, rest = name.rpartition("@")
+    key, dot_v, version = rest.partition(".v")
+    if not at or not dot_v or not version.isdigit():
+        return None
+    return stem, key, int(version)
+
+
+def _superseded(paths: list[Path]) -> set[Path]:
+    """Files that a newer format of the same cache (same folder, stem and store key) replaces.
+
+    A format change (the walk graph's 6 -> 7) writes a new file beside the old
+    one; the old one is never read again, though its store lives on.
+    """
+    newest: dict[tuple[Path, str, str], int] = {}
+    for path in paths:
+        parts = _name_parts(path)
+        if parts is not None:
+            slot = (path.parent, parts[0], parts[1])
+            newest[slot] = max(newest.get(slot, parts[2]), parts[2])
+    out = set()
+    for path in paths:
+        parts = _name_parts(path)
+        if parts is not None and parts[2] < newest[(path.parent, parts[0], parts[1])]:
+            out.add(path)
+    return out
 
 
 def key_of(path: Path) -> str | None:
@@ -141,10 +172,12 @@ def collect_garbage(*, dry_run: bool = False) -> GarbageReport:
         report.stores = sorted({str(e["location"]) for e in alive.values()})
         now = time.time()
         for folder in FOLDERS:
-            for path in sorted((root / folder).glob("*")) if (root / folder).is_dir() else []:
+            paths = sorted((root / folder).glob("*")) if (root / folder).is_dir() else []
+            superseded = _superseded([p for p in paths if ".tmp" not in p.name])
+            for path in paths:
                 stale_tmp = ".tmp" in path.name and now - path.stat().st_mtime > _STALE_TMP_S
                 ours = path.suffix == ".npz" or (path.is_dir() and "@" in path.name)  # files, or array folders
-                if ours and not stale_tmp and key_of(path) in alive:
+                if ours and not stale_tmp and key_of(path) in alive and path not in superseded:
                     report.kept += 1
                     continue
                 if not ours and not stale_tmp:

@@ -78,3 +78,20 @@ def test_node_index_finds_every_name_and_nothing_else() -> None:
     assert index.get("http://x.invalid/missing") is None and "http://x.invalid/" not in index
     with pytest.raises(KeyError):
         index["nope"]
+
+
+def test_a_newer_format_of_a_live_stores_cache_supersedes_the_older(tmp_path: Path,
+                                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("HTASK_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(derived, "_registered", set())
+    where = _store_with(tmp_path, "s", {"triples": 1})
+    key = derived.store_key(store.read_manifest(store.current_build(where)))
+    derived.register(key, str(where))
+    old_graph, new_graph = (derived.cache_path("ppr", "graph", key, v).with_suffix("") for v in (6, 7))
+    for folder in (old_graph, new_graph):
+        folder.mkdir(parents=True)
+        (folder / "data.npy").write_bytes(b"x")
+    background = derived.cache_path("ppr", "background-x", key, 1)  # another cache, its only format
+    background.write_bytes(b"z")
+    assert derived.collect_garbage().removed == [str(old_graph)]
+    assert new_graph.is_dir() and background.exists() and not old_graph.exists()
