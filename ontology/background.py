@@ -125,14 +125,9 @@ def lemma_senses(graph: WalkGraph) -> Senses:
     return dict(sorted(found.items()))
 
 
-def lemma_population(graph: WalkGraph) -> list[str]:
-    """Every eligible WordNet lemma of the graph, sorted."""
-    return list(lemma_senses(graph))
-
-
 def random_lemmas(graph: WalkGraph, size: int, seed: int, exclude: frozenset[str] = frozenset(),
                   senses: Senses | None = None) -> list[str]:
-    """A seeded sample of :func:`lemma_population`, leaving out ``exclude`` (a scene's item names)."""
+    """A seeded sample of :func:`lemma_senses`' lemmas, leaving out ``exclude`` (a scene's item names)."""
     population = [w for w in (senses if senses is not None else lemma_senses(graph)) if w not in exclude]
     return random.Random(seed).sample(population, min(size, len(population)))
 
