@@ -308,10 +308,8 @@ def load_graph(memory: SemanticMemory, pairs: PairSource | None = None, made: Wa
     def build() -> WalkGraph:
         if made is not None:
             return made
-        if pairs is not None:
-            return graph_from_pairs(pairs)
         with progress.stage(GRAPH_STAGE):
-            return build_graph(memory)
+            return build_graph(memory, pairs)
 
     return load_derived(memory, cache_file(memory), _read, build, _write, name="ppr.graph", memo=_MEMO)
 
