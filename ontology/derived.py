@@ -69,18 +69,15 @@ def _superseded(paths: list[Path]) -> set[Path]:
     A format change (the walk graph's 6 -> 7) writes a new file beside the old
     one; the old one is never read again, though its store lives on.
     """
-    newest: dict[tuple[Path, str, str], int] = {}
+    versions: dict[Path, tuple[tuple[Path, str, str], int]] = {}
     for path in paths:
         parts = _name_parts(path)
         if parts is not None:
-            slot = (path.parent, parts[0], parts[1])
-            newest[slot] = max(newest.get(slot, parts[2]), parts[2])
-    out = set()
-    for path in paths:
-        parts = _name_parts(path)
-        if parts is not None and parts[2] < newest[(path.parent, parts[0], parts[1])]:
-            out.add(path)
-    return out
+            versions[path] = ((path.parent, parts[0], parts[1]), parts[2])
+    newest: dict[tuple[Path, str, str], int] = {}
+    for slot, version in versions.values():
+        newest[slot] = max(newest.get(slot, version), version)
+    return {path for path, (slot, version) in versions.items() if version < newest[slot]}
 
 
 def key_of(path: Path) -> str | None:
