@@ -23,7 +23,10 @@ One :class:`Evidence` per understood remark on one table:
 * ``asks_for_named``: a request or desire, not negated, that names the
   proposed skill ("I'd like a cheese sandwich") - naming an object in a
   narration ("the bread went stale") is no request;
-* ``other_action``: a request whose verb no recipe lists.
+* ``other_action``: a request whose verb no recipe lists;
+* ``bodily_state``: a content word names a physiological drive or a bodily
+  sensation (:mod:`htask.agent.bodily`: "famished", "chilly"), the need that
+  a feeling of hunger or cold states and one of sadness does not.
 """
 
 from __future__ import annotations
@@ -34,6 +37,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
+from htask.agent.bodily import states_bodily
 from htask.agent.form import FORMS, Form, remark_form
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -43,7 +47,8 @@ if TYPE_CHECKING:  # pragma: no cover
 
 FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named", "names_other", "negated",
             "other_action") + tuple(
-    f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift")
+    f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift",
+                                                             "bodily_state")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 MAX_LEAD = 3.0
 MAX_KNOWN = 4
@@ -196,5 +201,6 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]
     values += [float(form.kind == f) for f in FORMS if f != "narration"]
-    values += [float(form.past), float(form.first_person), float(form.conditional), word_lift]
+    values += [float(form.past), float(form.first_person), float(form.conditional), word_lift,
+               float(states_bodily(understanding.analysis))]
     return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))

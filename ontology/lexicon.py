@@ -324,6 +324,9 @@ class SynsetView:
     def instance_hypernyms(self) -> list[SynsetView]:
         return self._related("instance_hypernym")
 
+    def similar_tos(self) -> list[SynsetView]:
+        return self._related("similar_to")
+
     def closure(self, relatives, depth: int = -1):  # noqa: ANN001, ANN201 - NLTK's signature
         """Every synset reachable by ``relatives`` (breadth first, each once, ``self`` excluded)."""
         seen, queue, out = {self._name}, [(self, 0)], []

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from htask.ontology import store
-from htask.ontology.lexicon import Lexicon
+from htask.ontology.lexicon import Lexicon, WordNetView
 from htask.ontology.wordnet_source import open_wordnet
 
 pytestmark = pytest.mark.slow
@@ -56,3 +56,5 @@ def test_senses_derivations_and_hypernyms_equal_the_reader(pair) -> None:  # noq
                 assert lexicon.hypernym_closure(sense.synset) == frozenset(
                     {synset.name()} | {h.name() for h in synset.closure(lambda s: s.hypernyms() + s.instance_hypernyms())})
                 assert lexicon.lemma_names(sense.synset) == sorted(l.name() for l in synset.lemmas())
+                view = WordNetView(lexicon).synset(sense.synset)
+                assert sorted(s.name() for s in view.similar_tos()) == sorted(s.name() for s in synset.similar_tos())

@@ -1,0 +1,34 @@
+"""A remark states a bodily state when WordNet files one of its words under a drive or a bodily sensation."""
+
+from __future__ import annotations
+
+import pytest
+
+from htask.agent.bodily import BODILY_ROOTS, is_bodily, states_bodily
+from htask.ontology.analysis import analyze
+from htask.ontology.wordnet_source import open_wordnet
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("She is ravenous", True),  # a satellite of hungry: hunger is a drive
+    ("My toes feel frosty", True),  # similar to cold, whose noun is a sensation
+    ("The lawn is soggy", False),  # a condition of things
+    ("He felt gloomy", False),  # an emotion
+    ("The invoice is overdue", False),
+])
+def test_remarks(text: str, expected: bool) -> None:
+    assert states_bodily(analyze(text)) is expected
+
+
+def test_the_roots_are_wordnet_synsets_with_the_meaning_the_docstring_gives() -> None:
+    wn = open_wordnet()
+    glosses = {name: wn.synset(name).definition() for name in BODILY_ROOTS}
+    assert "physiological" in glosses["drive.n.09"] and "need" in glosses["drive.n.09"]
+    assert "sensation" in glosses["somesthesia.n.01"]
+
+
+def test_the_part_of_speech_decides() -> None:
+    # Only senses in the part of speech the sentence gives count: "ravenous" is no verb.
+    assert is_bodily("cold", "a") and is_bodily("ravenous", "a")
+    assert not is_bodily("gloomy", "a")
+    assert not is_bodily("ravenous", "v")
