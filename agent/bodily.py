@@ -22,7 +22,6 @@ noun itself.  Only WordNet's structure is read: no word names a need here.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
@@ -37,12 +36,36 @@ WORDNET_POS = {"a": ("a", "s"), "n": ("n",), "v": ("v",), "r": ("r",)}
 """The analysis's parts of speech as WordNet's synset tags (an adjective may be a head or a satellite)."""
 
 
-def _related(synsets: Iterable[Any]) -> set[Any]:
-    """The synsets and those their lemmas are derivationally related to."""
-    out = set(synsets)
-    for synset in list(out):
-        out |= {d.synset() for lemma in synset.lemmas() for d in lemma.derivationally_related_forms()}
-    return out
+def _pos(synset: Any) -> str:
+    """The synset's tag from its name (``cold.a.01`` -> ``a``): no store query, unlike ``synset.pos()``."""
+    return synset.name().rsplit(".", 2)[1]
+
+
+def _derived(synset: Any) -> set[Any]:
+    """The synsets of every lemma's derivationally related forms (the store's view reads them in one pass)."""
+    lean = getattr(synset, "derived_synsets", None)
+    if lean is not None:
+        return set(lean())
+    return {d.synset() for lemma in synset.lemmas() for d in lemma.derivationally_related_forms()}
+
+
+@lru_cache(maxsize=1)
+def bodily_synsets() -> frozenset[str]:
+    """:data:`BODILY_ROOTS` and every synset below them (34 in WordNet 3.0), read once per process.
+
+    Going down from the two roots once is cheaper than going up from every word's nouns.
+    """
+    from htask.ontology.lexicon import wordnet
+
+    wn = wordnet()
+    found = set(BODILY_ROOTS)
+    todo = list(BODILY_ROOTS)
+    while todo:
+        for child in wn.synset(todo.pop()).hyponyms():
+            if child.name() not in found:
+                found.add(child.name())
+                todo.append(child.name())
+    return frozenset(found)
 
 
 @lru_cache(maxsize=8192)
@@ -50,18 +73,17 @@ def is_bodily(lemma: str, pos: str) -> bool:
     """Whether the word ``lemma`` in part of speech ``pos`` (a, n, v, r) names a drive or a bodily sensation."""
     from htask.ontology.lexicon import wordnet
 
-    tags = WORDNET_POS.get(pos, (pos,))
-    senses = [s for s in wordnet().synsets(lemma) if s.pos() in tags][:SENSE_DEPTH]
+    if pos not in WORDNET_POS:
+        return False
+    senses = [s for s in wordnet().synsets(lemma, pos=pos) if _pos(s) in WORDNET_POS[pos]][:SENSE_DEPTH]
     near = set(senses)
     for synset in senses:
-        near |= set(synset.similar_tos())
-    for synset in _related(near):
-        if synset.pos() != "n":
-            continue
-        kinds = {synset.name()} | {h.name() for h in synset.closure(lambda s: s.hypernyms())}
-        if kinds & BODILY_ROOTS:
-            return True
-    return False
+        if _pos(synset) == "s":  # a satellite's head; a head's many satellites would say nothing of the word
+            near |= set(synset.similar_tos())
+    related = set(near)
+    for synset in near:
+        related |= _derived(synset)
+    return any(s.name() in bodily_synsets() for s in related)
 
 
 def states_bodily(analysis: Analysis) -> bool:

@@ -271,6 +271,20 @@ class Lexicon:
         found = (self._sense(t) for t in self._targets(sense.iri, vocab.wordnet_relation("derivation")))
         return [s for s in found if s is not None]
 
+    def derived_synsets(self, synset: str) -> tuple[str, ...]:
+        """The synsets of the senses derivationally related to any sense of ``synset``.
+
+        What ``{d.synset() for l in s.lemmas() for d in l.derivationally_related_forms()}`` gives,
+        in a third of the store lookups: a related sense's synset is all that is read of it.
+        """
+        out: list[str] = []
+        for iri in self._subjects(vocab.P_SYNSET, vocab.synset(synset)):
+            for target in self._targets(iri, vocab.wordnet_relation("derivation")):
+                found = self._targets(target, vocab.P_SYNSET)
+                if found:
+                    out.append(vocab.synset_name(found[0]))
+        return tuple(dict.fromkeys(out))
+
     def hypernym_closure(self, synset: str, *, instances: bool = True) -> frozenset[str]:
         """``synset`` and every synset above it (hypernyms, and instance hypernyms unless told not to)."""
         predicates = [vocab.wordnet_relation("hypernym")]
@@ -324,8 +338,15 @@ class SynsetView:
     def instance_hypernyms(self) -> list[SynsetView]:
         return self._related("instance_hypernym")
 
+    def hyponyms(self) -> list[SynsetView]:
+        return self._related("hyponym")
+
     def similar_tos(self) -> list[SynsetView]:
         return self._related("similar_to")
+
+    def derived_synsets(self) -> list[SynsetView]:
+        """Not NLTK's: :meth:`Lexicon.derived_synsets`, the synsets of every lemma's derivationally related forms."""
+        return [SynsetView(self._lexicon, n) for n in self._lexicon.derived_synsets(self._name)]
 
     def closure(self, relatives, depth: int = -1):  # noqa: ANN001, ANN201 - NLTK's signature
         """Every synset reachable by ``relatives`` (breadth first, each once, ``self`` excluded)."""

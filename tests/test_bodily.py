@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from htask.agent.bodily import BODILY_ROOTS, is_bodily, states_bodily
+from htask.agent.bodily import BODILY_ROOTS, bodily_synsets, is_bodily, states_bodily
 from htask.ontology.analysis import analyze
 from htask.ontology.wordnet_source import open_wordnet
 
@@ -32,3 +32,12 @@ def test_the_part_of_speech_decides() -> None:
     assert is_bodily("cold", "a") and is_bodily("ravenous", "a")
     assert not is_bodily("gloomy", "a")
     assert not is_bodily("ravenous", "v")
+
+
+def test_the_synsets_below_the_roots_are_those_above_which_a_root_lies() -> None:
+    wn = open_wordnet()
+    below = bodily_synsets()
+    assert BODILY_ROOTS <= below and len(below) > len(BODILY_ROOTS)
+    for name in below:
+        ancestors = {name} | {h.name() for h in wn.synset(name).closure(lambda s: s.hypernyms())}
+        assert ancestors & BODILY_ROOTS, name
