@@ -51,7 +51,7 @@ def _derived(synset: Any) -> set[Any]:
 
 @lru_cache(maxsize=1)
 def bodily_synsets() -> frozenset[str]:
-    """:data:`BODILY_ROOTS` and every synset below them (34 in WordNet 3.0), read once per process.
+    """:data:`BODILY_ROOTS` and every synset below them (36 in WordNet 3.0), read once per process.
 
     Going down from the two roots once is cheaper than going up from every word's nouns.
     """
