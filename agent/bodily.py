@@ -17,7 +17,8 @@ of speech the sentence gives - or a sense WordNet calls similar to it (the
 head of an adjective satellite: *peckish* -> *hungry*) - is derivationally
 related to a noun under one of :data:`BODILY_ROOTS` (*hungry* -> *hunger*,
 *cold* -> *cold*, "the sensation produced by low temperatures"), or is such a
-noun itself.  Only WordNet's structure is read: no word names a need here.
+noun itself; a verb sense that WordNet defines as a state, "be cold"
+(freeze.v.03), means what the adjective means.  Only WordNet's structure is read: no word names a need here.
 """
 
 from __future__ import annotations
@@ -32,6 +33,8 @@ BODILY_ROOTS = frozenset({"drive.n.09", "somesthesia.n.01"})
 """WordNet's physiological drives (hunger, thirst) and the body's sensations (cold, pain, touch)."""
 SENSE_DEPTH = 3
 """A word states a bodily state through its first senses only, as :mod:`htask.agent.form` reads verbs of wanting."""
+COPULAS = frozenset({"be", "feel", "become"})
+"""Linking verbs that open a gloss defining a verb by a state ("be cold")."""
 WORDNET_POS = {"a": ("a", "s"), "n": ("n",), "v": ("v",), "r": ("r",)}
 """The analysis's parts of speech as WordNet's synset tags (an adjective may be a head or a satellite)."""
 
@@ -68,6 +71,21 @@ def bodily_synsets() -> frozenset[str]:
     return frozenset(found)
 
 
+def copular_adjectives(synset: Any) -> list[str]:
+    """The adjectives a verb sense is defined as being: freeze.v.03 is "be cold", starve.v.01 "be hungry; ...".
+
+    WordNet defines many state verbs by a linking verb and an adjective; the
+    verb then means the state the adjective names.  Each ``;``-separated part
+    of the gloss that is exactly "be/feel/become ADJECTIVE" gives one.
+    """
+    out = []
+    for part in synset.definition().split(";"):
+        words = part.split()
+        if len(words) == 2 and words[0] in COPULAS and words[1].isalpha():
+            out.append(words[1])
+    return out
+
+
 @lru_cache(maxsize=8192)
 def is_bodily(lemma: str, pos: str) -> bool:
     """Whether the word ``lemma`` in part of speech ``pos`` (a, n, v, r) names a drive or a bodily sensation."""
@@ -76,6 +94,8 @@ def is_bodily(lemma: str, pos: str) -> bool:
     if pos not in WORDNET_POS:
         return False
     senses = [s for s in wordnet().synsets(lemma, pos=pos) if _pos(s) in WORDNET_POS[pos]][:SENSE_DEPTH]
+    if pos == "v" and any(is_bodily(adjective, "a") for s in senses for adjective in copular_adjectives(s)):
+        return True
     near = set(senses)
     for synset in senses:
         if _pos(synset) == "s":  # a satellite's head; a head's many satellites would say nothing of the word

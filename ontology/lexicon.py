@@ -341,6 +341,10 @@ class SynsetView:
     def hyponyms(self) -> list[SynsetView]:
         return self._related("hyponym")
 
+    def definition(self) -> str:
+        values = self._lexicon._targets(vocab.synset(self._name), vocab.SKOS_DEFINITION)
+        return values[0] if values else ""
+
     def similar_tos(self) -> list[SynsetView]:
         return self._related("similar_to")
 
