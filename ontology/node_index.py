@@ -28,6 +28,11 @@ class NodeIndex(Mapping[str, int]):
         # slice of a np.memmap goes through Python-level hooks, ten times slower per lookup.
         self.blob, self.offsets, self.order = np.asarray(blob), np.asarray(offsets), np.asarray(order)
         self._size = len(offsets) - 1
+        # The binary search reads them through memoryviews (still no copy): an element is a plain int
+        # and a slice's bytes one C call, where numpy's scalars and slices cost about five times more.
+        self._blob_view = memoryview(np.ascontiguousarray(self.blob, dtype=np.uint8)).cast("B")
+        self._offsets_view = memoryview(np.ascontiguousarray(self.offsets, dtype=np.int64)).cast("B").cast("q")
+        self._order_view = memoryview(np.ascontiguousarray(self.order, dtype=np.int64)).cast("B").cast("q")
 
     @classmethod
     def from_names(cls, names: list[str]) -> NodeIndex:
@@ -42,7 +47,8 @@ class NodeIndex(Mapping[str, int]):
         return cls(blob, offsets, order)
 
     def _bytes(self, row: int) -> bytes:
-        return self.blob[int(self.offsets[row]):int(self.offsets[row + 1])].tobytes()
+        offsets = self._offsets_view
+        return self._blob_view[offsets[row]:offsets[row + 1]].tobytes()
 
     def name(self, row: int) -> str:
         """The IRI of row ``row``."""
@@ -50,16 +56,18 @@ class NodeIndex(Mapping[str, int]):
 
     def get(self, iri: str, default: int | None = None) -> int | None:  # type: ignore[override]
         key = iri.encode("utf-8")
+        blob, offsets, order = self._blob_view, self._offsets_view, self._order_view
         low, high = 0, self._size
         while low < high:
             middle = (low + high) // 2
-            if self._bytes(int(self.order[middle])) < key:
+            row = order[middle]
+            if blob[offsets[row]:offsets[row + 1]].tobytes() < key:
                 low = middle + 1
             else:
                 high = middle
         if low < self._size:
-            row = int(self.order[low])
-            if self._bytes(row) == key:
+            row = order[low]
+            if blob[offsets[row]:offsets[row + 1]].tobytes() == key:
                 return row
         return default
 

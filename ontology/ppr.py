@@ -217,6 +217,17 @@ class WalkGraph:
             x = (1 - damping) * restart + damping * (step @ x)
         return x
 
+    def seed_rows(self, seeds: dict[str, float]) -> dict[int, float]:
+        """{row: weight} of the seeds the graph holds with a positive weight, in the seeds' order (one lookup each)."""
+        out: dict[int, float] = {}
+        get = self.index.get
+        for iri, weight in seeds.items():
+            if weight > 0:
+                row = get(iri)
+                if row is not None:
+                    out[row] = weight
+        return out
+
     def push(self, seeds: dict[str, float], epsilon: float = PUSH_EPSILON,
              damping: float = DAMPING) -> tuple[np.ndarray, np.ndarray] | None:
         """An under-estimate of the walk from ``seeds``, as (node indexes, mass), near the seeds only.
@@ -230,7 +241,7 @@ class WalkGraph:
         """
         import numpy as np
 
-        known = {self.index[iri]: w for iri, w in seeds.items() if iri in self.index and w > 0}
+        known = self.seed_rows(seeds)
         if not known:
             return None
         indptr, indices, data = self.rows.indptr, self.rows.indices, self.rows.data

@@ -71,7 +71,7 @@ def word_walk(graph: WalkGraph, seeds: dict[str, float]) -> WordWalk | None:
     pushed = graph.push(seeds)  # None exactly when no seed is in the graph
     if pushed is None:
         return None
-    known = {graph.index[iri]: w for iri, w in seeds.items() if iri in graph.index and w > 0}
+    known = graph.seed_rows(seeds)
     nodes = np.fromiter(known.keys(), dtype=np.int64, count=len(known))
     mass = np.fromiter(known.values(), dtype=np.float64, count=len(known))
     return _word(nodes, mass / mass.sum(), *pushed)
