@@ -229,7 +229,7 @@ class Assistant:
             return self.runner(tree, forest, self.scene, self.robots, self.seed, self.gui, record)
         if self.robot == "fake":
             return _run_fake(tree, forest, self.robots)
-        return _run_sim(tree, forest, self.scene, self.robots, self.seed, self.gui, record)
+        return run_in_sim(tree, forest, self.scene, self.robots, self.seed, self.gui, record)
 
     # -- one remark, end to end
 
@@ -271,9 +271,10 @@ def _run_fake(tree: SkillTree, forest: list[SkillTree], robots: int) -> Executio
     return Execution(tree.skill, result.report, events, tuple(result.robots))
 
 
-def _run_sim(tree: SkillTree, forest: list[SkillTree], scene: Scene, robots: int, seed: int,
-             gui: bool, record: Path | None, on_event: Callable[[Event], None] | None = None) -> Execution:
-    """The PyBullet run behind ``--robot sim``; ``on_event`` sees each executor event as it happens (a spinner)."""
+def run_in_sim(tree: SkillTree, forest: list[SkillTree], scene: Scene, robots: int, seed: int,
+               gui: bool, record: Path | None, on_event: Callable[[Event], None] | None = None) -> Execution:
+    """The PyBullet run behind ``--robot sim``: the one sim run path of every front end; ``on_event`` sees each
+    executor event as it happens (the CLI narrates with it)."""
     from htask.robot.sim_run import run_skill_in_sim
 
     run = run_skill_in_sim(tree, forest, scene, robots=robots, seed=seed, gui=gui, record=record, on_event=on_event)

@@ -222,11 +222,11 @@ def weak_memory_hint(turn: RemarkOutcome, store_kind: str) -> str | None:
 def narrated_sim(tree: SkillTree, forest: list[SkillTree], scene: Scene, robots: int, seed: int, gui: bool,
                  record: Path | None) -> Execution:
     """The PyBullet run of ``htask say``, saying on stderr what the arms are doing while it lasts."""
-    from htask.agent.assistant import _run_sim
+    from htask.agent.assistant import run_in_sim
     from htask.cli.progress import narrated_run
 
     with narrated_run(tree, f"{tree.skill} on {scene.name}") as narrate:
-        return _run_sim(tree, forest, scene, robots, seed, gui, record, on_event=narrate)
+        return run_in_sim(tree, forest, scene, robots, seed, gui, record, on_event=narrate)
 
 
 def run_say(

@@ -77,7 +77,7 @@ def sim_cache():
     def cached(tree, forest, scene, robots, seed, gui, record):  # noqa: ANN001, ANN202
         key = (tree.skill, scene.source, robots, seed)
         if key not in cache:
-            cache[key] = assistant._run_sim(tree, forest, scene, robots, seed, gui, record)
+            cache[key] = assistant.run_in_sim(tree, forest, scene, robots, seed, gui, record)
         return cache[key]
 
     cached.cache = cache  # type: ignore[attr-defined]
