@@ -110,7 +110,7 @@ def _kind_of(analysis: Analysis) -> Form:
     inverted auxiliary first, unless "can/could/would you ..." makes it a
     request) > request (an imperative, *please*, "let us", "can you ...",
     "can I have/get ...") > desire (a verb of wanting) > feeling (an adjective
-    after a linking verb) > narration.
+    after a linking verb, or in a remark with no verb at all) > narration.
     """
     tokens = analysis.tokens
     words = _words(analysis)
@@ -142,7 +142,9 @@ def _kind_of(analysis: Analysis) -> Form:
     if any(is_desire_verb(v) for v in content_verbs) or any(
             words[i] in MODALS and words[i + 1] in ("like", "love", "prefer", "use") for i in range(len(words) - 1)):
         return Form("desire", negated)
-    if any(t.tag.startswith("JJ") for t in tokens) and any(t.text.lower() in LINKING_FORMS for t in tokens):
+    verbless = not any(t.tag.startswith(("VB", "MD")) for t in tokens)
+    if any(t.tag.startswith("JJ") for t in tokens) and (verbless or any(t.text.lower() in LINKING_FORMS for t in tokens)):
+        # "Not hungry, thanks." and "So cold." leave out "I am": an adjective with no verb at all is a feeling too.
         return Form("feeling", negated)
     return Form("narration", negated)
 

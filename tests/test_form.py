@@ -19,6 +19,7 @@ from htask.ontology.analysis import analyze
     ("We would love a holiday", "desire"),
     ("She wants a puppy", "desire"),
     ("My feet are sore", "feeling"),
+    ("Very sleepy today", "feeling"),  # no verb: "I am" left out
     ("The bus left at noon", "narration"),
 ])
 def test_forms(text: str, kind: str) -> None:
@@ -30,6 +31,8 @@ def test_a_request_names_its_verb_and_negation_is_seen() -> None:
     assert (form.kind, form.verb) == ("request", "repaint")
     assert remark_form(analyze("I am not sleepy")).negated
     assert not remark_form(analyze("I am sleepy")).negated
+    assert remark_form(analyze("Not sleepy, thanks")).kind == "feeling"
+    assert remark_form(analyze("Not sleepy, thanks")).negated
 
 
 def test_verbs_of_wanting_come_from_wordnet() -> None:
