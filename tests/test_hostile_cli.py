@@ -183,8 +183,13 @@ def test_json_output_is_strict_utf8_and_says_what_it_replaced(cli, capsys):
     assert "1 undecodable character(s) replaced with U+FFFD" in out.err
 
 
-def test_analyze_with_undecodable_bytes_gives_valid_json():
-    result = _process("analyze", os.fsdecode(b"I am \xff thirsty"), "--json")
+def test_analyze_with_undecodable_bytes_gives_valid_json(request):
+    from _store_access import store_location
+
+    # The session's store, not the default one: on an empty cache the default would be built inside
+    # this subprocess's timeout.
+    location = store_location(request, "wordnet")
+    result = _process("analyze", os.fsdecode(b"I am \xff thirsty"), "--json", "--store", location)
     assert result.returncode == ExitCode.OK, result.stderr
     doc = json.loads(result.stdout.decode("utf-8"))  # strict decoding: valid UTF-8
     assert "thirsty" in json.dumps(doc)
