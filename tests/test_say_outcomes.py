@@ -45,7 +45,8 @@ def test_naming_a_skill_this_table_cannot_serve_says_what_is_missing(cli, reques
 
 @pytest.mark.slow
 def test_a_negated_feeling_or_want_is_asked_about_never_started(cli, request) -> None:
-    for text in ("My cousin is not hungry", "We do not want any biscuits"):
+    # The last has no verb at all: an adjective on its own is a feeling, so its negation is seen too.
+    for text in ("My cousin is not hungry", "We do not want any biscuits", "Not peckish at all, thanks"):
         doc = say(cli, request, text)
         assert doc["decision"]["kind"] == "ask_low_score" and doc["skill"] is None, doc["decision"]
         assert "negated" in doc["decision"]["reason"]
