@@ -61,3 +61,16 @@ def test_policy_paper_always_acts_on_the_best_object(cli, request) -> None:
 
 def test_an_unknown_policy_is_a_usage_error(cli) -> None:
     assert cli("say", "I am thirsty", "--policy", "always", "--store", "/nonexistent/never-built").code == 2
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("text,asks", [
+    ("Could we have some tea?", 1.0),  # a question that names the skill asks for it
+    ("A cheese sandwich would be nice", 1.0),  # so does a wish in the conditional
+    ("We had tea with the neighbours yesterday", 0.0),  # a past narration asks for nothing
+])
+def test_asking_for_a_named_skill_is_read_from_the_form(cli, request, text: str, asks: float) -> None:
+    doc = say(cli, request, text)
+    features = doc["decision"]["evidence"]["features"]
+    assert features["names_proposed"] == 1.0, doc["decision"]
+    assert features["asks_for_named"] == asks
