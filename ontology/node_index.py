@@ -65,10 +65,8 @@ class NodeIndex(Mapping[str, int]):
                 low = middle + 1
             else:
                 high = middle
-        if low < self._size:
-            row = order[low]
-            if blob[offsets[row]:offsets[row + 1]].tobytes() == key:
-                return row
+        if low < self._size and self._bytes(order[low]) == key:
+            return order[low]
         return default
 
     def __getitem__(self, iri: str) -> int:

@@ -230,7 +230,13 @@ class WalkGraph:
 
     def push(self, seeds: dict[str, float], epsilon: float = PUSH_EPSILON,
              damping: float = DAMPING) -> tuple[np.ndarray, np.ndarray] | None:
-        """An under-estimate of the walk from ``seeds``, as (node indexes, mass), near the seeds only.
+        """:meth:`push_rows` from seeds given by IRI; None when the graph holds none of them."""
+        return self.push_rows(self.seed_rows(seeds), epsilon, damping)
+
+    def push_rows(self, known: dict[int, float], epsilon: float = PUSH_EPSILON,
+                  damping: float = DAMPING) -> tuple[np.ndarray, np.ndarray] | None:
+        """An under-estimate of the walk from the seed rows ``known`` ({row: weight}, :meth:`seed_rows`),
+        as (node indexes, mass), near the seeds only.
 
         Local push (Andersen, Chung & Lang 2006): each node's residual mass is
         settled - a (1 - damping) share kept, the rest spread to its
@@ -241,7 +247,6 @@ class WalkGraph:
         """
         import numpy as np
 
-        known = self.seed_rows(seeds)
         if not known:
             return None
         indptr, indices, data = self.rows.indptr, self.rows.indices, self.rows.data

@@ -68,10 +68,10 @@ def word_walk(graph: WalkGraph, seeds: dict[str, float]) -> WordWalk | None:
     """The word side of the cosine; None when no seed is in the graph."""
     import numpy as np
 
-    pushed = graph.push(seeds)  # None exactly when no seed is in the graph
+    known = graph.seed_rows(seeds)
+    pushed = graph.push_rows(known)  # None exactly when no seed is in the graph
     if pushed is None:
         return None
-    known = graph.seed_rows(seeds)
     nodes = np.fromiter(known.keys(), dtype=np.int64, count=len(known))
     mass = np.fromiter(known.values(), dtype=np.float64, count=len(known))
     return _word(nodes, mass / mass.sum(), *pushed)
