@@ -35,8 +35,8 @@ SENSE_DEPTH = 3
 """A word states a bodily state through its first senses only, as :mod:`htask.agent.form` reads verbs of wanting."""
 COPULAS = frozenset({"be", "feel", "become"})
 """Linking verbs that open a gloss defining a verb by a state ("be cold")."""
-WORDNET_POS = {"a": ("a", "s"), "n": ("n",), "v": ("v",), "r": ("r",)}
-"""The analysis's parts of speech as WordNet's synset tags (an adjective may be a head or a satellite)."""
+WORDNET_POS = frozenset("anvr")
+"""The analysis's parts of speech; WordNet's senses of an adjective (``a``) include its satellites."""
 
 
 def _pos(synset: Any) -> str:
@@ -93,7 +93,7 @@ def is_bodily(lemma: str, pos: str) -> bool:
 
     if pos not in WORDNET_POS:
         return False
-    senses = [s for s in wordnet().synsets(lemma, pos=pos) if _pos(s) in WORDNET_POS[pos]][:SENSE_DEPTH]
+    senses = wordnet().synsets(lemma, pos=pos)[:SENSE_DEPTH]
     if pos == "v" and any(is_bodily(adjective, "a") for s in senses for adjective in copular_adjectives(s)):
         return True
     near = set(senses)
