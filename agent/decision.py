@@ -11,11 +11,13 @@ Policies (``--policy``):
     2. **decline** - the remark is a request whose verb no recipe lists
        ("wash the dishes") and names no skill's object: it says so, and what
        it can do;
-    3. **ask (denied)** - a negated feeling, desire or request ("I'm not
-       hungry", "I don't want tea") denies the need: the robot asks, it never
-       starts or offers;
+    3. **ask (denied)** - a feeling, desire or request whose head is negated
+       ("I'm not hungry", "I don't want tea", "Don't make tea"), or a refusal
+       ("No, thanks"), denies the need (:mod:`htask.agent.denial`; "I'm so
+       hungry I can't think" does not): the robot asks, it never starts or
+       offers;
     4. otherwise Algorithm 1 proposes a skill - the one the remark names when
-       it names exactly one that this table can serve and is not negated - and
+       it names exactly one that this table can serve and is not denied - and
        the calibrated model (:mod:`htask.agent.model`, over the evidence of
        :mod:`htask.agent.evidence`) gives the probability that it is wanted:
        **act** from ``act_at``, **offer** from ``offer_at``, **ask** below;
@@ -65,8 +67,6 @@ LIFT = "lift"
 POLICIES = (CALIBRATED, PAPER, LIFT)
 DEFAULT_POLICY = CALIBRATED
 MODEL_FORMAT = 1
-DENIABLE = ("feeling", "desire", "request")
-"""Forms whose negation denies the need itself (step 3 of the module docstring)."""
 
 
 @dataclass(frozen=True)
@@ -209,15 +209,16 @@ def prepare(understanding: Understanding, scene: Scene, recipes: Mapping[str, Sk
                          evidence=evidence.to_json())
         return Prepared(early, understanding.choice.skill, evidence, base, possible)
     proposed = understanding.choice.skill
-    if evidence.form.negated and evidence.form.kind in DENIABLE and proposed is not None:
-        # "I'm not hungry", "I don't want tea": the negation denies the feeling or the want itself,
-        # so whatever the words are about is not wanted; the robot may ask, never start or offer.
+    if evidence.form.denied and proposed is not None:
+        # "I'm not hungry", "I don't want tea", "No, thanks": the negation denies the feeling, the want
+        # or the request itself (htask.agent.denial), so whatever the words are about is not wanted;
+        # the robot may ask, never start or offer.
         ranked = sorted(possible, key=lambda s: (-base.skill_scores.get(s, 0.0), s))
         early = Decision(ASK_LOW, None, proposed, tuple(ranked), base.skill_scores, base.ratio,
                          reason=f"the remark's {evidence.form.kind} is negated: it denies the need, so ask",
                          lift=base.lift, min_lift=base.min_lift, evidence=evidence.to_json())
         return Prepared(early, proposed, evidence, base, possible)
-    if len(serve) == 1 and not evidence.form.negated and serve[0] != proposed:
+    if len(serve) == 1 and not evidence.form.denied and serve[0] != proposed:
         proposed = serve[0]
         evidence = gather(understanding, recipes, thresholds, proposed=proposed)
     return Prepared(None, proposed, evidence, base, possible)

@@ -201,7 +201,7 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     named = named_skills(understanding, recipes)
     other_action = form.kind == "request" and form.verb is not None and form.verb not in listed_verbs(recipes)
     names_proposed = proposed is not None and proposed in named
-    asks = names_proposed and not form.negated and not form.past and (
+    asks = names_proposed and not form.denied and not form.past and (
         form.kind in ASKING_FORMS or form.conditional)
     values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]

@@ -16,8 +16,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
+from htask.agent.denial import NEGATORS, clauses, denies
 from htask.ontology.analysis import MODALS
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -26,7 +28,6 @@ if TYPE_CHECKING:  # pragma: no cover
 FORMS = ("feeling", "desire", "request", "question", "greeting", "narration")
 WH_WORDS = frozenset({"what", "where", "when", "who", "whom", "whose", "why", "how", "which"})
 INVERTING = frozenset({"is", "are", "am", "was", "were", "do", "does", "did", "have", "has", "had"}) | MODALS
-NEGATIONS = frozenset({"not", "no", "never", "nothing", "nobody", "none", "neither", "nor"})
 FORMULAS = frozenset({"hello", "hi", "hey", "hiya", "greetings", "morning", "afternoon", "evening", "night", "good",
                       "goodbye", "bye", "later", "see", "nice", "meet", "thank", "thanks", "cheers", "appreciate",
                       "appreciated", "welcome", "sorry", "great", "job", "well", "done", "much", "lot", "how",
@@ -36,6 +37,8 @@ a remark made of nothing else asks for nothing."""
 DESIRE_SENSES = frozenset({"desire.v.01", "want.v.02", "necessitate.v.01", "like.v.02", "wish.v.02"})
 """WordNet's verb synsets for wanting and needing: a verb whose senses fall under one of these expresses a desire."""
 DESIRE_SENSE_DEPTH = 3
+MODAL_DESIRES = frozenset({"like", "love", "prefer", "use"})
+"""Verbs that after a modal express a wish ("I'd like ...", "I could use ...")."""
 
 
 @dataclass(frozen=True)
@@ -48,10 +51,11 @@ class Form:
     past: bool = False  # the first finite verb is in the past tense: a narrated event, not a present state
     first_person: bool = False  # the speaker speaks of themselves (I, me, my, we ...)
     conditional: bool = False  # a declarative with would/could/might ("a tea would be nice", "I could eat")
+    denied: bool = False  # the negation covers the feeling, the want or the request itself (htask.agent.denial)
 
     def to_json(self) -> dict[str, Any]:
         return {"kind": self.kind, "negated": self.negated, "verb": self.verb, "past": self.past,
-                "first_person": self.first_person, "conditional": self.conditional}
+                "first_person": self.first_person, "conditional": self.conditional, "denied": self.denied}
 
 
 @lru_cache(maxsize=4096)
@@ -97,14 +101,29 @@ def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
 
 
 def remark_form(analysis: Analysis) -> Form:
-    """The remark's form, with the grammar of :func:`grammar_of` (see :func:`_kind_of`)."""
-    form = _kind_of(analysis)
+    """The remark's form, with the grammar of :func:`grammar_of` (see :func:`_kind_of`) and whether it is denied."""
+    form, request_verb = _kind_of(analysis)
     past, first_person, conditional = grammar_of(analysis)
-    return Form(form.kind, form.negated, form.verb, past, first_person, conditional)
+    denied = denies(analysis, form.kind, lambda word: word in LINKING_FORMS,
+                                     _desire_test(analysis), request_verb)
+    return Form(form.kind, form.negated, form.verb, past, first_person, conditional, denied)
 
 
-def _kind_of(analysis: Analysis) -> Form:
-    """The form of the remark (see the module docstring); the first matching rule wins.
+def _desire_test(analysis: Analysis) -> Callable[[str, str], bool]:
+    """Whether a token of ``analysis`` is a verb of wanting, as :func:`_kind_of` reads the desire form."""
+    lemmas = {w.text.lower(): w.lemma for w in analysis.words if w.pos == "v"}
+    words = [t.text.lower() for t in analysis.tokens]
+    after_modal = {words[i + 1] for i in range(len(words) - 1)
+                   if words[i] in MODALS and words[i + 1] in MODAL_DESIRES}
+
+    def test(word: str, tag: str) -> bool:
+        return word in after_modal or (word in lemmas and is_desire_verb(lemmas[word]))
+    return test
+
+
+def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
+    """The form of the remark (see the module docstring), and a request's verb's token index; the first matching
+    rule wins.
 
     greeting (only formula words) > question (a question mark, a wh-word or an
     inverted auxiliary first, unless "can/could/would you ..." makes it a
@@ -114,39 +133,116 @@ def _kind_of(analysis: Analysis) -> Form:
     """
     tokens = analysis.tokens
     words = _words(analysis)
-    negated = any(w in NEGATIONS for w in words)
+    negated = any(w in NEGATORS for w in words)
     if not words:
-        return Form("narration", negated)
+        return Form("narration", negated), None
     if all(w in FORMULAS for w in words):
-        return Form("greeting", negated)
+        return Form("greeting", negated), None
     content_verbs = [w.lemma for w in analysis.words if w.pos == "v"]
+    verbs = _verb_tokens(analysis)
     first = words[0]
     polite = "please" in words
     asks_you = len(words) > 1 and first in MODALS and words[1] == "you"
     asks_for_me = len(words) > 2 and first in MODALS and words[1] == "i" and words[2] in ("have", "get")
     lets = first == "let" and len(words) > 1 and words[1] in ("us", "me")
-    verb = None
+    if lets and len(words) > 2 and words[2] == "have":
+        return Form("request", negated, "have"), None
     if asks_you or polite or lets:
-        verb = next((v for v in content_verbs), None)
-        if lets and len(words) > 2 and words[2] == "have":
-            verb = "have"
-        return Form("request", negated, verb)
+        at = _requested_verb(analysis, verbs, after_you=asks_you)
+        return Form("request", negated, _action(analysis, verbs, at)), at
     if asks_for_me:
-        return Form("request", negated, words[2])
-    imperative = next((t for t in tokens if any(c.isalpha() for c in t.text)), None)
-    if imperative is not None and imperative.tag == "VB" and first not in INVERTING and first not in WH_WORDS:
-        return Form("request", negated, analysis.words[0].lemma if analysis.words and analysis.words[0].pos == "v"
-                    else first)
+        return Form("request", negated, words[2]), None
+    negative_imperative = _negative_imperative(analysis, verbs)
+    if negative_imperative is not None:
+        return Form("request", True, _action(analysis, verbs, negative_imperative)), negative_imperative
+    imperative = next((i for i, t in enumerate(tokens) if any(c.isalpha() for c in t.text)), None)
+    if imperative is not None and tokens[imperative].tag == "VB" and first not in INVERTING and first not in WH_WORDS:
+        if imperative in verbs:
+            return Form("request", negated, _action(analysis, verbs, imperative)), imperative
+        return Form("request", negated, first), imperative
     if analysis.text.rstrip().endswith("?") or first in WH_WORDS or first in INVERTING:
-        return Form("question", negated)
+        return Form("question", negated), None
     if any(is_desire_verb(v) for v in content_verbs) or any(
-            words[i] in MODALS and words[i + 1] in ("like", "love", "prefer", "use") for i in range(len(words) - 1)):
-        return Form("desire", negated)
+            words[i] in MODALS and words[i + 1] in MODAL_DESIRES for i in range(len(words) - 1)):
+        return Form("desire", negated), None
     verbless = not any(t.tag.startswith(("VB", "MD")) for t in tokens)
     if any(t.tag.startswith("JJ") for t in tokens) and (verbless or any(t.text.lower() in LINKING_FORMS for t in tokens)):
         # "Not hungry, thanks." and "So cold." leave out "I am": an adjective with no verb at all is a feeling too.
-        return Form("feeling", negated)
-    return Form("narration", negated)
+        return Form("feeling", negated), None
+    return Form("narration", negated), None
+
+
+def _verb_tokens(analysis: Analysis) -> dict[int, str]:
+    """Token index -> lemma of each content verb (the content words are a subsequence of the tokens)."""
+    out: dict[int, str] = {}
+    words = iter(analysis.words)
+    word = next(words, None)
+    for i, token in enumerate(analysis.tokens):
+        if word is not None and token.text == word.text:
+            if word.pos == "v":
+                out[i] = word.lemma
+            word = next(words, None)
+    return out
+
+
+def _requested_verb(analysis: Analysis, verbs: dict[int, str], *, after_you: bool) -> int | None:
+    """The token index of the action a polite request asks for, or None when it names a thing only.
+
+    "Can you make ...": the first verb after *you* ("would you mind making ...": the gerund).  With
+    *please*: the first verb of *please*'s clause, or, when *please* stands alone between commas, of the
+    clause before it (or after it, when it opens the remark): "Something hot, please, I can't feel my
+    fingers" asks for something hot, not for feeling.
+    """
+    tokens = analysis.tokens
+    if after_you:
+        you = next(i for i, t in enumerate(tokens) if t.text.lower() == "you")
+        at = next((i for i in sorted(verbs) if i > you), None)
+        if at is not None and verbs[at] == "mind" and at + 1 < len(tokens) and tokens[at + 1].tag == "VBG":
+            return at + 1 if at + 1 in verbs else None
+        return at
+    clause = clauses(tokens)
+    polite = [i for i, t in enumerate(tokens) if t.text.lower() == "please"]
+    if not polite:
+        return min(verbs, default=None)
+    here = clause[polite[0]]
+    alone = all(clause[i] != here or i == polite[0] or not any(c.isalpha() for c in tokens[i].text)
+                for i in range(len(tokens)))
+    if alone:
+        here = here - 1 if here > 0 else here + 1
+    return next((i for i in sorted(verbs) if clause[i] == here), None)
+
+
+def _action(analysis: Analysis, verbs: dict[int, str], at: int | None) -> str | None:
+    """The lemma of the action asked for at ``at``; None for a verb of wanting ("Need hydration", "Please, I want
+    eat something"): the request is for a thing, and what follows is the speaker's own act - unless *you*
+    follows ("I want you to walk the dog"), whose verb is the action asked for."""
+    if at is None:
+        return None
+    lemma = verbs.get(at, analysis.tokens[at].text.lower())
+    if not is_desire_verb(lemma):
+        return lemma
+    tokens = analysis.tokens
+    if at + 1 < len(tokens) and tokens[at + 1].text.lower() == "you":
+        later = next((i for i in sorted(verbs) if i > at + 1), None)
+        return None if later is None else verbs[later]
+    return None
+
+
+def _negative_imperative(analysis: Analysis, verbs: dict[int, str]) -> int | None:
+    """The verb's token index in "Don't make tea" / "Do not ..." / "Never mind ...": an imperative, negated.
+
+    The opening *do* would otherwise make the remark an inverted question ("Do you ...?"), which a
+    base-form verb right after *do not* rules out.
+    """
+    alpha = [i for i, t in enumerate(analysis.tokens) if any(c.isalpha() for c in t.text)]
+    words = [analysis.tokens[i].text.lower() for i in alpha]
+    if len(words) > 2 and words[0] == "do" and words[1] == "not":
+        at = alpha[2]
+    elif len(words) > 1 and words[0] == "never":
+        at = alpha[1]
+    else:
+        return None
+    return at if analysis.tokens[at].tag in ("VB", "VBP") else None
 
 
 LINKING_FORMS = frozenset({"am", "is", "are", "was", "were", "be", "been", "being", "feel", "feels", "felt",

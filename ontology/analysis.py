@@ -210,6 +210,10 @@ CONTRACTIONS = {
 }
 """Clitics as the Treebank tokenizer splits them, and their full forms.  ``'s`` is handled apart (is / us / possessive)."""
 
+SPLIT_CONTRACTIONS = {("gim", "me"): ("give", "me"), ("lem", "me"): ("let", "me"), ("gon", "na"): ("going", "to"),
+                      ("wan", "na"): ("want", "to"), ("got", "ta"): ("have", "to")}
+"""Informal contractions as the Treebank tokenizer splits them (gimme, lemme, gonna, wanna, gotta), and their full forms."""
+
 S_AS_IS = frozenset({"it", "he", "she", "that", "what", "where", "who", "there", "here", "how", "this", "everything",
                      "nothing", "something", "when", "why"})
 """Words after which a clitic ``'s`` is *is* ("it's", "that's"); after *let* it is *us*; otherwise a possessive."""
@@ -220,6 +224,7 @@ LINKING_VERBS = frozenset({"be", "feel", "seem", "get", "look", "become", "appea
                            "remain", "turn", "go", "keep"})
 """Verbs that link a subject to a state: the word after them ("I feel tired") is the content."""
 SUBJECT_PRONOUNS = frozenset({"i", "you", "we", "they", "he", "she"})
+OBJECT_PRONOUNS = frozenset({"me", "you", "us", "him", "her", "them"})
 DO_SUPPORT = frozenset({"do", "does", "did"})
 """Do-support: the word after *do* (adverbs and *not* between: "I don't like ...") is the clause's verb."""
 FUNCTION_WORDS = frozenset("""
@@ -237,10 +242,20 @@ closed classes that a tagger may mis-tag as nouns, verbs or adjectives ("somethi
 
 
 def expand_contractions(words: list[str]) -> list[str]:
-    """Clitics to full words, by the word before them (``'s`` after *it* is *is*, after *let* it is *us*)."""
+    """Clitics to full words, by the word before them (``'s`` after *it* is *is*, after *let* it is *us*), and
+    the informal contractions of :data:`SPLIT_CONTRACTIONS` ("gimme" is *give me*)."""
     out: list[str] = []
     for i, word in enumerate(words):
         lower = word.lower()
+        pair = (words[i - 1].lower(), lower) if i > 0 else None
+        if pair in SPLIT_CONTRACTIONS and out and out[-1] == words[i - 1]:
+            first, second = SPLIT_CONTRACTIONS[pair]
+            out[-1] = first.capitalize() if words[i - 1][:1].isupper() else first
+            out.append(second)
+            continue
+        if (lower, words[i + 1].lower() if i + 1 < len(words) else None) in SPLIT_CONTRACTIONS:
+            out.append(word)  # the next word completes it
+            continue
         if lower in ("'s", "’s") and i > 0:
             before = words[i - 1].lower()
             out.append("us" if before == "let" else "is" if before in S_AS_IS else word)
@@ -274,6 +289,10 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     * a sentence-initial word (after *please*) followed by a determiner or a
       pronoun is an imperative verb when WordNet knows it as one ("Water the
       plants", "Brew me a cup");
+    * after an object pronoun and *to*, a word WordNet knows as a verb (or
+      after *to*, one it knows only as a verb), followed by a determiner, a
+      pronoun or the end of the clause, is an infinitive ("I want you to wash
+      the car"; "I went to school the other day" keeps its noun);
     * a past participle after a linking verb (*be*, *feel*, *seem*, *get* ...)
       is the adjective WordNet has, when it has it ("I am exhausted", "it is
       jammed"): the person names a state, not an action (a present participle
@@ -304,6 +323,11 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
                 (nxt.tag in ("DT", "PRP", "PRP$") or nxt.text.lower() in ("me", "us", "some", "the", "my", "a")) \
                 and morph.has(lower, "v"):
             out[i] = Token(token.text, "VB")
+            continue
+        if i > 1 and out[i - 1].tag == "TO" and not token.tag.startswith(("VB", "MD")) and morph.has(lower, "v") and \
+                (nxt is None or nxt.tag in ("DT", "PRP", "PRP$", ".", ",")) and \
+                (out[i - 2].text.lower() in OBJECT_PRONOUNS or not morph.has(lower, "n")):
+            out[i] = Token(token.text, "VB")  # "to wash the car": an infinitive, where a lexicon tagger says NN
             continue
         if token.tag in ("VBN", "VBD") and before is not None and \
                 morph.lemma(before, "v") in LINKING_VERBS and morph.is_adjective(lower):

@@ -57,3 +57,17 @@ def test_tense_person_and_mood(text: str, past: bool, first: bool, conditional: 
 def test_do_support_makes_the_next_word_the_verb() -> None:
     form = remark_form(analyze("They don't like olives"))
     assert form.kind == "desire" and form.negated
+
+
+@pytest.mark.parametrize("text,verb", [
+    ("Would you mind ironing my shirt?", "iron"),  # the gerund after "mind" is the action
+    ("The blue towel, please, it is on the line", None),  # "please" on its own: the clause before it
+    ("Please, I want some soup", None),  # ... or after it, when it opens the remark; a want asks for a thing
+    ("Need a blanket now", None),
+    ("I want you to wash the car, please", "wash"),  # "want you to": the action asked for
+    ("Gimme the remote", "give"),  # an informal contraction, expanded
+    ("Don't open the window", "open"),  # a negative imperative, not a question
+])
+def test_the_verb_a_request_asks_for(text: str, verb: str | None) -> None:
+    form = remark_form(analyze(text))
+    assert (form.kind, form.verb) == ("request", verb)

@@ -1,0 +1,130 @@
+"""Whether a remark's negation denies the need itself, or only something beside it.
+
+"I'm not hungry" denies the feeling; "I'm so hungry I can't think straight"
+states it, with a negation in another part of the sentence.  "A sandwich,
+please, no cheese" asks for a sandwich; "No tea for me, thanks" refuses one.
+Counting any negation anywhere as a denial turned needs into questions, so a
+negation denies only when its *scope* covers the remark's *head*:
+
+* the head is what the form rests on (:mod:`htask.agent.form`): a feeling's
+  predicate adjectives or participles ("I feel *cold*", "my lips are all
+  *cracked*"; without one, every adjective), a desire's verbs of wanting ("I don't
+  *want* ..."), a request's verb ("Don't *make* tea"), or, for a request with
+  no verb, the first noun ("*Lunch*, please, nothing fancy");
+* a negation (*not*, *never*, *no*, *nothing* ...) scopes over the rest of its
+  clause, and a clause ends at punctuation or at a conjunction ("..., and not
+  too strong", "... if it's no bother");
+* the remark is denied when every head lies in a negation's scope ("I'm not
+  hungry, just tired" states tiredness);
+* a refusal is denied whatever its head: an opening *no* / *nope* / *nah* on
+  its own ("No, thanks."), or a negative quantifier "for me" ("Nothing for
+  me", "No tea for us").
+
+All of it is closed-class English grammar; no word here names a thing or a need.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # pragma: no cover
+    from htask.ontology.analysis import Analysis, Token
+
+NEGATORS = frozenset({"not", "no", "never", "nothing", "nobody", "none", "neither", "nor"})
+CLAUSE_PUNCTUATION = frozenset({",", ".", ":", ";", "!", "?", "--", "-"})
+CLAUSE_CONJUNCTIONS = frozenset({"and", "but", "or", "if", "because", "though", "although", "while", "since",
+                                 "unless", "whereas", "cause", "cos"})
+REFUSALS = frozenset({"no", "nope", "nah"})
+NEGATIVE_QUANTIFIERS = frozenset({"no", "nothing", "none", "neither"})
+REFUSAL_FOLLOWERS = frozenset({"thanks", "thank", "thx", "ta"})
+DENIABLE = frozenset({"feeling", "desire", "request"})
+"""Forms whose negated head denies the need (a question or a narration states or asks nothing to deny)."""
+
+
+def clauses(tokens: Sequence[Token]) -> list[int]:
+    """Each token's clause number: a clause ends at punctuation and before a conjunction."""
+    out: list[int] = []
+    clause = 0
+    for token in tokens:
+        lower = token.text.lower()
+        if lower in CLAUSE_CONJUNCTIONS:
+            clause += 1
+        out.append(clause)
+        if token.tag in CLAUSE_PUNCTUATION or lower in CLAUSE_PUNCTUATION:
+            clause += 1
+    return out
+
+
+def _alphabetic(tokens: Sequence[Token]) -> list[int]:
+    return [i for i, t in enumerate(tokens) if any(c.isalpha() for c in t.text)]
+
+
+def is_refusal(tokens: Sequence[Token]) -> bool:
+    """"No, thanks." / "Nope." / "Nothing for me" / "No tea for us, thanks": the remark refuses, whatever follows."""
+    words = [tokens[i].text.lower() for i in _alphabetic(tokens)]
+    if not words:
+        return False
+    first = _alphabetic(tokens)[0]
+    after = tokens[first + 1] if first + 1 < len(tokens) else None
+    if words[0] in REFUSALS and (after is None or after.tag in CLAUSE_PUNCTUATION
+                                 or after.text.lower() in REFUSAL_FOLLOWERS):
+        return True
+    if words[0] in NEGATIVE_QUANTIFIERS:
+        for i in range(1, min(len(words) - 1, 4)):
+            if words[i] == "for" and words[i + 1] in ("me", "us"):
+                return True
+    return False
+
+
+def heads(tokens: Sequence[Token], kind: str, is_linking: Callable[[str], bool],
+          is_desire: Callable[[str, str], bool], request_verb: int | None = None) -> list[int]:
+    """The token indices the form rests on (see the module docstring); empty when none is found.
+
+    ``is_linking(word)``: an inflected linking verb; ``is_desire(word, tag)``:
+    a verb of wanting; ``request_verb``: the token index of a request's verb
+    (:mod:`htask.agent.form` finds it).
+    """
+    if kind == "feeling":
+        found = []
+        for i, token in enumerate(tokens):
+            if not token.tag.startswith(("JJ", "VBN", "VBD")):
+                continue
+            j = i - 1
+            while j >= 0 and (tokens[j].tag.startswith("RB") or tokens[j].text.lower() in NEGATORS
+                              or tokens[j].tag == "DT" and tokens[j].text.lower() in ("a", "all")
+                              or tokens[j].text.lower() == "bit"):
+                j -= 1
+            if j >= 0 and is_linking(tokens[j].text.lower()) or token.tag.startswith("JJ") and (
+                    j < 0 or tokens[j].tag in CLAUSE_PUNCTUATION):
+                found.append(i)
+        return found or [i for i, t in enumerate(tokens) if t.tag.startswith("JJ")]
+    if kind == "desire":
+        return [i for i, t in enumerate(tokens) if t.tag.startswith("VB") and is_desire(t.text.lower(), t.tag)]
+    if kind == "request":
+        if request_verb is not None:
+            return [request_verb]
+        nouns = [i for i, t in enumerate(tokens) if t.tag.startswith("NN") and t.text.lower() not in NEGATORS]
+        return nouns[:1]
+    return []
+
+
+def in_negation_scope(tokens: Sequence[Token], index: int, clause_of: Sequence[int] | None = None) -> bool:
+    """Whether a negator stands before ``tokens[index]`` in the same clause (``clause_of``: :func:`clauses`)."""
+    clause_of = clause_of if clause_of is not None else clauses(tokens)
+    return any(tokens[j].text.lower() in NEGATORS and clause_of[j] == clause_of[index] for j in range(index))
+
+
+def denies(analysis: Analysis, kind: str, is_linking: Callable[[str], bool],
+           is_desire: Callable[[str, str], bool], request_verb: int | None = None) -> bool:
+    """Whether the remark, of form ``kind``, denies its own need (see the module docstring)."""
+    tokens = analysis.tokens
+    if is_refusal(tokens):
+        return True
+    if kind not in DENIABLE:
+        return False
+    found = heads(tokens, kind, is_linking, is_desire, request_verb)
+    if not found:
+        return False
+    clause_of = clauses(tokens)
+    return all(in_negation_scope(tokens, i, clause_of) for i in found)

@@ -1,0 +1,47 @@
+"""Whether a negation denies the remark's need or only something beside it (htask.agent.denial)."""
+
+from __future__ import annotations
+
+import pytest
+
+from htask.agent.form import remark_form
+from htask.ontology.analysis import analyze
+
+
+@pytest.mark.parametrize("text", [
+    "I am not sleepy",
+    "Not sleepy at all, thanks",  # no verb: the adjective is the head
+    "We do not want any biscuits",
+    "Don't bring the soup",
+    "Please never fetch the paper again",
+    "No, thanks.",  # a refusal, whatever follows
+    "Nothing for me, I'm fine",
+    "No soup for us, thanks",
+    "I'm not cold, not at all",
+])
+def test_a_negated_head_or_a_refusal_denies(text: str) -> None:
+    form = remark_form(analyze(text))
+    assert form.negated and form.denied, form
+
+
+@pytest.mark.parametrize("text", [
+    "I am so sleepy I can't think",  # the negation comes after the feeling
+    "Soup, please, no onions",  # it scopes over the onions, not the soup
+    "Porridge, please, and not too sweet",  # a clause of its own
+    "My feet are all blistered, I haven't sat down today",  # the head is the participle of the first clause
+    "A blanket would be lovely, if it's no bother",
+    "I'm not sure, but I think I'm sleepy",  # one head is negated, the other is not
+    "Something warm, please, I can't feel my toes",  # the request asks for something warm
+])
+def test_a_negation_beside_the_head_does_not_deny(text: str) -> None:
+    form = remark_form(analyze(text))
+    assert form.negated and not form.denied, form
+
+
+def test_a_refusal_without_a_negator_denies() -> None:
+    assert remark_form(analyze("Nope")).denied and remark_form(analyze("Nah, thanks")).denied
+
+
+def test_a_question_or_narration_is_never_denied_except_as_a_refusal() -> None:
+    assert not remark_form(analyze("Isn't the shop open today?")).denied
+    assert not remark_form(analyze("The bus did not come")).denied
