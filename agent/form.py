@@ -37,6 +37,7 @@ a remark made of nothing else asks for nothing."""
 DESIRE_SENSES = frozenset({"desire.v.01", "want.v.02", "necessitate.v.01", "like.v.02", "wish.v.02"})
 """WordNet's verb synsets for wanting and needing: a verb whose senses fall under one of these expresses a desire."""
 DESIRE_SENSE_DEPTH = 3
+MAIN_DO = frozenset({"do", "does", "did"})
 MODAL_DESIRES = frozenset({"like", "love", "prefer", "use"})
 """Verbs that after a modal express a wish ("I'd like ...", "I could use ...")."""
 
@@ -156,7 +157,8 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     if negative_imperative is not None:
         return Form("request", True, _action(analysis, verbs, negative_imperative)), negative_imperative
     imperative = next((i for i, t in enumerate(tokens) if any(c.isalpha() for c in t.text)), None)
-    if imperative is not None and tokens[imperative].tag == "VB" and first not in INVERTING and first not in WH_WORDS:
+    if imperative is not None and (tokens[imperative].tag == "VB" and first not in INVERTING and first not in WH_WORDS
+                                   or verbs.get(imperative) == "do"):
         if imperative in verbs:
             return Form("request", negated, _action(analysis, verbs, imperative)), imperative
         return Form("request", negated, first), imperative
@@ -173,15 +175,19 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
 
 
 def _verb_tokens(analysis: Analysis) -> dict[int, str]:
-    """Token index -> lemma of each content verb (the content words are a subsequence of the tokens)."""
+    """Token index -> lemma of each content verb (the content words are a subsequence of the tokens), and of a
+    main-verb *do*, which the analysis drops as an auxiliary."""
     out: dict[int, str] = {}
+    tokens = analysis.tokens
     words = iter(analysis.words)
     word = next(words, None)
-    for i, token in enumerate(analysis.tokens):
+    for i, token in enumerate(tokens):
         if word is not None and token.text == word.text:
             if word.pos == "v":
                 out[i] = word.lemma
             word = next(words, None)
+        elif token.text.lower() in MAIN_DO and i + 1 < len(tokens) and tokens[i + 1].tag in ("DT", "PRP$"):
+            out[i] = "do"  # "Do the dishes": do-support needs a verb after it, so this *do* is the verb itself
     return out
 
 

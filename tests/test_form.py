@@ -67,6 +67,8 @@ def test_do_support_makes_the_next_word_the_verb() -> None:
     ("I want you to wash the car, please", "wash"),  # "want you to": the action asked for
     ("Gimme the remote", "give"),  # an informal contraction, expanded
     ("Don't open the window", "open"),  # a negative imperative, not a question
+    ("Do the laundry, please", "do"),  # a main-verb "do": no verb follows it
+    ("Do your homework", "do"),
 ])
 def test_the_verb_a_request_asks_for(text: str, verb: str | None) -> None:
     form = remark_form(analyze(text))
