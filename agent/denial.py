@@ -17,8 +17,8 @@ negation denies only when its *scope* covers the remark's *head*:
 * the remark is denied when every head lies in a negation's scope ("I'm not
   hungry, just tired" states tiredness);
 * a refusal is denied whatever its head: an opening *no* / *nope* / *nah* on
-  its own ("No, thanks."), or a negative quantifier "for me" ("Nothing for
-  me", "No tea for us").
+  its own ("No, thanks."), or a clause opened by a negative quantifier with
+  "for me/us" ("Nothing for me", "I'm on a diet, so no cake for us").
 
 All of it is closed-class English grammar; no word here names a thing or a need.
 """
@@ -37,6 +37,8 @@ CLAUSE_CONJUNCTIONS = frozenset({"and", "but", "or", "if", "because", "though", 
                                  "unless", "whereas", "cause", "cos"})
 REFUSALS = frozenset({"no", "nope", "nah"})
 NEGATIVE_QUANTIFIERS = frozenset({"no", "nothing", "none", "neither"})
+CLAUSE_OPENERS = CLAUSE_CONJUNCTIONS | {"so", "then", "just", "thanks", "thank", "you"}
+"""Words that may open a clause before its first word proper ("..., so no snacks for me")."""
 REFUSAL_FOLLOWERS = frozenset({"thanks", "thank", "thx", "ta"})
 DENIABLE = frozenset({"feeling", "desire", "request"})
 """Forms whose negated head denies the need (a question or a narration states or asks nothing to deny)."""
@@ -61,7 +63,8 @@ def _alphabetic(tokens: Sequence[Token]) -> list[int]:
 
 
 def is_refusal(tokens: Sequence[Token]) -> bool:
-    """"No, thanks." / "Nope." / "Nothing for me" / "No tea for us, thanks": the remark refuses, whatever follows."""
+    """"No, thanks." / "Nope." / "Nothing for me" / "..., so no soup for us today": the remark refuses, whatever
+    else it says (a clause opened by a negative quantifier and "for me/us")."""
     words = [tokens[i].text.lower() for i in _alphabetic(tokens)]
     if not words:
         return False
@@ -70,10 +73,17 @@ def is_refusal(tokens: Sequence[Token]) -> bool:
     if words[0] in REFUSALS and (after is None or after.tag in CLAUSE_PUNCTUATION
                                  or after.text.lower() in REFUSAL_FOLLOWERS):
         return True
-    if words[0] in NEGATIVE_QUANTIFIERS:
-        for i in range(1, min(len(words) - 1, 4)):
-            if words[i] == "for" and words[i + 1] in ("me", "us"):
-                return True
+    clause_of = clauses(tokens)
+    starts = {}
+    for i in _alphabetic(tokens):
+        if tokens[i].text.lower() not in CLAUSE_OPENERS:
+            starts.setdefault(clause_of[i], i)
+    for start in starts.values():
+        if tokens[start].text.lower() not in NEGATIVE_QUANTIFIERS:
+            continue
+        after = [t.text.lower() for t in tokens[start + 1:start + 6] if any(c.isalpha() for c in t.text)]
+        if any(a == "for" and b in ("me", "us") for a, b in zip(after, after[1:])):
+            return True
     return False
 
 

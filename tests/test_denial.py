@@ -17,6 +17,7 @@ from htask.ontology.analysis import analyze
     "No, thanks.",  # a refusal, whatever follows
     "Nothing for me, I'm fine",
     "No soup for us, thanks",
+    "We ate at noon, so nothing for us today",  # the refusing clause need not come first
     "I'm not cold, not at all",
 ])
 def test_a_negated_head_or_a_refusal_denies(text: str) -> None:
