@@ -39,7 +39,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
 from htask.agent.bodily import states_bodily
-from htask.agent.form import FORMS, Form, remark_form
+from htask.agent.form import FORMS, Form, question_asks_for, remark_form
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
@@ -51,7 +51,7 @@ FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named",
     f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift",
                                                              "bodily_state")
 """The model's inputs, in order (narration is the form the others are measured against)."""
-ASKING_FORMS = frozenset({"request", "desire", "question"})
+ASKING_FORMS = frozenset({"request", "desire"})
 """Forms that ask for what they name ("Can we have tea?", "How about a sandwich?"), with the conditional
 mood of wishing ("A sandwich would be great"); a past or negated remark asks for nothing."""
 MAX_LEAD = 3.0
@@ -202,7 +202,8 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     other_action = form.kind == "request" and form.verb is not None and form.verb not in listed_verbs(recipes)
     names_proposed = proposed is not None and proposed in named
     asks = names_proposed and not form.denied and not form.past and (
-        form.kind in ASKING_FORMS or form.conditional)
+        form.kind in ASKING_FORMS or form.conditional
+        or form.kind == "question" and question_asks_for(understanding.analysis, listed_verbs(recipes)))
     values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]
     values += [float(form.kind == f) for f in FORMS if f != "narration"]

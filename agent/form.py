@@ -72,6 +72,24 @@ def is_desire_verb(lemma: str) -> bool:
     return False
 
 
+AVAILABILITY_WORDS = frozenset({"any", "some", "there", "chance", "possible", "about"})
+"""Words by which a question asks for a thing rather than about it: "Is there any ...?", "Any chance of ...?",
+"Would it be possible to ...?", "How about ...?"."""
+
+
+def question_asks_for(analysis: Analysis, listed: set[str]) -> bool:
+    """Whether a question asks to be given something ("Can we have tea?", "Is there any bread?") rather than
+    about it ("Is this cheese cheddar?", "How many calories are in a sandwich?").
+
+    It asks when it speaks of availability (:data:`AVAILABILITY_WORDS`) or uses a verb that a skill answers
+    to (``listed``: the recipes' verbs - have, get, make ...) or a verb of wanting ("Fancy a cuppa?").
+    """
+    words = _words(analysis)
+    if any(w in AVAILABILITY_WORDS or w in listed for w in words):
+        return True
+    return any(w.pos == "v" and (w.lemma in listed or is_desire_verb(w.lemma)) for w in analysis.words)
+
+
 def _words(analysis: Analysis) -> list[str]:
     return [t.text.lower() for t in analysis.tokens if any(c.isalpha() for c in t.text)]
 

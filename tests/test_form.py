@@ -73,3 +73,17 @@ def test_do_support_makes_the_next_word_the_verb() -> None:
 def test_the_verb_a_request_asks_for(text: str, verb: str | None) -> None:
     form = remark_form(analyze(text))
     assert (form.kind, form.verb) == ("request", verb)
+
+
+@pytest.mark.parametrize("text,asks", [
+    ("Is there any soup left?", True),  # availability
+    ("Any chance of a biscuit?", True),
+    ("Could we get some pancakes?", True),  # a verb a skill answers to
+    ("Do you fancy making some porridge?", True),  # a verb of wanting
+    ("Is this soup vegetarian?", False),  # a question about the thing
+    ("How many calories are in a biscuit?", False),
+])
+def test_a_question_asks_for_a_thing_or_about_it(text: str, asks: bool) -> None:
+    from htask.agent.form import question_asks_for
+
+    assert question_asks_for(analyze(text), {"make", "get", "have", "bring"}) is asks
