@@ -10,10 +10,13 @@ The procedure (docs/decision.md), rerunnable and seeded:
    a remark that reaches the model is one training row: its evidence
    (:mod:`htask.agent.evidence`) and whether the proposed skill is its label;
 2. the L2 penalty is the one of :data:`PENALTIES` with the lowest
-   :data:`FOLDS`-fold cross-validated log loss (folds seeded by :data:`SEED`);
-3. with that penalty, each row's out-of-fold probability is computed, and
-   the two thresholds (act from ``act_at``, offer from ``offer_at``) are the
-   pair on a grid that minimises the total of :data:`COSTS` over the rows;
+   :data:`FOLDS`-fold cross-validated log loss, averaged over the fold
+   assignments of :data:`SEEDS`;
+3. with that penalty, each row's out-of-fold probability is computed under
+   every seed's folds, and the two thresholds (act from ``act_at``, offer
+   from ``offer_at``) are the pair on a grid that minimises the total of
+   :data:`COSTS` over all of them (one seed's folds alone moved ``act_at`` by
+   up to 0.1: the thresholds fitted the folds' luck);
 4. the weights are refitted on all rows and written with the thresholds,
    the costs, the sample sizes and the store's key.
 
@@ -37,7 +40,8 @@ REPO = Path(__file__).resolve().parents[1]
 SCENES = {"table-1": "table-1", "coffee-table": str(REPO / "tests" / "data" / "coffee-table.yaml")}
 PENALTIES = (0.03, 0.1, 0.3, 1.0, 3.0, 10.0)
 FOLDS = 5
-SEED = 11
+SEEDS = (11, 1, 2, 3, 4, 5, 6, 7)
+"""Fold assignments the cross-validation averages over (11 alone until round 4)."""
 GRID = tuple(round(0.02 * i, 2) for i in range(5, 50))
 COSTS = {
     "act": {"right": 0.0, "wrong": 10.0, "none": 10.0},
@@ -101,20 +105,20 @@ def training_rows(bench: Bench, remarks: Sequence[Remark]) -> list[Row]:
     return rows
 
 
-def folds_of(n: int) -> list[int]:
+def folds_of(n: int, seed: int = SEEDS[0]) -> list[int]:
     order = list(range(n))
-    random.Random(SEED).shuffle(order)
+    random.Random(seed).shuffle(order)
     fold = [0] * n
     for rank, i in enumerate(order):
         fold[i] = rank % FOLDS
     return fold
 
 
-def out_of_fold(rows: Sequence[Row], penalty: float) -> list[float]:
+def out_of_fold(rows: Sequence[Row], penalty: float, seed: int = SEEDS[0]) -> list[float]:
     from htask.agent.evidence import FEATURES
     from htask.agent.model import fit
 
-    fold = folds_of(len(rows))
+    fold = folds_of(len(rows), seed)
     probs = [0.0] * len(rows)
     for k in range(FOLDS):
         train = [r for r, f in zip(rows, fold) if f != k]
@@ -125,13 +129,17 @@ def out_of_fold(rows: Sequence[Row], penalty: float) -> list[float]:
     return probs
 
 
-def cv_log_loss(rows: Sequence[Row], penalty: float) -> float:
+def log_loss_of(rows: Sequence[Row], probs: Sequence[float]) -> float:
     import math
 
-    probs = out_of_fold(rows, penalty)
     eps = 1e-9
     return -sum(math.log(max(p, eps)) if r.truth == "right" else math.log(max(1 - p, eps))
                 for r, p in zip(rows, probs)) / max(len(rows), 1)
+
+
+def cv_log_loss(rows: Sequence[Row], penalty: float, seeds: Sequence[int] = SEEDS) -> float:
+    """The cross-validated log loss, averaged over the fold assignments of ``seeds``."""
+    return sum(log_loss_of(rows, out_of_fold(rows, penalty, seed)) for seed in seeds) / len(seeds)
 
 
 def outcome(p: float, act_at: float, offer_at: float) -> str:
@@ -163,15 +171,17 @@ def calibrate(memory: Any) -> dict[str, Any]:
     rows = training_rows(bench, remarks)
     losses = {pen: round(cv_log_loss(rows, pen), 5) for pen in PENALTIES}
     penalty = min(PENALTIES, key=lambda pen: (losses[pen], -pen))
-    probs = out_of_fold(rows, penalty)
-    act_at, offer_at, cost = best_thresholds(rows, probs)
+    pooled_rows = [r for _ in SEEDS for r in rows]
+    pooled = [p for seed in SEEDS for p in out_of_fold(rows, penalty, seed)]
+    act_at, offer_at, total = best_thresholds(pooled_rows, pooled)
+    cost = total / len(SEEDS)
     model = fit(FEATURES, [r.x for r in rows], [int(r.truth == "right") for r in rows], penalty)
     return {
         "store": store_key(memory.manifest), "measure": "ppr", "features": list(FEATURES),
         "weights": model.to_json(), "act_at": act_at, "offer_at": offer_at,
         "procedure": "python -m bench.calibrate_decision (docs/decision.md)",
         "penalty": penalty, "cv_log_loss": {str(k): v for k, v in losses.items()},
-        "cv_cost": round(cost, 3), "costs": COSTS, "folds": FOLDS, "seed": SEED,
+        "cv_cost": round(cost, 3), "costs": COSTS, "folds": FOLDS, "seeds": list(SEEDS),
         "sample": {"development_remarks": len(remarks), "rows_reaching_the_model": len(rows),
                    "right": sum(r.truth == "right" for r in rows), "wrong": sum(r.truth == "wrong" for r in rows),
                    "none": sum(r.truth == "none" for r in rows)},
