@@ -18,7 +18,9 @@ The graph (undirected, one node per synset, word and ConceptNet concept):
   undisambiguated form of the gloss relation Agirre et al. use;
 * concept -- concept for every non-negated ConceptNet edge the relation table
   counts, weighted by the edge's weight, and concept -- word for the concept's
-  text, which is where ConceptNet and WordNet meet.
+  text, which is where ConceptNet and WordNet meet;
+* phrase concept -- word, for every content word of a phrase concept's text
+  ("hot_drink" -- hot, drink), the phrase's words sharing one edge's weight.
 
 Edge weights are normalised per node (a random walk), so a node's degree does
 not make it important by itself.  The matrix is cached under the htask cache
@@ -51,7 +53,7 @@ ITERATIONS = 30
 # A word's walk norm comes from a local push down to this residual per unit of
 # out-degree (Andersen, Chung & Lang 2006); bench.scoring reports its error.
 PUSH_EPSILON = 3e-5
-GRAPH_FORMAT = 7  # 7: nodes numbered in IRI order, however the graph is made; 6: in build order; 5: .npy folder
+GRAPH_FORMAT = 8  # 8: phrase concepts linked to their words; 7: nodes numbered in IRI order, however the graph is made; 6: in build order; 5: .npy folder
 _GLOSS_TOKEN = re.compile(r"[a-z][a-z'-]*[a-z]|[a-z]")
 # Closed-class words of glosses, which WordNet's morphology would otherwise map
 # to unrelated senses ("a" the vitamin, "an" the letter name, "or" gold).
@@ -468,7 +470,8 @@ def build_graph(memory: SemanticMemory | None, pairs: PairSource | None = None) 
     for synset_iri, gloss in pattern(vocab.SKOS_DEFINITION):
         for word in _gloss_words(gloss, reader._morphy, known_words, memo):
             link(synset_iri, vocab.word(word))
-    _conceptnet_links(pattern, link)
+    concepts = _conceptnet_links(pattern, link)
+    _phrase_links(concepts, reader._morphy, known_words, memo, link)
 
     n = len(index)
     index, renumber = _canonical(index)
@@ -504,9 +507,11 @@ def _canonical(index: dict[str, int]) -> tuple[dict[str, int], np.ndarray]:
     return {names[old]: new for new, old in enumerate(order)}, renumber
 
 
-def _conceptnet_links(pattern: PairSource, link: Any) -> None:
-    """ConceptNet edges between concepts, with their weights; negated relations never count."""
+def _conceptnet_links(pattern: PairSource, link: Any) -> set[str]:
+    """ConceptNet edges between concepts, with their weights; negated relations never count.  Returns the
+    concepts linked."""
     counted = {r.predicate for r in relations.CONCEPTNET_RELATIONS if r.neighbourhood and not r.negated}
+    concepts: set[str] = set()
     subjects = dict(pattern(vocab.P_EDGE_SUBJECT))
     objects = dict(pattern(vocab.P_EDGE_OBJECT))
     weight_of: dict[str, float] = {}
@@ -525,6 +530,28 @@ def _conceptnet_links(pattern: PairSource, link: Any) -> None:
         w = weight_of.get(edge, 1.0)
         if a and b and w > 0:
             link(a, b, w)
+            concepts.update((a, b))
+    return concepts
+
+
+def _phrase_links(concepts: Iterable[str], morphy: Any, known_words: set[str], memo: dict[str, str | None],
+                  link: Any) -> None:
+    """Each phrase concept -- the words it is made of ("hot_drink" -- hot, drink), sharing one edge's weight.
+
+    Nine in ten of ConceptNet 4's English concepts are phrases ("sip_tea_honey",
+    "shovel_snow", "get_warm"), and a phrase concept meets WordNet only through
+    its own text, which no word is: without these links ConceptNet's knowledge
+    of them ("sip tea honey is done for a cold") could not be reached from the
+    words a person says.  The words are reduced as a gloss's are (closed-class
+    words dropped, WordNet's base forms, words WordNet knows).
+    """
+    for concept in sorted(concepts):
+        text = vocab.concept_text(concept)
+        if "_" not in text:
+            continue
+        words = _gloss_words(text.replace("_", " "), morphy, known_words, memo)
+        for word in sorted(words):
+            link(concept, vocab.word(word), 1.0 / len(words))
 
 
 def _pairs(memory: SemanticMemory, predicate: str) -> Iterator[tuple[str, str]]:
