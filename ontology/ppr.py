@@ -20,7 +20,9 @@ The graph (undirected, one node per synset, word and ConceptNet concept):
   counts, weighted by the edge's weight, and concept -- word for the concept's
   text, which is where ConceptNet and WordNet meet;
 * phrase concept -- word, for every content word of a phrase concept's text
-  ("hot_drink" -- hot, drink), the phrase's words sharing one edge's weight.
+  ("hot_drink" -- hot, drink), the phrase's words sharing one edge's weight;
+  and compound word -- word alike for WordNet's compounds ("sore_throat" --
+  sore, throat).
 
 Edge weights are normalised per node (a random walk), so a node's degree does
 not make it important by itself.  The matrix is cached under the htask cache
@@ -53,7 +55,7 @@ ITERATIONS = 30
 # A word's walk norm comes from a local push down to this residual per unit of
 # out-degree (Andersen, Chung & Lang 2006); bench.scoring reports its error.
 PUSH_EPSILON = 3e-5
-GRAPH_FORMAT = 8  # 8: phrase concepts linked to their words; 7: nodes numbered in IRI order, however the graph is made; 6: in build order; 5: .npy folder
+GRAPH_FORMAT = 9  # 9: WordNet compounds linked to their words; 8: phrase concepts linked to their words; 7: nodes numbered in IRI order, however the graph is made; 6: in build order; 5: .npy folder
 _GLOSS_TOKEN = re.compile(r"[a-z][a-z'-]*[a-z]|[a-z]")
 # Closed-class words of glosses, which WordNet's morphology would otherwise map
 # to unrelated senses ("a" the vitamin, "an" the letter name, "or" gold).
@@ -472,6 +474,7 @@ def build_graph(memory: SemanticMemory | None, pairs: PairSource | None = None) 
             link(synset_iri, vocab.word(word))
     concepts = _conceptnet_links(pattern, link)
     _phrase_links(concepts, reader._morphy, known_words, memo, link)
+    _compound_links(known_words, reader._morphy, memo, link)
 
     n = len(index)
     index, renumber = _canonical(index)
@@ -552,6 +555,20 @@ def _phrase_links(concepts: Iterable[str], morphy: Any, known_words: set[str], m
         words = _gloss_words(text.replace("_", " "), morphy, known_words, memo)
         for word in sorted(words):
             link(concept, vocab.word(word), 1.0 / len(words))
+
+
+def _compound_links(known_words: set[str], morphy: Any, memo: dict[str, str | None], link: Any) -> None:
+    """Each WordNet compound word -- the words it is made of ("sore_throat" -- sore, throat), as a phrase's.
+
+    A compound's word node reached its senses only; linked to its parts, a walk
+    from "throat" can reach pharyngitis through "sore throat".
+    """
+    for text in sorted(known_words):
+        if "_" not in text:
+            continue
+        words = _gloss_words(text.replace("_", " "), morphy, known_words, memo)
+        for word in sorted(words):
+            link(vocab.word(text), vocab.word(word), 1.0 / len(words))
 
 
 def _pairs(memory: SemanticMemory, predicate: str) -> Iterator[tuple[str, str]]:

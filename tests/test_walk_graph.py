@@ -11,8 +11,10 @@ from htask.ontology.store import SemanticMemory
 def _memory() -> SemanticMemory:
     t = ntriples.triple
     s_tea = vocab.sense("tea.n.01", "tea")
+    s_iced = vocab.sense("iced_tea.n.01", "iced_tea")
     triples = [
         t(s_tea, vocab.P_WORD, vocab.word("tea")), t(s_tea, vocab.P_SYNSET, vocab.synset("tea.n.01")),
+        t(s_iced, vocab.P_WORD, vocab.word("iced_tea")), t(s_iced, vocab.P_SYNSET, vocab.synset("iced_tea.n.01")),
         t(vocab.concept("hot"), vocab.P_WORD, vocab.word("hot")),
         t(vocab.concept("cold"), vocab.P_WORD, vocab.word("cold")),
     ]
@@ -45,3 +47,11 @@ def test_a_one_word_concept_gets_no_phrase_links() -> None:
     cold = graph.index[vocab.concept("cold")]
     neighbours = set(graph.spread.getrow(cold).indices)
     assert neighbours == {graph.index[vocab.word("cold")], graph.index[vocab.concept("sip_hot_tea")]}
+
+
+def test_a_wordnet_compound_reaches_its_words() -> None:
+    graph = ppr.build_graph(_memory())
+    compound, tea = graph.index[vocab.word("iced_tea")], graph.index[vocab.word("tea")]
+    # "iced" is no word of this store: the compound's one phrase edge goes to "tea" alone, beside its sense.
+    assert graph.spread[compound, tea] > 0 and graph.spread[tea, compound] > 0
+    assert set(graph.spread.getrow(compound).indices) == {tea, graph.index[vocab.synset("iced_tea.n.01")]}
