@@ -65,17 +65,17 @@ def _alphabetic(tokens: Sequence[Token]) -> list[int]:
 def is_refusal(tokens: Sequence[Token]) -> bool:
     """"No, thanks." / "Nope." / "Nothing for me" / "..., so no soup for us today": the remark refuses, whatever
     else it says (a clause opened by a negative quantifier and "for me/us")."""
-    words = [tokens[i].text.lower() for i in _alphabetic(tokens)]
-    if not words:
+    alphabetic = _alphabetic(tokens)
+    if not alphabetic:
         return False
-    first = _alphabetic(tokens)[0]
+    first = alphabetic[0]
     after = tokens[first + 1] if first + 1 < len(tokens) else None
-    if words[0] in REFUSALS and (after is None or after.tag in CLAUSE_PUNCTUATION
+    if tokens[first].text.lower() in REFUSALS and (after is None or after.tag in CLAUSE_PUNCTUATION
                                  or after.text.lower() in REFUSAL_FOLLOWERS):
         return True
     clause_of = clauses(tokens)
-    starts = {}
-    for i in _alphabetic(tokens):
+    starts: dict[int, int] = {}
+    for i in alphabetic:
         if tokens[i].text.lower() not in CLAUSE_OPENERS:
             starts.setdefault(clause_of[i], i)
     for start in starts.values():
@@ -88,11 +88,11 @@ def is_refusal(tokens: Sequence[Token]) -> bool:
 
 
 def heads(tokens: Sequence[Token], kind: str, is_linking: Callable[[str], bool],
-          is_desire: Callable[[str, str], bool], request_verb: int | None = None) -> list[int]:
+          is_desire: Callable[[str], bool], request_verb: int | None = None) -> list[int]:
     """The token indices the form rests on (see the module docstring); empty when none is found.
 
-    ``is_linking(word)``: an inflected linking verb; ``is_desire(word, tag)``:
-    a verb of wanting; ``request_verb``: the token index of a request's verb
+    ``is_linking(word)``: an inflected linking verb; ``is_desire(word)``: a
+    verb of wanting; ``request_verb``: the token index of a request's verb
     (:mod:`htask.agent.form` finds it).
     """
     if kind == "feeling":
@@ -110,7 +110,7 @@ def heads(tokens: Sequence[Token], kind: str, is_linking: Callable[[str], bool],
                 found.append(i)
         return found or [i for i, t in enumerate(tokens) if t.tag.startswith("JJ")]
     if kind == "desire":
-        return [i for i, t in enumerate(tokens) if t.tag.startswith("VB") and is_desire(t.text.lower(), t.tag)]
+        return [i for i, t in enumerate(tokens) if t.tag.startswith("VB") and is_desire(t.text.lower())]
     if kind == "request":
         if request_verb is not None:
             return [request_verb]
@@ -126,7 +126,7 @@ def in_negation_scope(tokens: Sequence[Token], index: int, clause_of: Sequence[i
 
 
 def denies(analysis: Analysis, kind: str, is_linking: Callable[[str], bool],
-           is_desire: Callable[[str, str], bool], request_verb: int | None = None) -> bool:
+           is_desire: Callable[[str], bool], request_verb: int | None = None) -> bool:
     """Whether the remark, of form ``kind``, denies its own need (see the module docstring)."""
     tokens = analysis.tokens
     if is_refusal(tokens):

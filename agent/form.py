@@ -14,9 +14,9 @@ thing or a need.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
-from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from htask.agent.denial import NEGATORS, clauses, denies
@@ -123,19 +123,18 @@ def remark_form(analysis: Analysis) -> Form:
     """The remark's form, with the grammar of :func:`grammar_of` (see :func:`_kind_of`) and whether it is denied."""
     form, request_verb = _kind_of(analysis)
     past, first_person, conditional = grammar_of(analysis)
-    denied = denies(analysis, form.kind, lambda word: word in LINKING_FORMS,
-                                     _desire_test(analysis), request_verb)
+    denied = denies(analysis, form.kind, LINKING_FORMS.__contains__, _desire_test(analysis), request_verb)
     return Form(form.kind, form.negated, form.verb, past, first_person, conditional, denied)
 
 
-def _desire_test(analysis: Analysis) -> Callable[[str, str], bool]:
+def _desire_test(analysis: Analysis) -> Callable[[str], bool]:
     """Whether a token of ``analysis`` is a verb of wanting, as :func:`_kind_of` reads the desire form."""
     lemmas = {w.text.lower(): w.lemma for w in analysis.words if w.pos == "v"}
     words = [t.text.lower() for t in analysis.tokens]
     after_modal = {words[i + 1] for i in range(len(words) - 1)
                    if words[i] in MODALS and words[i + 1] in MODAL_DESIRES}
 
-    def test(word: str, tag: str) -> bool:
+    def test(word: str) -> bool:
         return word in after_modal or (word in lemmas and is_desire_verb(lemmas[word]))
     return test
 
