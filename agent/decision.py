@@ -49,6 +49,7 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from htask.agent.denial import DENIABLE
 from htask.agent.evidence import FEATURES, Evidence, gather, named_skills
 from htask.agent.model import Logistic
 from htask.core.errors import InvalidInput, check_choice
@@ -215,7 +216,8 @@ def prepare(understanding: Understanding, scene: Scene, recipes: Mapping[str, Sk
         # the robot may ask, never start or offer.
         ranked = sorted(possible, key=lambda s: (-base.skill_scores.get(s, 0.0), s))
         early = Decision(ASK_LOW, None, proposed, tuple(ranked), base.skill_scores, base.ratio,
-                         reason=f"the remark's {evidence.form.kind} is negated: it denies the need, so ask",
+                         reason=(f"the remark's {evidence.form.kind} is negated: it denies the need, so ask"
+                                 if evidence.form.kind in DENIABLE else "the remark refuses: it denies the need, so ask"),
                          lift=base.lift, min_lift=base.min_lift, evidence=evidence.to_json())
         return Prepared(early, proposed, evidence, base, possible)
     if len(serve) == 1 and not evidence.form.denied and serve[0] != proposed:

@@ -7,7 +7,8 @@ outcome is worded, and acted on, the same way everywhere:
 * **act** -> ``accept``: the recipe's accept sentence; ``start`` names the skill to run;
 * **offer** -> ``offer``: one yes/no question ("You sound cold. Shall I make
   you a cup of tea?"); nothing starts unless the person accepts;
-* **ask** -> ``question``: the open question naming the candidates;
+* **ask** -> ``question``: the open question naming the candidates (after a denial, "I'm not
+  hungry", only what the robot can do: "All right. If you change your mind, I can make ...");
 * **decline** -> ``decline``: not something the robot can do, and what it can;
 * **missing** -> ``missing``: what is not on the table (and, when the
   remark named that skill, what the robot can do instead).
@@ -70,6 +71,9 @@ def respond(decision: Decision, recipes: Mapping[str, SkillTree], scene: Scene,
             text = f"I have no {decision.proposed} here. {text} {agent_replies.can_do(possible)}"
         return Response(MISSING_REPLY, text)
     trees = [recipes[s] for s in decision.candidates if s in recipes]
+    if (decision.evidence or {}).get("form", {}).get("denied"):
+        # "No, thanks." / "I'm not hungry": the person said what they do not want; asking again would nag.
+        return Response(QUESTION, agent_replies.after_denial(trees), candidates=tuple(t.skill for t in trees))
     return Response(QUESTION, agent_replies.question(trees, feeling), candidates=tuple(t.skill for t in trees))
 
 

@@ -1,4 +1,5 @@
-"""The sentences of the three outcomes that recipes have no template for: offer, decline, missing by name.
+"""The sentences of the outcomes that recipes have no template for: offer, decline, missing by name, and the
+answer to a denial.
 
 Each is built from a recipe's own words (its name as a verb phrase, its
 accept sentence), so a new skill gets all three by writing a recipe.
@@ -63,6 +64,14 @@ def question(candidates: Sequence[SkillTree], feeling: str | None = None) -> str
     if len(candidates) < 2:
         return replies.question(candidates, feeling)
     return f"I'm not sure what you would like. Should I {alternatives(candidates)}?"
+
+
+def after_denial(candidates: Sequence[SkillTree]) -> str:
+    """The reply to a remark that denies the need ("No, thanks.", "I'm not hungry"): accept it, and say what
+    the robot can do should the person change their mind."""
+    if not candidates:
+        return "All right."
+    return f"All right. If you change your mind, I can {alternatives(candidates)}."
 
 
 def decline(possible: Sequence[SkillTree]) -> str:

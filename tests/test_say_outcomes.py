@@ -50,6 +50,17 @@ def test_a_negated_feeling_or_want_is_asked_about_never_started(cli, request) ->
         doc = say(cli, request, text)
         assert doc["decision"]["kind"] == "ask_low_score" and doc["skill"] is None, doc["decision"]
         assert "negated" in doc["decision"]["reason"]
+        # The person said what they do not want: the robot accepts it and only says what it can do.
+        assert doc["reply"].startswith("All right. If you change your mind, I can make "), doc["reply"]
+
+
+@pytest.mark.slow
+def test_a_refusal_is_accepted_never_started(cli, request) -> None:
+    for text in ("No, thanks.", "Nothing for me, I ate at noon"):
+        doc = say(cli, request, text)
+        assert doc["decision"]["kind"] == "ask_low_score" and doc["skill"] is None, doc["decision"]
+        assert "refuses" in doc["decision"]["reason"] or "negated" in doc["decision"]["reason"]
+        assert doc["reply"].startswith("All right."), doc["reply"]
 
 
 @pytest.mark.slow
