@@ -21,8 +21,8 @@ The graph (undirected, one node per synset, word and ConceptNet concept):
   text, which is where ConceptNet and WordNet meet;
 * phrase concept -- word, for every content word of a phrase concept's text
   ("hot_drink" -- hot, drink), the phrase's words sharing one edge's weight;
-  and compound word -- word alike for WordNet's compounds ("sore_throat" --
-  sore, throat).
+  and multi-word word -- word alike (WordNet's compounds, "sore_throat" --
+  sore, throat, and the words of ConceptNet's phrase texts).
 
 Edge weights are normalised per node (a random walk), so a node's degree does
 not make it important by itself.  The matrix is cached under the htask cache
@@ -545,30 +545,33 @@ def _phrase_links(concepts: Iterable[str], morphy: Any, known_words: set[str], m
     "shovel_snow", "get_warm"), and a phrase concept meets WordNet only through
     its own text, which no word is: without these links ConceptNet's knowledge
     of them ("sip tea honey is done for a cold") could not be reached from the
-    words a person says.  The words are reduced as a gloss's are (closed-class
-    words dropped, WordNet's base forms, words WordNet knows).
+    words a person says.
     """
-    for concept in sorted(concepts):
-        text = vocab.concept_text(concept)
-        if "_" not in text:
-            continue
-        words = _gloss_words(text.replace("_", " "), morphy, known_words, memo)
-        for word in sorted(words):
-            link(concept, vocab.word(word), 1.0 / len(words))
+    _part_links(((c, vocab.concept_text(c)) for c in sorted(concepts)), morphy, known_words, memo, link)
 
 
 def _compound_links(known_words: set[str], morphy: Any, memo: dict[str, str | None], link: Any) -> None:
-    """Each WordNet compound word -- the words it is made of ("sore_throat" -- sore, throat), as a phrase's.
+    """Each multi-word word node -- the words it is made of ("sore_throat" -- sore, throat), as a phrase's.
 
     A compound's word node reached its senses only; linked to its parts, a walk
-    from "throat" can reach pharyngitis through "sore throat".
+    from "throat" can reach pharyngitis through "sore throat".  The word nodes
+    are WordNet's compounds and, on a store with ConceptNet, the texts of its
+    phrase concepts too (each concept is linked to the word of its text), so a
+    phrase reaches its parts from its concept and from its word alike.
     """
-    for text in sorted(known_words):
+    _part_links(((vocab.word(t), t) for t in sorted(known_words)), morphy, known_words, memo, link)
+
+
+def _part_links(nodes: Iterable[tuple[str, str]], morphy: Any, known_words: set[str], memo: dict[str, str | None],
+                link: Any) -> None:
+    """Link each (node, text) whose text has several words to those words, the words sharing one edge's weight;
+    the words are reduced as a gloss's are (closed-class words dropped, WordNet's base forms, known words)."""
+    for node, text in nodes:
         if "_" not in text:
             continue
         words = _gloss_words(text.replace("_", " "), morphy, known_words, memo)
         for word in sorted(words):
-            link(vocab.word(text), vocab.word(word), 1.0 / len(words))
+            link(node, vocab.word(word), 1.0 / len(words))
 
 
 def _pairs(memory: SemanticMemory, predicate: str) -> Iterator[tuple[str, str]]:
