@@ -20,10 +20,11 @@ One :class:`Evidence` per understood remark on one table:
   word is not drowned by the others;
 * the remark's form (:mod:`htask.agent.form`), whether it is negated, and its
   grammar: past tense, first person, conditional mood;
-* ``asks_for_named``: a request, desire or question, or a wish in the
-  conditional, neither negated nor past, that names the proposed skill ("I'd
-  like a cheese sandwich", "Can we have tea?", "A sandwich would be great") -
-  naming an object in a narration ("the bread went stale") is no request;
+* ``asks_for_named``: a request or desire, a question that asks to be given
+  something, or a wish in the conditional, neither denied nor past, that names
+  the proposed skill ("I'd like a cheese sandwich", "Can we have tea?", "A
+  sandwich would be great") - naming an object in a narration ("the bread went
+  stale") or asking about it ("Is this cheese cheddar?") is no request;
 * ``other_action``: a request whose verb no recipe lists;
 * ``bodily_state``: a content word names a physiological drive or a bodily
   sensation (:mod:`htask.agent.bodily`: "famished", "chilly"), the need that
@@ -52,8 +53,9 @@ FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named",
                                                              "bodily_state")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 ASKING_FORMS = frozenset({"request", "desire"})
-"""Forms that ask for what they name ("Can we have tea?", "How about a sandwich?"), with the conditional
-mood of wishing ("A sandwich would be great"); a past or negated remark asks for nothing."""
+"""Forms that ask for what they name ("Tea, please", "I'd like a sandwich"), with the conditional mood of wishing
+("A sandwich would be great") and the questions that ask to be given something (:func:`question_asks_for`:
+"Can we have tea?", "How about a sandwich?"); a past or denied remark asks for nothing."""
 MAX_LEAD = 3.0
 MAX_KNOWN = 4
 MIN_LIFT_RATIO = 1e-3
@@ -199,11 +201,12 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     known = len([w for w in understanding.analysis.words if w.lemma not in understanding.unknown_words])
     form = remark_form(understanding.analysis)
     named = named_skills(understanding, recipes)
-    other_action = form.kind == "request" and form.verb is not None and form.verb not in listed_verbs(recipes)
+    listed = listed_verbs(recipes)
+    other_action = form.kind == "request" and form.verb is not None and form.verb not in listed
     names_proposed = proposed is not None and proposed in named
     asks = names_proposed and not form.denied and not form.past and (
         form.kind in ASKING_FORMS or form.conditional
-        or form.kind == "question" and question_asks_for(understanding.analysis, listed_verbs(recipes)))
+        or form.kind == "question" and question_asks_for(understanding.analysis, listed))
     values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]
     values += [float(form.kind == f) for f in FORMS if f != "narration"]
