@@ -26,12 +26,18 @@ from __future__ import annotations
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
+from htask.agent.senses import is_kind_of
+
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis
 
 BODILY_ROOTS = frozenset({"drive.n.09", "somesthesia.n.01"})
 """WordNet's physiological drives (hunger, thirst) and the body's sensations (cold, pain, touch)."""
 SENSE_DEPTH = 3
+BODY_PART = "body_part.n.01"
+"""WordNet's "any part of an organism such as an organ or extremity": throat, lip, stomach, finger."""
+BODY_PART_DEPTH = 2
+"""A noun names a body part through its first senses only, as :mod:`htask.agent.evidence` reads names."""
 """A word states a bodily state through its first senses only, as :mod:`htask.agent.form` reads verbs of wanting."""
 COPULAS = frozenset({"be", "feel", "become"})
 """Linking verbs that open a gloss defining a verb by a state ("be cold")."""
@@ -87,15 +93,13 @@ def copular_adjectives(synset: Any) -> list[str]:
 
 
 @lru_cache(maxsize=8192)
-def is_bodily(lemma: str, pos: str) -> bool:
-    """Whether the word ``lemma`` in part of speech ``pos`` (a, n, v, r) names a drive or a bodily sensation."""
+def related_synsets(lemma: str, pos: str) -> frozenset[str]:
+    """The synsets a word reaches as the module docstring says: its first senses, a satellite's head, their derivations."""
     from htask.ontology.lexicon import wordnet
 
     if pos not in WORDNET_POS:
-        return False
+        return frozenset()
     senses = wordnet().synsets(lemma, pos=pos)[:SENSE_DEPTH]
-    if pos == "v" and any(is_bodily(adjective, "a") for s in senses for adjective in copular_adjectives(s)):
-        return True
     near = set(senses)
     for synset in senses:
         if _pos(synset) == "s":  # a satellite's head; a head's many satellites would say nothing of the word
@@ -103,7 +107,26 @@ def is_bodily(lemma: str, pos: str) -> bool:
     related = set(near)
     for synset in near:
         related |= _derived(synset)
-    return any(s.name() in bodily_synsets() for s in related)
+    return frozenset(s.name() for s in related)
+
+
+@lru_cache(maxsize=8192)
+def is_bodily(lemma: str, pos: str) -> bool:
+    """Whether the word ``lemma`` in part of speech ``pos`` (a, n, v, r) names a drive or a bodily sensation."""
+    from htask.ontology.lexicon import wordnet
+
+    if pos not in WORDNET_POS:
+        return False
+    if pos == "v" and any(is_bodily(adjective, "a") for s in wordnet().synsets(lemma, pos=pos)[:SENSE_DEPTH]
+                          for adjective in copular_adjectives(s)):
+        return True
+    return bool(related_synsets(lemma, pos) & bodily_synsets())
+
+
+def names_body_part(analysis: Analysis) -> bool:
+    """Whether one of the remark's nouns names a part of the body ("my throat", "our fingers"): a first sense under
+    :data:`BODY_PART`.  A body part is where a sensation is felt; how much that says of a need is fitted, not set."""
+    return any(w.pos == "n" and is_kind_of(w.lemma, "n", BODY_PART_DEPTH, BODY_PART) for w in analysis.words)
 
 
 def states_bodily(analysis: Analysis) -> bool:

@@ -17,7 +17,10 @@ Policies (``--policy``):
        hungry I can't think" does not): the robot asks, it never starts or
        offers;
     4. otherwise Algorithm 1 proposes a skill - the one the remark names when
-       it names exactly one that this table can serve and is not denied - and
+       it names exactly one that this table can serve and is not denied; when
+       it names none, and its words are about eating or drinking alone
+       (:mod:`htask.agent.consumption`: "I missed lunch"), the best skill that
+       serves that if Algorithm 1's does not - and
        the calibrated model (:mod:`htask.agent.model`, over the evidence of
        :mod:`htask.agent.evidence`) gives the probability that it is wanted:
        **act** from ``act_at``, **offer** from ``offer_at``, **ask** below;
@@ -49,6 +52,7 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from htask.agent.consumption import remark_kinds, serving_skill
 from htask.agent.denial import DENIABLE
 from htask.agent.evidence import FEATURES, Evidence, gather, named_skills
 from htask.agent.model import Logistic
@@ -223,6 +227,11 @@ def prepare(understanding: Understanding, scene: Scene, recipes: Mapping[str, Sk
     if len(serve) == 1 and not evidence.form.denied and serve[0] != proposed:
         proposed = serve[0]
         evidence = gather(understanding, recipes, thresholds, proposed=proposed)
+    elif not named:
+        serving = serving_skill(remark_kinds(understanding.analysis), proposed, possible, base.skill_scores)
+        if serving is not None:
+            proposed = serving
+            evidence = gather(understanding, recipes, thresholds, proposed=proposed)
     return Prepared(None, proposed, evidence, base, possible)
 
 

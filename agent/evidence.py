@@ -28,7 +28,14 @@ One :class:`Evidence` per understood remark on one table:
 * ``other_action``: a request whose verb no recipe lists;
 * ``bodily_state``: a content word names a physiological drive or a bodily
   sensation (:mod:`htask.agent.bodily`: "famished", "chilly"), the need that
-  a feeling of hunger or cold states and one of sadness does not.
+  a feeling of hunger or cold states and one of sadness does not;
+* ``serves_kind``: the remark's words are about eating or drinking, and the
+  proposed skill's product is eaten or drunk accordingly
+  (:mod:`htask.agent.consumption`: "I need a bite" and a sandwich);
+* ``consumed``: the speaker narrates having just eaten or drunk what the
+  proposed skill serves ("I just had a huge lunch"), the opposite of a need;
+* ``body_part``: a noun names a part of the body ("my throat is dry"), where
+  sensations are felt.
 """
 
 from __future__ import annotations
@@ -39,7 +46,8 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
-from htask.agent.bodily import states_bodily
+from htask.agent.bodily import names_body_part, states_bodily
+from htask.agent.consumption import consumed, remark_kinds, skill_kind
 from htask.agent.form import FORMS, Form, question_asks_for, remark_form
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -50,7 +58,7 @@ if TYPE_CHECKING:  # pragma: no cover
 FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named", "names_other", "negated",
             "other_action") + tuple(
     f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift",
-                                                             "bodily_state")
+                                                             "bodily_state", "serves_kind", "consumed", "body_part")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 ASKING_FORMS = frozenset({"request", "desire"})
 """Forms that ask for what they name ("Tea, please", "I'd like a sandwich"), with the conditional mood of wishing
@@ -211,5 +219,8 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]
     values += [float(form.kind == f) for f in FORMS if f != "narration"]
     values += [float(form.past), float(form.first_person), float(form.conditional), word_lift,
-               float(states_bodily(understanding.analysis))]
+               float(states_bodily(understanding.analysis)),
+               float(proposed is not None and skill_kind(proposed) in remark_kinds(understanding.analysis)),
+               float(proposed is not None and skill_kind(proposed) in consumed(understanding.analysis)),
+               float(names_body_part(understanding.analysis))]
     return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))

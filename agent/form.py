@@ -37,6 +37,8 @@ a remark made of nothing else asks for nothing."""
 DESIRE_SENSES = frozenset({"desire.v.01", "want.v.02", "necessitate.v.01", "like.v.02", "wish.v.02"})
 """WordNet's verb synsets for wanting and needing: a verb whose senses fall under one of these expresses a desire."""
 DESIRE_SENSE_DEPTH = 3
+PLEASE = frozenset({"please", "pls", "plz"})
+"""*Please* and its written shorthands ("tea pls")."""
 MAIN_DO = frozenset({"do", "does", "did"})
 MODAL_DESIRES = frozenset({"like", "love", "prefer", "use"})
 """Verbs that after a modal express a wish ("I'd like ...", "I could use ...")."""
@@ -146,8 +148,10 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     greeting (only formula words) > question (a question mark, a wh-word or an
     inverted auxiliary first, unless "can/could/would you ..." makes it a
     request) > request (an imperative, *please*, "let us", "can you ...",
-    "can I have/get ...") > desire (a verb of wanting) > feeling (an adjective
-    after a linking verb, or in a remark with no verb at all) > narration.
+    "can I have/get ...") > elliptical request (nouns with no verb and no
+    adjective: "Robot, tea.") > desire (a verb of wanting) > feeling (an
+    adjective after a linking verb, or in a remark with no verb at all) >
+    narration.
     """
     tokens = analysis.tokens
     words = _words(analysis)
@@ -159,7 +163,7 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     content_verbs = [w.lemma for w in analysis.words if w.pos == "v"]
     verbs = _verb_tokens(analysis)
     first = words[0]
-    polite = "please" in words
+    polite = any(w in PLEASE for w in words)
     asks_you = len(words) > 1 and first in MODALS and words[1] == "you"
     asks_for_me = len(words) > 2 and first in MODALS and words[1] == "i" and words[2] in ("have", "get")
     lets = first == "let" and len(words) > 1 and words[1] in ("us", "me")
@@ -181,10 +185,13 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         return Form("request", negated, first), imperative
     if analysis.text.rstrip().endswith("?") or first in WH_WORDS or first in INVERTING:
         return Form("question", negated), None
+    verbless = not any(t.tag.startswith(("VB", "MD")) for t in tokens)
+    if verbless and not any(t.tag.startswith("JJ") for t in tokens) and any(t.tag.startswith("NN") for t in tokens):
+        # "Robot, tea." and "One tea, two sugars." name what they ask for and leave out the rest: an elliptical request.
+        return Form("request", negated), None
     if any(is_desire_verb(v) for v in content_verbs) or any(
             words[i] in MODALS and words[i + 1] in MODAL_DESIRES for i in range(len(words) - 1)):
         return Form("desire", negated), None
-    verbless = not any(t.tag.startswith(("VB", "MD")) for t in tokens)
     if any(t.tag.startswith("JJ") for t in tokens) and (verbless or any(t.text.lower() in LINKING_FORMS for t in tokens)):
         # "Not hungry, thanks." and "So cold." leave out "I am": an adjective with no verb at all is a feeling too.
         return Form("feeling", negated), None
@@ -224,7 +231,7 @@ def _requested_verb(analysis: Analysis, verbs: dict[int, str], *, after_you: boo
             return at + 1 if at + 1 in verbs else None
         return at
     clause = clauses(tokens)
-    polite = [i for i, t in enumerate(tokens) if t.text.lower() == "please"]
+    polite = [i for i, t in enumerate(tokens) if t.text.lower() in PLEASE]
     if not polite:
         return min(verbs, default=None)
     here = clause[polite[0]]

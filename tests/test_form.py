@@ -21,6 +21,8 @@ from htask.ontology.analysis import analyze
     ("My feet are sore", "feeling"),
     ("Very sleepy today", "feeling"),  # no verb: "I am" left out
     ("The bus left at noon", "narration"),
+    ("Waiter, two lemonades.", "request"),  # elliptical: nouns alone, no verb, no adjective
+    ("juice plz", "request"),  # a written shorthand of please
 ])
 def test_forms(text: str, kind: str) -> None:
     assert remark_form(analyze(text)).kind == kind

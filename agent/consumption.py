@@ -1,0 +1,206 @@
+"""Whether a remark is about eating or drinking, and which skills serve which, by WordNet's hierarchy.
+
+Algorithm 1 picks the skill of the object that the remark's walk reaches
+best, and a walk from "I missed lunch" or "I'm ravenous after swimming" can
+reach the cup before the bread.  Yet WordNet says plainly what such words are
+about: *lunch* is a kind of meal, a kind of food; *ravenous* is "extremely
+hungry", and hunger is "a physiological need for food"; *sip* is a way "to
+drink".  And it says what each skill makes: tea is a beverage, a sandwich is
+food that is no beverage.  When the two disagree the remark's own words are
+the better witness, so the decision takes the skill that serves what they
+ask for (:func:`htask.agent.decision.prepare`).
+
+A remark's *kinds* of consumption are read from its content words:
+
+* a noun whose first senses are, or are kinds of, a beverage (``drink``) or
+  other food (``eat``): *lunch*, *snack*, *cuppa*;
+* a verb whose first senses are, or are kinds of, ``eat.v.01`` ("take in
+  solid food") or ``drink.v.01`` ("take in liquids"): *eat*, *nibble*, *sip*;
+* a word that names a drive (:mod:`htask.agent.bodily`: *hungry*,
+  *starving*, *thirsty*): the kinds the drive's own gloss names ("a
+  physiological need for *food*", "... to *drink*");
+
+leaving out the words a negation covers ("I'm not thirsty, just hungry").
+A skill's kind is the kind of its id's first noun sense (the sense
+:func:`htask.agent.evidence.skill_names` already reads); a skill whose id
+WordNet does not know has none, and is never swapped in or out.
+
+The same words also tell when the speaker has just eaten or drunk
+(:func:`consumed`): "I just had a huge lunch" narrates the opposite of a
+need, and the decision model weighs that, as it weighs whether the remark is
+about what the proposed skill serves (:mod:`htask.agent.evidence`).
+
+Nothing here names a need or a dish: the two roots and two verbs are
+WordNet's own division of what people consume.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from functools import lru_cache
+from typing import TYPE_CHECKING
+
+from htask.agent.bodily import bodily_synsets, copular_adjectives, is_bodily, related_synsets
+from htask.agent.denial import clauses, in_negation_scope
+from htask.agent.senses import first_senses, hypernym_closure
+
+if TYPE_CHECKING:  # pragma: no cover
+    from htask.ontology.analysis import Analysis
+
+DRINK = "drink"
+EAT = "eat"
+KIND_NOUNS = ((DRINK, "beverage.n.01"), (EAT, "food.n.01"))
+"""A noun's kind by the first root in its hypernyms, in this order: a beverage is also food, food is eaten."""
+KIND_VERBS = ((DRINK, "drink.v.01"), (EAT, "eat.v.01"))
+NOUN_DEPTH = 2
+"""A noun's first senses, as :mod:`htask.agent.evidence` reads names: "bite" is a wound before it is a morsel."""
+VERB_DEPTH = 3
+"""A verb's first senses, as :mod:`htask.agent.bodily` reads states: *nibble* eats in its third."""
+
+
+def synset_kind(name: str) -> str | None:
+    """The kind of consumption a noun or verb synset is (``drink``, ``eat``), or None."""
+    closure = hypernym_closure(name)
+    roots = KIND_NOUNS if ".n." in name else KIND_VERBS
+    return next((kind for kind, root in roots if root in closure), None)
+
+
+def _first_kinds(word: str, pos: str, depth: int) -> set[str]:
+    kinds = (synset_kind(s) for s in first_senses(word, pos, depth))
+    return {k for k in kinds if k}
+
+
+@lru_cache(maxsize=1024)
+def _gloss_kinds(name: str) -> frozenset[str]:
+    """The kinds a drive's gloss names: each gloss word read by its first noun and first verb sense."""
+    from htask.ontology.lexicon import wordnet
+
+    words = wordnet().synset(name).definition().replace(";", " ").replace(",", " ").split()
+    return frozenset(k for w in words if w.isalpha() for k in _first_kinds(w, "n", 1) | _first_kinds(w, "v", 1))
+
+
+@lru_cache(maxsize=8192)
+def word_kinds(lemma: str, pos: str) -> frozenset[str]:
+    """The kinds of consumption the word ``lemma`` in part of speech ``pos`` is about (see the module docstring)."""
+    kinds: set[str] = set()
+    if pos == "n":
+        kinds |= _first_kinds(lemma, "n", NOUN_DEPTH)
+    elif pos == "v":
+        kinds |= _first_kinds(lemma, "v", VERB_DEPTH)
+    if is_bodily(lemma, pos):
+        drives = bodily_synsets()
+        for synset in _state_synsets(lemma, pos):
+            if synset in drives:
+                kinds |= _gloss_kinds(synset)
+    return frozenset(kinds)
+
+
+def _state_synsets(lemma: str, pos: str) -> frozenset[str]:
+    """What :func:`related_synsets` reaches, and for a verb defined as a state ("starve": "be hungry") the adjective's."""
+    from htask.ontology.lexicon import wordnet
+
+    out = set(related_synsets(lemma, pos))
+    if pos == "v":
+        for synset in wordnet().synsets(lemma, pos="v")[:VERB_DEPTH]:
+            for adjective in copular_adjectives(synset):
+                out |= related_synsets(adjective, "a")
+    return frozenset(out)
+
+
+def _word_tokens(analysis: Analysis) -> list[int | None]:
+    """Each content word's token index (words come in token order), None when its token is not found."""
+    out: list[int | None] = []
+    start = 0
+    tokens = [t.text.lower() for t in analysis.tokens]
+    for word in analysis.words:
+        text = word.text.lower()
+        found = next((i for i in range(start, len(tokens)) if tokens[i] == text), None)
+        out.append(found)
+        if found is not None:
+            start = found + 1
+    return out
+
+
+def remark_kinds(analysis: Analysis) -> frozenset[str]:
+    """The kinds of consumption the remark's content words are about, leaving out the words a negation covers."""
+    clause_of = clauses(analysis.tokens)
+    kinds: set[str] = set()
+    for word, index in zip(analysis.words, _word_tokens(analysis)):
+        if index is not None and in_negation_scope(analysis.tokens, index, clause_of):
+            continue
+        kinds |= word_kinds(word.lemma, word.pos)
+    return frozenset(kinds)
+
+
+@lru_cache(maxsize=64)
+def skill_kind(skill: str) -> str | None:
+    """The kind of the skill id's first noun sense: tea is drunk, a sandwich eaten; None when WordNet lacks the id."""
+    senses = first_senses(skill, "n", 1)
+    return synset_kind(senses[0]) if senses else None
+
+
+def serving_skill(kinds: frozenset[str], proposed: str | None, skills: Iterable[str],
+                  scores: Mapping[str, float]) -> str | None:
+    """The skill to propose instead of ``proposed`` when the remark is about one kind that it does not serve.
+
+    None when the remark is about no kind or both, when ``proposed`` serves
+    the kind or has no kind itself, or when no skill in ``skills`` serves it;
+    otherwise the best-scoring skill that does (ties by id).
+    """
+    if len(kinds) != 1 or proposed is None:
+        return None
+    own = skill_kind(proposed)
+    (kind,) = kinds
+    if own is None or own == kind:
+        return None
+    serving = [s for s in skills if skill_kind(s) == kind]
+    if not serving:
+        return None
+    return min(serving, key=lambda s: (-scores.get(s, 0.0), s))
+
+
+PAST_TAGS = frozenset({"VBD", "VBN"})
+CONSUMING = "consume.v.02"
+"""WordNet's "serve oneself to, or consume regularly": its lemmas (have, take ...) consume what follows them."""
+NEGATIVE_OBJECTS = frozenset({"nothing", "none", "no"})
+
+
+@lru_cache(maxsize=1)
+def _consuming_verbs() -> frozenset[str]:
+    from htask.ontology.lexicon import wordnet
+
+    return frozenset(lemma.name() for lemma in wordnet().synset(CONSUMING).lemmas())
+
+
+def _verb_lemma(text: str) -> str:
+    from htask.ontology.lexicon import wordnet
+
+    forms = wordnet()._morphy(text, "v")
+    return min(forms, key=lambda f: (f != text, len(f))) if forms else text
+
+
+def consumed(analysis: Analysis) -> frozenset[str]:
+    """The kinds the speaker narrates having eaten or drunk - the opposite of a need for them.
+
+    A past or perfect verb of eating or drinking ("I already ate"), or a verb
+    of consuming (``consume.v.02``'s lemmas: *have*, *take* ...) with a food or
+    drink after it in its clause ("I just had a huge lunch"), that no negation
+    covers: "I haven't eaten" and "I've eaten nothing" state the lack.  "I had
+    lunch already, but I'm dying for a cuppa" has eaten, and is about drinking.
+    """
+    tokens = analysis.tokens
+    clause_of = clauses(tokens)
+    kinds: set[str] = set()
+    for i, token in enumerate(tokens):
+        if token.tag not in PAST_TAGS or in_negation_scope(tokens, i, clause_of):
+            continue
+        following = [j for j in range(i + 1, len(tokens)) if clause_of[j] == clause_of[i]]
+        if following and tokens[following[0]].text.lower() in NEGATIVE_OBJECTS:
+            continue
+        lemma = _verb_lemma(token.text.lower())
+        kinds |= word_kinds(lemma, "v")
+        if lemma in _consuming_verbs():
+            for j in following:
+                if tokens[j].tag.startswith("NN"):
+                    kinds |= _first_kinds(tokens[j].text.lower(), "n", NOUN_DEPTH)
+    return frozenset(kinds)

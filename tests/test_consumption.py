@@ -1,0 +1,79 @@
+"""Eating and drinking, read from WordNet (htask.agent.consumption), and how the decision uses them."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from _store_access import store_location
+from htask.agent.consumption import (DRINK, EAT, KIND_NOUNS, KIND_VERBS, consumed, remark_kinds, serving_skill,
+                                     skill_kind, word_kinds)
+from htask.ontology.analysis import analyze
+from htask.ontology.wordnet_source import open_wordnet
+
+
+@pytest.mark.parametrize("lemma,pos,kinds", [
+    ("breakfast", "n", {EAT}),  # a meal, a kind of food
+    ("lemonade", "n", {DRINK}),  # a beverage
+    ("gulp", "v", {DRINK}),  # a way to drink
+    ("devour", "v", {EAT}),
+    ("famished", "a", {EAT}),  # "extremely hungry"; hunger is "a physiological need for food"
+    ("thirsty", "a", {DRINK}),  # thirst is "a physiological need to drink"
+    ("chilly", "a", set()),  # a sensation, but of nothing to eat or drink
+    ("stapler", "n", set()),
+])
+def test_word_kinds(lemma: str, pos: str, kinds: set[str]) -> None:
+    assert word_kinds(lemma, pos) == kinds
+
+
+def test_the_roots_are_wordnets_division_of_what_is_consumed() -> None:
+    wn = open_wordnet()
+    assert "drinking" in wn.synset(dict(KIND_NOUNS)[DRINK]).definition()
+    assert "liquids" in wn.synset(dict(KIND_VERBS)[DRINK]).definition()
+    assert "solid food" in wn.synset(dict(KIND_VERBS)[EAT]).definition()
+
+
+def test_a_negated_word_says_nothing_of_what_is_wanted() -> None:
+    assert remark_kinds(analyze("He is not thirsty, only famished")) == {EAT}
+    assert remark_kinds(analyze("She is thirsty and famished")) == {EAT, DRINK}
+
+
+def test_skills_are_drunk_or_eaten_by_their_own_sense() -> None:
+    assert (skill_kind("tea"), skill_kind("coffee"), skill_kind("sandwich")) == (DRINK, DRINK, EAT)
+    assert skill_kind("zzq_unknown_skill") is None
+
+
+def test_the_serving_skill_replaces_only_a_proposal_of_the_other_kind() -> None:
+    scores = {"tea": 0.3, "coffee": 0.2, "sandwich": 0.1}
+    skills = ["coffee", "sandwich", "tea"]
+    assert serving_skill(frozenset({EAT}), "tea", skills, scores) == "sandwich"
+    assert serving_skill(frozenset({DRINK}), "sandwich", skills, scores) == "tea"  # the best-scoring drink
+    assert serving_skill(frozenset({EAT}), "sandwich", skills, scores) is None  # already serves it
+    assert serving_skill(frozenset({EAT, DRINK}), "tea", skills, scores) is None  # about both: no evidence
+    assert serving_skill(frozenset(), "tea", skills, scores) is None
+    assert serving_skill(frozenset({EAT}), "tea", ["coffee", "tea"], scores) is None  # nothing here serves it
+    assert serving_skill(frozenset({EAT}), "zzq_unknown_skill", skills, scores) is None
+
+
+@pytest.mark.parametrize("text,kinds", [
+    ("We just had an enormous breakfast", {EAT}),  # a verb of consuming with a food after it
+    ("She already ate", {EAT}),
+    ("He drank two lemonades", {DRINK}),
+    ("They have not eaten since noon", set()),  # the lack, not the meal
+    ("I've eaten nothing today", set()),
+    ("We skipped breakfast", set()),  # skipping is no way of consuming
+    ("I had breakfast early, and I would love a lemonade", {EAT}),
+])
+def test_consumed(text: str, kinds: set[str]) -> None:
+    assert consumed(analyze(text)) == kinds
+
+
+@pytest.mark.slow
+def test_the_decision_proposes_what_the_words_ask_to_eat(cli, request) -> None:
+    result = cli("say", "We skipped breakfast and now we could devour anything", "--robot", "none",
+                 "--store", store_location(request, "conceptnet"), "--json")
+    assert result.code == 0, result.stderr
+    decision = json.loads(result.stdout)["decision"]
+    assert decision["proposed"] == "sandwich", decision
+    assert decision["evidence"]["features"]["serves_kind"] == 1.0
