@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 
 from htask.core.errors import UsageError
 from htask.ontology.pipeline import CONTEXT_WORD, ScoredPair, Understanding, perceive, shares
+from htask.ontology.properties import properties_of
 from htask.ontology.similarity import DEFAULT_MEASURE
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -99,10 +100,12 @@ def understand(
     the recipes) is required: the ontology does not load recipes itself.  With
     ``ppr`` Algorithm 1 chooses over the walk from the whole utterance (the
     word ``(utterance)``), with the set measures over the per-word pairs, as
-    the paper's.
+    the paper's.  The content words' and the skills' ConceptNet properties
+    (:mod:`htask.ontology.properties`) come with it, for the decision.
     """
     if uses is None:
         raise UsageError("understand() needs uses: skill_uses(recipes) of the recipes the robot knows")
     perceived = perceive(utterance, scene, memory, measure=measure, scorer=scorer)
     pairs = [p for p in perceived.pairs if p.word == CONTEXT_WORD] or list(perceived.pairs)
-    return replace(perceived, choice=choose(pairs, uses))
+    words = [w.lemma for w in perceived.analysis.words] + sorted(uses)
+    return replace(perceived, choice=choose(pairs, uses), properties=properties_of(memory, words))

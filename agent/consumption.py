@@ -41,7 +41,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from htask.agent.bodily import bodily_synsets, copular_adjectives, is_bodily, related_synsets
-from htask.agent.denial import clauses, in_negation_scope
+from htask.agent.denial import NEGATORS, clauses, in_negation_scope
 from htask.agent.senses import first_senses, hypernym_closure
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -122,14 +122,21 @@ def _word_tokens(analysis: Analysis) -> list[int | None]:
 
 
 def remark_kinds(analysis: Analysis) -> frozenset[str]:
-    """The kinds of consumption the remark's content words are about, leaving out the words a negation covers."""
+    """The kinds of consumption the remark's content words are about, as something wanted.
+
+    The words no negation covers say it ("I'm not thirsty, just really
+    hungry"); when all are covered, the covered ones do, for a lack is about
+    what is lacking ("I never got lunch").  What the speaker narrates having
+    just consumed (:func:`consumed`) is no longer wanted: "I had lunch
+    already, but I'm dying for a cuppa" is about drinking.
+    """
     clause_of = clauses(analysis.tokens)
-    kinds: set[str] = set()
+    free: set[str] = set()
+    covered: set[str] = set()
     for word, index in zip(analysis.words, _word_tokens(analysis)):
-        if index is not None and in_negation_scope(analysis.tokens, index, clause_of):
-            continue
-        kinds |= word_kinds(word.lemma, word.pos)
-    return frozenset(kinds)
+        negated = index is not None and in_negation_scope(analysis.tokens, index, clause_of)
+        (covered if negated else free).update(word_kinds(word.lemma, word.pos))
+    return frozenset((free or covered) - consumed(analysis))
 
 
 @lru_cache(maxsize=64)
@@ -198,9 +205,38 @@ def consumed(analysis: Analysis) -> frozenset[str]:
         if following and tokens[following[0]].text.lower() in NEGATIVE_OBJECTS:
             continue
         lemma = _verb_lemma(token.text.lower())
-        kinds |= word_kinds(lemma, "v")
+        kinds |= _first_kinds(lemma, "v", VERB_DEPTH)
         if lemma in _consuming_verbs():
             for j in following:
                 if tokens[j].tag.startswith("NN"):
                     kinds |= _first_kinds(tokens[j].text.lower(), "n", NOUN_DEPTH)
     return frozenset(kinds)
+
+
+def is_consuming_verb(lemma: str) -> bool:
+    """Whether the verb eats, drinks or consumes: a kind of ``eat.v.01`` or ``drink.v.01``, or a lemma of ``consume.v.02``."""
+    return bool(_first_kinds(lemma, "v", VERB_DEPTH)) or lemma in _consuming_verbs()
+
+
+def declines_to_consume(analysis: Analysis) -> bool:
+    """Whether the speaker says they will not or could not eat or drink: "I couldn't eat another bite", "I won't
+    have anything".
+
+    A modal, then a negation, then a verb of eating, drinking or consuming
+    (``consume.v.02``'s lemmas) in the same clause: a refusal, as "No,
+    thanks" is.  Without the modal it is a lack ("I haven't eaten") or a
+    habit ("I don't drink coffee"), which other features weigh.
+    """
+    tokens = analysis.tokens
+    clause_of = clauses(tokens)
+    for i, token in enumerate(tokens):
+        if token.text.lower() not in NEGATORS or i == 0 or tokens[i - 1].tag != "MD":
+            continue
+        for j in range(i + 1, len(tokens)):
+            if clause_of[j] != clause_of[i]:
+                break
+            if tokens[j].tag.startswith("VB"):
+                if is_consuming_verb(_verb_lemma(tokens[j].text.lower())):
+                    return True
+                break
+    return False

@@ -48,6 +48,7 @@ from typing import TYPE_CHECKING, Any
 
 from htask.agent.bodily import names_body_part, states_bodily
 from htask.agent.consumption import consumed, remark_kinds, skill_kind
+from htask.agent.remedy import remedies
 from htask.agent.form import FORMS, Form, question_asks_for, remark_form
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -58,7 +59,7 @@ if TYPE_CHECKING:  # pragma: no cover
 FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named", "names_other", "negated",
             "other_action") + tuple(
     f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift",
-                                                             "bodily_state", "serves_kind", "consumed", "body_part")
+                                                             "bodily_state", "serves_kind", "consumed", "body_part", "future", "remedies")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 ASKING_FORMS = frozenset({"request", "desire"})
 """Forms that ask for what they name ("Tea, please", "I'd like a sandwich"), with the conditional mood of wishing
@@ -222,5 +223,6 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
                float(states_bodily(understanding.analysis)),
                float(proposed is not None and skill_kind(proposed) in remark_kinds(understanding.analysis)),
                float(proposed is not None and skill_kind(proposed) in consumed(understanding.analysis)),
-               float(names_body_part(understanding.analysis))]
+               float(names_body_part(understanding.analysis)), float(form.future),
+               float(remedies(understanding, proposed))]
     return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))

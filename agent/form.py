@@ -19,11 +19,12 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
+from htask.agent.consumption import declines_to_consume
 from htask.agent.denial import NEGATORS, clauses, denies
 from htask.ontology.analysis import MODALS
 
 if TYPE_CHECKING:  # pragma: no cover
-    from htask.ontology.analysis import Analysis
+    from htask.ontology.analysis import Analysis, Token
 
 FORMS = ("feeling", "desire", "request", "question", "greeting", "narration")
 WH_WORDS = frozenset({"what", "where", "when", "who", "whom", "whose", "why", "how", "which"})
@@ -55,10 +56,12 @@ class Form:
     first_person: bool = False  # the speaker speaks of themselves (I, me, my, we ...)
     conditional: bool = False  # a declarative with would/could/might ("a tea would be nice", "I could eat")
     denied: bool = False  # the negation covers the feeling, the want or the request itself (htask.agent.denial)
+    future: bool = False  # the remark speaks of a time to come ("we're going out for dinner tonight")
 
     def to_json(self) -> dict[str, Any]:
         return {"kind": self.kind, "negated": self.negated, "verb": self.verb, "past": self.past,
-                "first_person": self.first_person, "conditional": self.conditional, "denied": self.denied}
+                "first_person": self.first_person, "conditional": self.conditional, "denied": self.denied,
+                "future": self.future}
 
 
 @lru_cache(maxsize=4096)
@@ -121,12 +124,37 @@ def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
     return past, first_person, conditional
 
 
+FUTURE_WORDS = frozenset({"will", "shall", "tomorrow", "tonight", "later", "next", "soon"})
+"""The auxiliaries of the future and the deictic words for a time to come."""
+
+
+def speaks_of_future(analysis: Analysis) -> bool:
+    """Whether the remark speaks of a time to come: :data:`FUTURE_WORDS`, or "going to" before a verb.
+
+    A plan ("I'm cooking dinner for everyone tonight") is no present need, though its words are about one.
+    """
+    tokens = analysis.tokens
+    words = [t.text.lower() for t in tokens]
+    if any(w in FUTURE_WORDS for w in words):
+        return True
+    return any(words[i] == "going" and words[i + 1] == "to" and _may_be_verb(tokens[i + 2])
+               for i in range(len(words) - 2))
+
+
+def _may_be_verb(token: Token) -> bool:
+    """Tagged a base verb, or a word WordNet knows as a verb (the tagger reads "to paint" as a noun)."""
+    from htask.ontology.lexicon import wordnet
+
+    return token.tag == "VB" or token.tag.startswith("NN") and bool(wordnet()._morphy(token.text.lower(), "v"))
+
+
 def remark_form(analysis: Analysis) -> Form:
     """The remark's form, with the grammar of :func:`grammar_of` (see :func:`_kind_of`) and whether it is denied."""
     form, request_verb = _kind_of(analysis)
     past, first_person, conditional = grammar_of(analysis)
-    denied = denies(analysis, form.kind, LINKING_FORMS.__contains__, _desire_test(analysis), request_verb)
-    return Form(form.kind, form.negated, form.verb, past, first_person, conditional, denied)
+    denied = denies(analysis, form.kind, LINKING_FORMS.__contains__, _desire_test(analysis), request_verb) or (
+        declines_to_consume(analysis))
+    return Form(form.kind, form.negated, form.verb, past, first_person, conditional, denied, speaks_of_future(analysis))
 
 
 def _desire_test(analysis: Analysis) -> Callable[[str], bool]:

@@ -271,6 +271,11 @@ class Lexicon:
         found = (self._sense(t) for t in self._targets(sense.iri, vocab.wordnet_relation("derivation")))
         return [s for s in found if s is not None]
 
+    def antonyms(self, sense: Sense) -> list[Sense]:
+        """The senses WordNet marks as the opposites of ``sense`` (cold.a.01.cold -> hot.a.01.hot)."""
+        found = (self._sense(t) for t in self._targets(sense.iri, vocab.wordnet_relation("antonym")))
+        return [s for s in found if s is not None]
+
     def derived_synsets(self, synset: str) -> tuple[str, ...]:
         """The synsets of the senses derivationally related to any sense of ``synset``.
 
@@ -390,6 +395,9 @@ class LemmaView:
 
     def derivationally_related_forms(self) -> list[LemmaView]:
         return [LemmaView(self._lexicon, s) for s in self._lexicon.derived(self._sense)]
+
+    def antonyms(self) -> list[LemmaView]:
+        return [LemmaView(self._lexicon, s) for s in self._lexicon.antonyms(self._sense)]
 
 
 def _lemma_order(sense: Sense) -> tuple[int, str]:

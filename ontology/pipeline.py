@@ -62,6 +62,7 @@ class Understanding:
     unknown_words: tuple[str, ...]
     lifts: dict[str, float | None] = field(default_factory=dict)  # ppr: item -> lift of the utterance walk
     word_lifts: dict[str, dict[str, float]] = field(default_factory=dict)  # ppr: lemma -> item -> its own walk's best lift
+    properties: dict[str, frozenset[str]] = field(default_factory=dict)  # word -> ConceptNet's HasProperty objects
 
     @property
     def skill(self) -> str | None:

@@ -104,6 +104,10 @@ class StoreAccess(Protocol):
         """(subject, object) text of every triple with ``predicate``, ordered the same from either source."""
         ...
 
+    def objects(self, subject_iri: str, predicate: str) -> list[str]:
+        """The IRIs that ``subject_iri`` points to with ``predicate``, sorted."""
+        ...
+
 
 class LocalAccess:
     """pyoxigraph quad patterns on a local store: no SPARQL parsing, a few microseconds each.
@@ -189,6 +193,11 @@ class LocalAccess:
         for q in self.db.quads_for_pattern(None, self.ox.NamedNode(predicate), None, None):
             yield q.subject.value, q.object.value
 
+    def objects(self, subject_iri: str, predicate: str) -> list[str]:
+        node, pred = self.ox.NamedNode(subject_iri), self.ox.NamedNode(predicate)
+        return sorted({q.object.value for q in self.db.quads_for_pattern(node, pred, None, None)
+                       if isinstance(q.object, self.ox.NamedNode)})
+
 
 class EndpointAccess:
     """The same lookups as SPARQL through rdflib (used for endpoints).
@@ -266,6 +275,13 @@ class EndpointAccess:
             if len(rows) < page:
                 return
             offset += page
+
+    def objects(self, subject_iri: str, predicate: str) -> list[str]:
+        from rdflib import URIRef
+
+        rows = self.memory.query("SELECT ?o WHERE { ?s ?p ?o . FILTER(isIRI(?o)) }",
+                                 {"s": URIRef(subject_iri), "p": URIRef(predicate)})
+        return sorted({str(r.o) for r in rows})
 
 
 def access(memory: SemanticMemory) -> StoreAccess:

@@ -7,8 +7,8 @@ import json
 import pytest
 
 from _store_access import store_location
-from htask.agent.consumption import (DRINK, EAT, KIND_NOUNS, KIND_VERBS, consumed, remark_kinds, serving_skill,
-                                     skill_kind, word_kinds)
+from htask.agent.consumption import (DRINK, EAT, KIND_NOUNS, KIND_VERBS, consumed, declines_to_consume, remark_kinds,
+                                     serving_skill, skill_kind, word_kinds)
 from htask.ontology.analysis import analyze
 from htask.ontology.wordnet_source import open_wordnet
 
@@ -37,6 +37,8 @@ def test_the_roots_are_wordnets_division_of_what_is_consumed() -> None:
 def test_a_negated_word_says_nothing_of_what_is_wanted() -> None:
     assert remark_kinds(analyze("He is not thirsty, only famished")) == {EAT}
     assert remark_kinds(analyze("She is thirsty and famished")) == {EAT, DRINK}
+    assert remark_kinds(analyze("We never got any breakfast")) == {EAT}  # all covered: a lack of what it names
+    assert remark_kinds(analyze("I had breakfast early, and I would love a lemonade")) == {DRINK}  # eaten already
 
 
 def test_skills_are_drunk_or_eaten_by_their_own_sense() -> None:
@@ -77,3 +79,13 @@ def test_the_decision_proposes_what_the_words_ask_to_eat(cli, request) -> None:
     decision = json.loads(result.stdout)["decision"]
     assert decision["proposed"] == "sandwich", decision
     assert decision["evidence"]["features"]["serves_kind"] == 1.0
+
+
+@pytest.mark.parametrize("text,declines", [
+    ("I couldn't drink another drop", True),  # a modal, a negation, a verb of drinking: a refusal
+    ("She won't have anything, thanks", True),
+    ("I haven't eaten since noon", False),  # a lack, no modal
+    ("We can't get the car to start", False),  # not a verb of consuming
+])
+def test_declining_to_consume(text: str, declines: bool) -> None:
+    assert declines_to_consume(analyze(text)) is declines

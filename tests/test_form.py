@@ -89,3 +89,14 @@ def test_a_question_asks_for_a_thing_or_about_it(text: str, asks: bool) -> None:
     from htask.agent.form import question_asks_for
 
     assert question_asks_for(analyze(text), {"make", "get", "have", "bring"}) is asks
+
+
+@pytest.mark.parametrize("text,future", [
+    ("We are going to paint the fence", True),
+    ("The plumber comes tomorrow", True),
+    ("I'll phone her later", True),
+    ("The fence is painted", False),
+    ("I am going home", False),  # going, but not "going to" before a verb
+])
+def test_the_future_is_read_from_closed_class_words(text: str, future: bool) -> None:
+    assert remark_form(analyze(text)).future is future

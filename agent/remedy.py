@@ -1,0 +1,65 @@
+"""Whether what a skill makes has the property opposite to one the remark speaks of: tea for the cold.
+
+"It's snowing outside" names no need and nothing on the table, yet ConceptNet
+says snow is cold and tea is hot, and WordNet says hot is the opposite of
+cold: tea would remedy what the remark is about.  A remark's properties are
+its content words themselves, read as adjectives, and what ConceptNet says
+they are like (:mod:`htask.ontology.properties`); a skill's are what
+ConceptNet says its id's concept is like.  Each property word is read as its
+first WordNet adjective sense, a satellite by its head (*icy* -> *cold*), and
+the remark's heads are opposed by WordNet's antonymy.
+
+How much the remedy says of a need is the decision model's to weigh (the
+``remedies`` feature of :mod:`htask.agent.evidence`); nothing here names a
+need or a temperature.  Without ConceptNet a skill has no properties, so
+nothing remedies anything.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from functools import lru_cache
+from typing import TYPE_CHECKING
+
+from htask.agent.senses import first_senses
+
+if TYPE_CHECKING:  # pragma: no cover
+    from htask.ontology.pipeline import Understanding
+
+
+@lru_cache(maxsize=16384)
+def adjective_heads(word: str) -> frozenset[str]:
+    """The head synset of the word's first adjective sense (itself, or a satellite's head); empty if it is none."""
+    from htask.ontology.lexicon import wordnet
+
+    senses = first_senses(word, "a", 1)
+    if not senses:
+        return frozenset()
+    synset = wordnet().synset(senses[0])
+    if senses[0].rsplit(".", 2)[1] == "s":
+        return frozenset(s.name() for s in synset.similar_tos())
+    return frozenset(senses)
+
+
+@lru_cache(maxsize=4096)
+def opposites(head: str) -> frozenset[str]:
+    """The synsets of the head adjective's antonyms (cold.a.01 -> hot.a.01)."""
+    from htask.ontology.lexicon import wordnet
+
+    return frozenset(a.synset().name() for lemma in wordnet().synset(head).lemmas() for a in lemma.antonyms())
+
+
+def _heads(words: Iterable[str]) -> set[str]:
+    return {h for w in words for h in adjective_heads(w)}
+
+
+def remedies(understanding: Understanding, skill: str | None) -> bool:
+    """Whether ``skill``'s product has a property opposite to one of the remark's (see the module docstring)."""
+    if skill is None:
+        return False
+    made = _heads(understanding.properties.get(skill, ()))
+    if not made:
+        return False
+    said = _heads(w for word in understanding.analysis.words
+                  for w in (word.lemma, *understanding.properties.get(word.lemma, ())))
+    return any(opposites(h) & made for h in said)

@@ -1,0 +1,39 @@
+"""A skill remedies a remark when ConceptNet gives its product the property WordNet opposes to the remark's."""
+
+from __future__ import annotations
+
+import pytest
+
+from _store_access import store_location
+from htask.agent.choice import understand
+from htask.agent.remedy import adjective_heads, opposites, remedies
+from htask.ontology.objects import skill_uses
+from htask.ontology.properties import concept_properties
+from htask.ontology.store import open_memory
+from htask.recipes.loader import load_builtin_recipes
+from htask.recipes.scene import resolve_scene
+
+
+def test_opposites_and_heads_come_from_wordnet() -> None:
+    assert opposites("cold.a.01") == {"hot.a.01"}
+    assert adjective_heads("hot") == {"hot.a.01"}
+    assert adjective_heads("frigid") and not adjective_heads("stapler")
+
+
+@pytest.mark.slow
+def test_conceptnet_gives_properties_and_a_store_without_it_none(request) -> None:
+    with_cn = open_memory(store_location(request, "conceptnet"))
+    assert "hot" in concept_properties(with_cn, "tea") and "cold" in concept_properties(with_cn, "snow")
+    assert all("_" not in p for p in concept_properties(with_cn, "snow"))  # one-word properties only
+    assert concept_properties(open_memory(store_location(request, "wordnet")), "tea") == frozenset()
+
+
+@pytest.mark.slow
+def test_tea_remedies_a_remark_about_snow_and_a_sandwich_does_not(request) -> None:
+    memory = open_memory(store_location(request, "conceptnet"))
+    uses = skill_uses(load_builtin_recipes())
+    scene = resolve_scene("table-1")
+    u = understand("The whole valley lies under deep snow", scene, memory, uses=uses)
+    assert remedies(u, "tea") and not remedies(u, "sandwich")
+    plain = understand("The invoice lies on the desk", scene, memory, uses=uses)
+    assert not remedies(plain, "tea")
