@@ -53,13 +53,34 @@ def _heads(words: Iterable[str]) -> set[str]:
     return {h for w in words for h in adjective_heads(w)}
 
 
+@lru_cache(maxsize=256)
+def _words_of(head: str) -> frozenset[str]:
+    """Every lemma of the head adjective and of its satellites: the only words whose first sense can be it."""
+    from htask.ontology.lexicon import wordnet
+
+    synset = wordnet().synset(head)
+    return frozenset(lemma.name().lower() for s in (synset, *synset.similar_tos()) for lemma in s.lemmas())
+
+
+@lru_cache(maxsize=64)
+def _remedied(properties: frozenset[str]) -> tuple[frozenset[str], frozenset[str]]:
+    """(the heads opposite to a product's properties, every word that may have one of them as its head)."""
+    wanted = frozenset(o for h in _heads(properties) for o in opposites(h))
+    return wanted, frozenset(w for h in wanted for w in _words_of(h))
+
+
 def remedies(understanding: Understanding, skill: str | None) -> bool:
-    """Whether ``skill``'s product has a property opposite to one of the remark's (see the module docstring)."""
+    """Whether ``skill``'s product has a property opposite to one of the remark's (see the module docstring).
+
+    Worked from the product's side: its properties' opposites, and the few
+    words that can mean them, are read once per process; the remark's words
+    and their properties are then looked up among those words.
+    """
     if skill is None:
         return False
-    made = _heads(understanding.properties.get(skill, ()))
-    if not made:
+    wanted, candidates = _remedied(understanding.properties.get(skill, frozenset()))
+    if not wanted:
         return False
-    said = _heads(w for word in understanding.analysis.words
-                  for w in (word.lemma, *understanding.properties.get(word.lemma, ())))
-    return any(opposites(h) & made for h in said)
+    said = {w for word in understanding.analysis.words
+            for w in (word.lemma, *understanding.properties.get(word.lemma, ()))}
+    return any(adjective_heads(w) & wanted for w in said & candidates)
