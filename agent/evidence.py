@@ -49,7 +49,7 @@ from typing import TYPE_CHECKING, Any
 from htask.agent.bodily import names_body_part, states_bodily
 from htask.agent.consumption import consumed, remark_kinds, skill_kind
 from htask.agent.remedy import remedies
-from htask.agent.form import FORMS, Form, question_asks_for, remark_form
+from htask.agent.form import FORMS, Form, appraises, question_asks_for, remark_form
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
@@ -214,7 +214,7 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     other_action = form.kind == "request" and form.verb is not None and form.verb not in listed
     names_proposed = proposed is not None and proposed in named
     asks = names_proposed and not form.denied and not form.past and (
-        form.kind in ASKING_FORMS or form.conditional
+        form.kind in ASKING_FORMS or form.conditional or appraises(understanding.analysis)
         or form.kind == "question" and question_asks_for(understanding.analysis, listed))
     values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]

@@ -128,6 +128,23 @@ FUTURE_WORDS = frozenset({"will", "shall", "tomorrow", "tonight", "later", "next
 """The auxiliaries of the future and the deictic words for a time to come."""
 
 
+APPRAISING = frozenset({"sound", "sounds"})
+"""The linking verb of a present appraisal ("Tea sounds good"): said of a thing, it welcomes it."""
+
+
+def appraises(analysis: Analysis) -> bool:
+    """Whether the remark's first finite verb is an appraising *sound* with an adjective after it ("A hot drink
+    sounds perfect right now"): it welcomes what it names, as "A sandwich would be great" wishes for it."""
+    tokens = analysis.tokens
+    for i, token in enumerate(tokens):
+        if token.tag in FINITE_TAGS:
+            if token.text.lower() not in APPRAISING:
+                return False
+            rest = [t for t in tokens[i + 1:] if not t.tag.startswith("RB")]
+            return bool(rest) and rest[0].tag.startswith("JJ")
+    return False
+
+
 def speaks_of_future(analysis: Analysis) -> bool:
     """Whether the remark speaks of a time to come: :data:`FUTURE_WORDS`, or "going to" before a verb.
 

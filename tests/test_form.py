@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from htask.agent.form import is_desire_verb, remark_form
+from htask.agent.form import appraises, is_desire_verb, remark_form
 from htask.ontology.analysis import analyze
 
 
@@ -100,3 +100,13 @@ def test_a_question_asks_for_a_thing_or_about_it(text: str, asks: bool) -> None:
 ])
 def test_the_future_is_read_from_closed_class_words(text: str, future: bool) -> None:
     assert remark_form(analyze(text)).future is future
+
+
+@pytest.mark.parametrize("text,appraises_it", [
+    ("Lemonade sounds lovely", True),  # welcomes what it names
+    ("A walk sounds really nice right now", True),
+    ("That sounds like thunder", False),  # no adjective: a comparison
+    ("The radio was loud", False),  # no appraising verb
+])
+def test_an_appraisal_welcomes_what_it_names(text: str, appraises_it: bool) -> None:
+    assert appraises(analyze(text)) is appraises_it
