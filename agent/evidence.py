@@ -49,6 +49,7 @@ from typing import TYPE_CHECKING, Any
 from htask.agent.bodily import names_body_part, states_bodily
 from htask.agent.consumption import consumed, remark_kinds, skill_kind
 from htask.agent.remedy import remedies
+from htask.agent.senses import first_senses, hypernym_closure
 from htask.agent.form import FORMS, Form, appraises, question_asks_for, remark_form
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -96,22 +97,12 @@ class Evidence:
                 "features": {n: round(v, 4) for n, v in zip(FEATURES, self.values)}}
 
 
-@lru_cache(maxsize=64)
-def _synset_closure(name: str) -> frozenset[str]:
-    from htask.ontology.lexicon import wordnet
-
-    synset = wordnet().synset(name)
-    return frozenset({synset.name()} | {h.name() for h in synset.closure(lambda s: s.hypernyms() + s.instance_hypernyms())})
-
-
 @lru_cache(maxsize=8192)
 def _noun_senses_closure(lemma: str) -> frozenset[str]:
     """Every synset that the first senses of the noun ``lemma`` are, or are kinds of."""
-    from htask.ontology.lexicon import wordnet
-
     out: set[str] = set()
-    for synset in wordnet().synsets(lemma, pos="n")[:SENSE_DEPTH]:
-        out |= _synset_closure(synset.name())
+    for synset in first_senses(lemma, "n", SENSE_DEPTH):
+        out |= hypernym_closure(synset)
     return frozenset(out)
 
 
