@@ -36,7 +36,7 @@ WordNet's own division of what people consume.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
@@ -45,7 +45,7 @@ from htask.agent.denial import NEGATORS, clauses, in_negation_scope
 from htask.agent.senses import first_senses, hypernym_closure
 
 if TYPE_CHECKING:  # pragma: no cover
-    from htask.ontology.analysis import Analysis
+    from htask.ontology.analysis import Analysis, Token
 
 DRINK = "drink"
 EAT = "eat"
@@ -126,17 +126,33 @@ def remark_kinds(analysis: Analysis) -> frozenset[str]:
 
     The words no negation covers say it ("I'm not thirsty, just really
     hungry"); when all are covered, the covered ones do, for a lack is about
-    what is lacking ("I never got lunch").  What the speaker narrates having
-    just consumed (:func:`consumed`) is no longer wanted: "I had lunch
-    already, but I'm dying for a cuppa" is about drinking.
+    what is lacking ("I never got lunch").  A meal after a temporal
+    preposition names a time, not a want ("nothing to drink since
+    breakfast").  What the speaker narrates having just consumed
+    (:func:`consumed`) is no longer wanted: "I had lunch already, but I'm
+    dying for a cuppa" is about drinking.
     """
     clause_of = clauses(analysis.tokens)
     free: set[str] = set()
     covered: set[str] = set()
     for word, index in zip(analysis.words, _word_tokens(analysis)):
+        if index is not None and _names_a_time(analysis.tokens, index):
+            continue
         negated = index is not None and in_negation_scope(analysis.tokens, index, clause_of)
         (covered if negated else free).update(word_kinds(word.lemma, word.pos))
     return frozenset((free or covered) - consumed(analysis))
+
+
+TEMPORAL_PREPOSITIONS = frozenset({"since", "before", "after", "until", "till"})
+"""Prepositions after which a meal names a time ("nothing to drink since breakfast"), not something wanted."""
+
+
+def _names_a_time(tokens: Sequence[Token], index: int) -> bool:
+    """Whether the noun at ``index`` follows a temporal preposition (a determiner or adjective between)."""
+    j = index - 1
+    while j >= 0 and tokens[j].tag.startswith(("DT", "JJ", "PRP$")):
+        j -= 1
+    return j >= 0 and tokens[index].tag.startswith("NN") and tokens[j].text.lower() in TEMPORAL_PREPOSITIONS
 
 
 @lru_cache(maxsize=64)

@@ -168,6 +168,11 @@ class Morphology:
         """Whether WordNet knows ``word`` (any inflection) in part of speech ``pos``."""
         return bool(self._wn._morphy(word, pos))
 
+    def knows(self, word: str) -> bool:
+        """Whether ``word`` is a closed-class word, or a word of three letters or more that WordNet knows in some
+        part of speech (its two-letter entries are mostly symbols: "br" is bromine)."""
+        return word in FUNCTION_WORDS or word in MODALS or len(word) > 2 and any(self._wn._morphy(word, pos) for pos in "nvar")
+
     def is_adjective(self, word: str) -> bool:
         """Whether WordNet lists ``word`` itself, uninflected, as an adjective ("exhausted", "jammed")."""
         return any(lem.name().lower() == word for s in self._wn.synsets(word, pos="a") for lem in s.lemmas())
@@ -213,6 +218,20 @@ CONTRACTIONS = {
 SPLIT_CONTRACTIONS = {("gim", "me"): ("give", "me"), ("lem", "me"): ("let", "me"), ("gon", "na"): ("going", "to"),
                       ("wan", "na"): ("want", "to"), ("got", "ta"): ("have", "to")}
 """Informal contractions as the Treebank tokenizer splits them (gimme, lemme, gonna, wanna, gotta), and their full forms."""
+
+UNMARKED_CONTRACTIONS = {
+    "cant": ("can", "not"), "dont": ("do", "not"), "doesnt": ("does", "not"), "didnt": ("did", "not"),
+    "isnt": ("is", "not"), "arent": ("are", "not"), "wasnt": ("was", "not"), "werent": ("were", "not"),
+    "havent": ("have", "not"), "hasnt": ("has", "not"), "hadnt": ("had", "not"), "couldnt": ("could", "not"),
+    "wouldnt": ("would", "not"), "shouldnt": ("should", "not"), "wont": ("will", "not"), "aint": ("is", "not"),
+    "im": ("i", "am"), "ive": ("i", "have"), "youre": ("you", "are"), "theyre": ("they", "are"),
+    "thats": ("that", "is"), "whats": ("what", "is"),
+}
+"""Contractions typed without their apostrophe ("I cant feel my fingers", "im so cold"), and their full forms.
+Only spellings that are not also everyday words: *ill*, *id*, *its*, *lets*, *were*, *well* and *shes* are left."""
+MIN_ELONGATION = 3
+"""A letter written this many times or more in a row is stretched for emphasis ("hungryyyy", "Pleeeease")."""
+_STRETCHED = re.compile(r"([A-Za-z])\1{%d,}" % (MIN_ELONGATION - 1))
 
 S_AS_IS = frozenset({"it", "he", "she", "that", "what", "where", "who", "there", "here", "how", "this", "everything",
                      "nothing", "something", "when", "why"})
@@ -262,6 +281,39 @@ def expand_contractions(words: list[str]) -> list[str]:
         elif lower.replace("’", "'") in CONTRACTIONS and (lower not in ("ca", "wo", "sha") or
                                                                 (i + 1 < len(words) and words[i + 1].lower() == "n't")):
             out.append(CONTRACTIONS[lower.replace("’", "'")])
+        else:
+            out.append(word)
+    return out
+
+
+def expand_unmarked_contractions(words: list[str]) -> list[str]:
+    """:data:`UNMARKED_CONTRACTIONS` to their full words, keeping a capital ("Dont" -> "Do not")."""
+    out: list[str] = []
+    for word in words:
+        full = UNMARKED_CONTRACTIONS.get(word.lower())
+        if full is None:
+            out.append(word)
+            continue
+        first, second = full
+        out += [first.capitalize() if word[:1].isupper() or first == "i" else first, second]
+    return out
+
+
+def unstretch(words: list[str], knows: Callable[[str], bool]) -> list[str]:
+    """Words stretched for emphasis back to the word meant: each run of :data:`MIN_ELONGATION` or more of one
+    letter as two letters, else as one, whichever ``knows`` first ("goood" -> good, "sooo" -> so,
+    "hungryyyy" -> hungry); a word with no known reading ("brrr") stays as typed."""
+    out: list[str] = []
+    for word in words:
+        runs = [m for m in _STRETCHED.finditer(word)]
+        if not runs:
+            out.append(word)
+            continue
+        for keep in (2, 1):
+            candidate = _STRETCHED.sub(lambda m: m.group(1) * keep, word)
+            if knows(candidate.lower()):
+                out.append(candidate)
+                break
         else:
             out.append(word)
     return out
@@ -361,7 +413,7 @@ def analyze(utterance: str, morphology: Morphology | None = None, *, grammar: bo
     morph = morphology or _default_morphology()
     words_in = tokenize(text)
     if grammar:
-        words_in = expand_contractions(words_in)
+        words_in = expand_contractions(expand_unmarked_contractions(unstretch(words_in, morph.knows)))
     tokens_list = [Token(t, p) for t, p in tag(words_in)]
     if grammar:
         tokens_list = repair_tags(tokens_list, morph)

@@ -147,3 +147,15 @@ def test_the_grammar_rules_beat_the_raw_tagger_on_the_hand_tagged_words() -> Non
     before, after = pipeline_accuracy(gold, grammar=False), pipeline_accuracy(gold, grammar=True)
     assert after["accuracy"] >= 0.9 and after["accuracy"] > before["accuracy"] + 0.1
     assert after["spurious"] < before["spurious"]
+
+
+def test_contractions_typed_without_apostrophes_are_expanded() -> None:
+    tokens = [t.text for t in analyze("we dont have time, im late").tokens]
+    assert tokens[:4] == ["we", "do", "not", "have"] and "am" in tokens
+    assert [t.text for t in analyze("She feels ill").tokens] == ["She", "feels", "ill"]  # an everyday word stays
+
+
+def test_stretched_words_are_read_as_the_word_meant() -> None:
+    assert [w.lemma for w in analyze("sooo sleeepy").words] == ["sleepy"]  # "so" is a function word
+    assert [w.lemma for w in analyze("that was goood").words] == ["good"]  # two letters before one
+    assert analyze("zzzzt").tokens[0].text == "zzzzt"  # no reading WordNet knows: kept as typed

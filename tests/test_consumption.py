@@ -38,6 +38,7 @@ def test_a_negated_word_says_nothing_of_what_is_wanted() -> None:
     assert remark_kinds(analyze("He is not thirsty, only famished")) == {EAT}
     assert remark_kinds(analyze("She is thirsty and famished")) == {EAT, DRINK}
     assert remark_kinds(analyze("We never got any breakfast")) == {EAT}  # all covered: a lack of what it names
+    assert remark_kinds(analyze("Not a drop of lemonade since breakfast")) == {DRINK}  # a meal as a time
     assert remark_kinds(analyze("I had breakfast early, and I would love a lemonade")) == {DRINK}  # eaten already
 
 
