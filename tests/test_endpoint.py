@@ -123,3 +123,14 @@ def test_ppr_over_the_endpoint_equals_ppr_over_a_local_store_of_the_same_triples
     for a, b in zip(here["rows"], there["rows"]):
         assert a["scores"] == pytest.approx(b["scores"], rel=1e-6)
     assert any(v for r in there["rows"] for v in r["scores"].values())
+
+
+def test_objects_of_a_node_are_the_same_from_the_endpoint(endpoint) -> None:  # noqa: ANN001
+    from htask.ontology import vocab
+    from htask.ontology.store_access import access
+
+    local, url = endpoint
+    remote = open_endpoint(url)
+    hypernym = vocab.wordnet_relation("hypernym")
+    here = access(local).objects(vocab.synset("tea.n.01"), hypernym)
+    assert here and access(remote).objects(vocab.synset("tea.n.01"), hypernym) == here
