@@ -27,6 +27,10 @@ Rules (documented in ``docs/semantic-memory.md`` by reference to this module):
   word (``hot`` -> ``heat`` would be fine, but WordNet has ``hotness``) is kept
   only when it is visibly the same word family.
 
+Typed speech: contractions without their apostrophe ("I cant", "im") are
+expanded, and a word stretched for emphasis ("hungryyyy") is read as the word
+meant (``docs/tagger.md``, rule 1).
+
 Input hygiene: control characters become spaces, surrounding space is
 stripped, an empty utterance and one over :data:`MAX_UTTERANCE_CHARS` are
 refused with :class:`~htask.core.errors.InvalidInput` (a one-line message).
