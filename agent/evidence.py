@@ -49,8 +49,8 @@ from typing import TYPE_CHECKING, Any
 from htask.agent.bodily import names_body_part, states_bodily
 from htask.agent.consumption import consumed, remark_kinds, skill_kind
 from htask.agent.remedy import remedies
-from htask.agent.senses import first_senses, hypernym_closure
-from htask.agent.form import FORMS, Form, appraises, question_asks_for, remark_form
+from htask.agent.senses import first_senses, hypernym_closure, is_kind_of
+from htask.agent.form import AVAILABILITY_WORDS, FORMS, Form, appraises, question_asks_for, remark_form
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
@@ -135,6 +135,47 @@ def named_skills(understanding: Understanding, recipes: Mapping[str, SkillTree])
     In "a cup of coffee" the measure noun before *of* gives way to the noun after it
     (a partitive construction names its contents).
     """
+    return tuple(dict.fromkeys(skill for _, skill in _namings(understanding, recipes)))
+
+
+QUANTITY_ROOTS = ("container.n.01", "containerful.n.01", "measure.n.02", "portion.n.01")
+"""What a noun before *of* must be for the noun after it to be what is meant: a cup, a cupful, a slice."""
+QUANTITY_SENSES = 100
+"""Any sense of the noun before *of* may be the quantity: "a spot of tea" uses *spot*'s tenth."""
+
+
+def asked_skills(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> tuple[str, ...]:
+    """:func:`named_skills` without the nouns that only say what another thing is of.
+
+    In "the smell of bread" or "the price of tea" the head before *of* is no
+    container, measure or portion, so what is wanted is the smell or the
+    price, not the bread or the tea.
+    """
+    modifiers = _of_modifiers(understanding)
+    return tuple(dict.fromkeys(skill for text, skill in _namings(understanding, recipes) if text not in modifiers))
+
+
+def _of_modifiers(understanding: Understanding) -> set[str]:
+    tokens = understanding.analysis.tokens
+    lemmas = {w.text.lower(): w.lemma for w in understanding.analysis.words if w.pos == "n"}
+    out: set[str] = set()
+    for i in range(1, len(tokens) - 1):
+        if tokens[i].text.lower() != "of":
+            continue
+        head = tokens[i - 1].text.lower()
+        if head not in lemmas or head in AVAILABILITY_WORDS or any(
+                is_kind_of(lemmas[head], "n", QUANTITY_SENSES, r) for r in QUANTITY_ROOTS):
+            continue  # a function word ("a lot of"), "any chance of", or a quantity ("a cup of", "a spot of")
+        j = i + 1
+        while j < len(tokens) and tokens[j].tag.startswith(("DT", "JJ", "PRP$", "CD")):
+            j += 1
+        if j < len(tokens) and tokens[j].tag.startswith("NN"):
+            out.add(tokens[j].text.lower())
+    return out
+
+
+def _namings(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> list[tuple[str, str]]:
+    """(noun text, skill) for each noun that names a skill, the partitive's measure noun left out."""
     names = skill_names(recipes)
     tokens = [t.text.lower() for t in understanding.analysis.tokens]
     nouns = [w for w in understanding.analysis.words if w.pos == "n"]
@@ -150,7 +191,7 @@ def named_skills(understanding: Understanding, recipes: Mapping[str, SkillTree])
     for i, tok in enumerate(tokens[:-2]):
         if tok in texts and tokens[i + 1] == "of" and any(t in texts for t in tokens[i + 2:i + 4]):
             partitive.add(tok)
-    return tuple(dict.fromkeys(s for t, s in found if t not in partitive))
+    return [(t, s) for t, s in found if t not in partitive]
 
 
 def listed_verbs(recipes: Mapping[str, SkillTree]) -> set[str]:
@@ -204,7 +245,7 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     listed = listed_verbs(recipes)
     other_action = form.kind == "request" and form.verb is not None and form.verb not in listed
     names_proposed = proposed is not None and proposed in named
-    asks = names_proposed and not form.denied and not form.past and (
+    asks = proposed in asked_skills(understanding, recipes) and not form.denied and not form.past and (
         form.kind in ASKING_FORMS or form.conditional or appraises(understanding.analysis)
         or form.kind == "question" and question_asks_for(understanding.analysis, listed))
     values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),

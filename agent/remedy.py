@@ -7,7 +7,11 @@ its content words themselves, read as adjectives, and what ConceptNet says
 they are like (:mod:`htask.ontology.properties`); a skill's are what
 ConceptNet says its id's concept is like.  Each property word is read as its
 first WordNet adjective sense, a satellite by its head (*icy* -> *cold*), and
-the remark's heads are opposed by WordNet's antonymy.
+the remark's heads are opposed by WordNet's antonymy.  A noun for a time
+(its first sense a kind of ``time.n.05``, ``time_period.n.01`` or
+``time_unit.n.01``: *today*, *morning*, *week*) dates the remark and is not
+what it is about, so its properties are not read (ConceptNet 4 holds "today
+is cold").
 
 How much the remedy says of a need is the decision model's to weigh (the
 ``remedies`` feature of :mod:`htask.agent.evidence`); nothing here names a
@@ -21,7 +25,7 @@ from collections.abc import Iterable
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
-from htask.agent.senses import first_senses
+from htask.agent.senses import first_senses, is_kind_of
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
@@ -47,6 +51,15 @@ def opposites(head: str) -> frozenset[str]:
     from htask.ontology.lexicon import wordnet
 
     return frozenset(a.synset().name() for lemma in wordnet().synset(head).lemmas() for a in lemma.antonyms())
+
+
+TIME_ROOTS = ("time.n.05", "time_period.n.01", "time_unit.n.01")
+"""WordNet's present time (today, tonight), periods (morning, week, winter) and units of time (day, hour)."""
+
+
+def _names_a_time(lemma: str, pos: str) -> bool:
+    """Whether the word is a noun whose first sense is a time (see the module docstring)."""
+    return pos == "n" and any(is_kind_of(lemma, "n", 1, root) for root in TIME_ROOTS)
 
 
 def _heads(words: Iterable[str]) -> set[str]:
@@ -81,6 +94,6 @@ def remedies(understanding: Understanding, skill: str | None) -> bool:
     wanted, candidates = _remedied(understanding.properties.get(skill, frozenset()))
     if not wanted:
         return False
-    said = {w for word in understanding.analysis.words
+    said = {w for word in understanding.analysis.words if not _names_a_time(word.lemma, word.pos)
             for w in (word.lemma, *understanding.properties.get(word.lemma, ()))}
     return any(adjective_heads(w) & wanted for w in said & candidates)

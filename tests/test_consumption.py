@@ -90,3 +90,20 @@ def test_the_decision_proposes_what_the_words_ask_to_eat(cli, request) -> None:
 ])
 def test_declining_to_consume(text: str, declines: bool) -> None:
     assert declines_to_consume(analyze(text)) is declines
+
+
+def test_a_noun_after_of_is_asked_for_only_after_a_quantity() -> None:
+    from types import SimpleNamespace
+
+    from htask.agent.evidence import asked_skills, named_skills
+    from htask.recipes.loader import load_builtin_recipes
+
+    recipes = load_builtin_recipes()
+
+    def remark(text: str) -> SimpleNamespace:
+        return SimpleNamespace(analysis=analyze(text))
+
+    assert "sandwich" in named_skills(remark("We adore the aroma of fresh bread"), recipes)
+    assert "sandwich" not in asked_skills(remark("We adore the aroma of fresh bread"), recipes)  # the aroma is wanted
+    assert "tea" in asked_skills(remark("I would adore a pot of tea"), recipes)  # a pot holds what is wanted
+    assert "tea" in asked_skills(remark("Any chance of some tea"), recipes)

@@ -37,3 +37,12 @@ def test_tea_remedies_a_remark_about_snow_and_a_sandwich_does_not(request) -> No
     assert remedies(u, "tea") and not remedies(u, "sandwich")
     plain = understand("The invoice lies on the desk", scene, memory, uses=uses)
     assert not remedies(plain, "tea")
+
+
+@pytest.mark.slow
+def test_a_word_for_a_time_says_when_not_what(request) -> None:
+    # ConceptNet 4 holds "today is cold"; "today" dates the remark and is not what it is about.
+    memory = open_memory(store_location(request, "conceptnet"))
+    assert "cold" in concept_properties(memory, "today")
+    u = understand("The library closed early today", resolve_scene("table-1"), memory, uses=skill_uses(load_builtin_recipes()))
+    assert not remedies(u, "tea")
