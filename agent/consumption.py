@@ -36,7 +36,7 @@ WordNet's own division of what people consume.
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
@@ -163,15 +163,12 @@ def skill_kind(skill: str) -> str | None:
 
 
 def serving_skill(kinds: frozenset[str], proposed: str | None, skills: Iterable[str],
-                  scores: Mapping[str, float], possible: Collection[str] = ()) -> str | None:
+                  scores: Mapping[str, float]) -> str | None:
     """The skill to propose instead of ``proposed`` when the remark is about one kind that it does not serve.
 
     None when the remark is about no kind or both, when ``proposed`` serves
     the kind or has no kind itself, or when no skill in ``skills`` serves it;
-    otherwise the skill that does, one this table can run (``possible``)
-    before one it cannot, then the best-scoring (ties by id).  A thirsty
-    person at a table without sugar hears that the tea lacks sugar, not an
-    offer of a sandwich.
+    otherwise the best-scoring skill that does (ties by id).
     """
     if len(kinds) != 1 or proposed is None:
         return None
@@ -182,7 +179,7 @@ def serving_skill(kinds: frozenset[str], proposed: str | None, skills: Iterable[
     serving = [s for s in skills if skill_kind(s) == kind]
     if not serving:
         return None
-    return min(serving, key=lambda s: (s not in possible, -scores.get(s, 0.0), s))
+    return min(serving, key=lambda s: (-scores.get(s, 0.0), s))
 
 
 PAST_TAGS = frozenset({"VBD", "VBN"})

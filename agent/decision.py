@@ -228,8 +228,7 @@ def prepare(understanding: Understanding, scene: Scene, recipes: Mapping[str, Sk
         proposed = serve[0]
         evidence = gather(understanding, recipes, thresholds, proposed=proposed)
     elif not named:
-        serving = serving_skill(remark_kinds(understanding.analysis), proposed, sorted(recipes), base.skill_scores,
-                                possible)
+        serving = serving_skill(remark_kinds(understanding.analysis), proposed, possible, base.skill_scores)
         if serving is not None:
             proposed = serving
             evidence = gather(understanding, recipes, thresholds, proposed=proposed)

@@ -59,16 +59,6 @@ def test_the_serving_skill_replaces_only_a_proposal_of_the_other_kind() -> None:
     assert serving_skill(frozenset({EAT}), "zzq_unknown_skill", skills, scores) is None
 
 
-def test_a_skill_this_table_can_run_is_served_first_and_one_it_cannot_still_beats_the_wrong_kind() -> None:
-    scores = {"tea": 0.3, "coffee": 0.2, "sandwich": 0.1}
-    skills = ["coffee", "sandwich", "tea"]
-    # Both drinks could run: the best-scoring.  Only coffee could: coffee.  Neither: still a drink, so that
-    # the decision says what the tea lacks instead of offering a sandwich.
-    assert serving_skill(frozenset({DRINK}), "sandwich", skills, scores, ["coffee", "sandwich", "tea"]) == "tea"
-    assert serving_skill(frozenset({DRINK}), "sandwich", skills, scores, ["coffee", "sandwich"]) == "coffee"
-    assert serving_skill(frozenset({DRINK}), "sandwich", skills, scores, ["sandwich"]) == "tea"
-
-
 @pytest.mark.parametrize("text,kinds", [
     ("We just had an enormous breakfast", {EAT}),  # a verb of consuming with a food after it
     ("She already ate", {EAT}),
