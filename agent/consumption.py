@@ -107,20 +107,6 @@ def _state_synsets(lemma: str, pos: str) -> frozenset[str]:
     return frozenset(out)
 
 
-def _word_tokens(analysis: Analysis) -> list[int | None]:
-    """Each content word's token index (words come in token order), None when its token is not found."""
-    out: list[int | None] = []
-    start = 0
-    tokens = [t.text.lower() for t in analysis.tokens]
-    for word in analysis.words:
-        text = word.text.lower()
-        found = next((i for i in range(start, len(tokens)) if tokens[i] == text), None)
-        out.append(found)
-        if found is not None:
-            start = found + 1
-    return out
-
-
 def remark_kinds(analysis: Analysis) -> frozenset[str]:
     """The kinds of consumption the remark's content words are about, as something wanted.
 
@@ -135,7 +121,7 @@ def remark_kinds(analysis: Analysis) -> frozenset[str]:
     clause_of = clauses(analysis.tokens)
     free: set[str] = set()
     covered: set[str] = set()
-    for word, index in zip(analysis.words, _word_tokens(analysis)):
+    for word, index in zip(analysis.words, analysis.word_positions()):
         if index is not None and _names_a_time(analysis.tokens, index):
             continue
         negated = index is not None and in_negation_scope(analysis.tokens, index, clause_of)
@@ -196,10 +182,9 @@ def _consuming_verbs() -> frozenset[str]:
 
 
 def _verb_lemma(text: str) -> str:
-    from htask.ontology.lexicon import wordnet
+    from htask.ontology.analysis import Morphology
 
-    forms = wordnet()._morphy(text, "v")
-    return min(forms, key=lambda f: (f != text, len(f))) if forms else text
+    return Morphology().lemma(text, "v")
 
 
 def consumed(analysis: Analysis) -> frozenset[str]:

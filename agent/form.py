@@ -246,18 +246,14 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
 def _verb_tokens(analysis: Analysis) -> dict[int, str]:
     """Token index -> lemma of each content verb (the content words are a subsequence of the tokens), and of a
     main-verb *do*, which the analysis drops as an auxiliary."""
-    out: dict[int, str] = {}
     tokens = analysis.tokens
-    words = iter(analysis.words)
-    word = next(words, None)
+    positions = analysis.word_positions()
+    out = {i: w.lemma for w, i in zip(analysis.words, positions) if i is not None and w.pos == "v"}
+    taken = set(positions)
     for i, token in enumerate(tokens):
-        if word is not None and token.text == word.text:
-            if word.pos == "v":
-                out[i] = word.lemma
-            word = next(words, None)
-        elif token.text.lower() in MAIN_DO and i + 1 < len(tokens) and tokens[i + 1].tag in ("DT", "PRP$"):
+        if i not in taken and token.text.lower() in MAIN_DO and i + 1 < len(tokens) and tokens[i + 1].tag in ("DT", "PRP$"):
             out[i] = "do"  # "Do the dishes": do-support needs a verb after it, so this *do* is the verb itself
-    return out
+    return dict(sorted(out.items()))
 
 
 def _requested_verb(analysis: Analysis, verbs: dict[int, str], *, after_you: bool) -> int | None:

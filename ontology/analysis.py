@@ -103,6 +103,17 @@ class Analysis:
     tagger: str
     notes: tuple[str, ...] = field(default=())
 
+    def word_positions(self) -> list[int | None]:
+        """Each content word's token index: the words are a subsequence of the tokens, in order."""
+        out: list[int | None] = []
+        start = 0
+        for word in self.words:
+            found = next((i for i in range(start, len(self.tokens)) if self.tokens[i].text == word.text), None)
+            out.append(found)
+            if found is not None:
+                start = found + 1
+        return out
+
     def to_json(self) -> dict[str, Any]:
         return {
             "utterance": self.utterance,
