@@ -111,16 +111,22 @@ def related_synsets(lemma: str, pos: str) -> frozenset[str]:
 
 
 @lru_cache(maxsize=8192)
-def is_bodily(lemma: str, pos: str) -> bool:
-    """Whether the word ``lemma`` in part of speech ``pos`` (a, n, v, r) names a drive or a bodily sensation."""
+def state_synsets(lemma: str, pos: str) -> frozenset[str]:
+    """What :func:`related_synsets` reaches and, for a verb sense defined as a state ("starve": "be hungry",
+    freeze.v.03: "be cold"), what the adjective's reaches."""
     from htask.ontology.lexicon import wordnet
 
-    if pos not in WORDNET_POS:
-        return False
-    if pos == "v" and any(is_bodily(adjective, "a") for s in wordnet().synsets(lemma, pos=pos)[:SENSE_DEPTH]
-                          for adjective in copular_adjectives(s)):
-        return True
-    return bool(related_synsets(lemma, pos) & bodily_synsets())
+    out = set(related_synsets(lemma, pos))
+    if pos == "v":
+        for synset in wordnet().synsets(lemma, pos="v")[:SENSE_DEPTH]:
+            for adjective in copular_adjectives(synset):
+                out |= related_synsets(adjective, "a")
+    return frozenset(out)
+
+
+def is_bodily(lemma: str, pos: str) -> bool:
+    """Whether the word ``lemma`` in part of speech ``pos`` (a, n, v, r) names a drive or a bodily sensation."""
+    return bool(state_synsets(lemma, pos) & bodily_synsets())
 
 
 def names_body_part(analysis: Analysis) -> bool:

@@ -40,7 +40,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
-from htask.agent.bodily import bodily_synsets, copular_adjectives, is_bodily, related_synsets
+from htask.agent.bodily import bodily_synsets, state_synsets
 from htask.agent.denial import NEGATORS, clauses, in_negation_scope
 from htask.agent.senses import first_senses, hypernym_closure
 
@@ -87,24 +87,9 @@ def word_kinds(lemma: str, pos: str) -> frozenset[str]:
         kinds |= _first_kinds(lemma, "n", NOUN_DEPTH)
     elif pos == "v":
         kinds |= _first_kinds(lemma, "v", VERB_DEPTH)
-    if is_bodily(lemma, pos):
-        drives = bodily_synsets()
-        for synset in _state_synsets(lemma, pos):
-            if synset in drives:
-                kinds |= _gloss_kinds(synset)
+    for drive in state_synsets(lemma, pos) & bodily_synsets():
+        kinds |= _gloss_kinds(drive)
     return frozenset(kinds)
-
-
-def _state_synsets(lemma: str, pos: str) -> frozenset[str]:
-    """What :func:`related_synsets` reaches, and for a verb defined as a state ("starve": "be hungry") the adjective's."""
-    from htask.ontology.lexicon import wordnet
-
-    out = set(related_synsets(lemma, pos))
-    if pos == "v":
-        for synset in wordnet().synsets(lemma, pos="v")[:VERB_DEPTH]:
-            for adjective in copular_adjectives(synset):
-                out |= related_synsets(adjective, "a")
-    return frozenset(out)
 
 
 def remark_kinds(analysis: Analysis) -> frozenset[str]:
