@@ -160,9 +160,9 @@ def speaks_of_future(analysis: Analysis) -> bool:
 
 def _may_be_verb(token: Token) -> bool:
     """Tagged a base verb, or a word WordNet knows as a verb (the tagger reads "to paint" as a noun)."""
-    from htask.ontology.lexicon import wordnet
+    from htask.ontology.analysis import Morphology
 
-    return token.tag == "VB" or token.tag.startswith("NN") and bool(wordnet()._morphy(token.text.lower(), "v"))
+    return token.tag == "VB" or token.tag.startswith("NN") and Morphology().has(token.text.lower(), "v")
 
 
 def remark_form(analysis: Analysis) -> Form:
