@@ -92,6 +92,7 @@ def word_kinds(lemma: str, pos: str) -> frozenset[str]:
     return frozenset(kinds)
 
 
+@lru_cache(maxsize=64)  # the evidence and the proposal's swap both ask, once each per remark
 def remark_kinds(analysis: Analysis) -> frozenset[str]:
     """The kinds of consumption the remark's content words are about, as something wanted.
 
@@ -172,6 +173,7 @@ def _verb_lemma(text: str) -> str:
     return Morphology().lemma(text, "v")
 
 
+@lru_cache(maxsize=64)  # remark_kinds and the evidence both ask
 def consumed(analysis: Analysis) -> frozenset[str]:
     """The kinds the speaker narrates having eaten or drunk - the opposite of a need for them.
 

@@ -195,7 +195,7 @@ class Lexicon:
             return None
         name = vocab.synset_name(synsets[0])
         lemma = unquote(iri[len(vocab.WN_SENSE):])[len(name) + 1:]
-        pos = (self._targets(synsets[0], vocab.P_POS) or (name.rsplit(".", 2)[1],))[0]
+        pos = vocab.synset_pos(name)
         rank = self._targets(iri, vocab.P_RANK)
         return Sense(name, lemma, pos, int(rank[0]) if rank else UNRANKED)
 
@@ -326,8 +326,7 @@ class SynsetView:
         return self._name
 
     def pos(self) -> str:
-        values = self._lexicon._targets(vocab.synset(self._name), vocab.P_POS)
-        return values[0] if values else self._name.rsplit(".", 2)[1]
+        return vocab.synset_pos(self._name)
 
     def lemmas(self) -> list[LemmaView]:
         senses = (self._lexicon._sense(iri) for iri in self._lexicon._subjects(vocab.P_SYNSET, vocab.synset(self._name)))

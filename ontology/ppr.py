@@ -343,6 +343,11 @@ def _read(path: Path) -> WalkGraph | None:
     a = read_array_folder(path, _ARRAYS)
     if a is None:
         return None
+    import numpy as np
+
+    # Plain ndarray views of the memory maps (no copy): numpy's memmap routes every fancy index
+    # through a Python-level hook, which cost the local push two fifths of its time.
+    a = {name: np.asarray(array) for name, array in a.items()}
     rows = CsrArrays(a["data"], a["indices"], a["indptr"], tuple(int(n) for n in a["shape"]))  # type: ignore[arg-type]
     if len(rows.shape) != 2 or not rows.consistent():
         return None

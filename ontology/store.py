@@ -492,6 +492,8 @@ class SemanticMemory:
     cache: dict[Any, Any] = field(default_factory=dict)
     rdf: rdflib.Graph | None = None
     """rdflib's view (an endpoint's, or one made on first use of :attr:`graph`)."""
+    _derived_key: str | None = field(default=None, repr=False, compare=False)
+    """:func:`htask.ontology.derived.store_key` of this store's manifest, computed on first use."""
 
     @property
     def graph(self) -> rdflib.Graph:
@@ -520,9 +522,10 @@ class SemanticMemory:
         """
         from htask.ontology import derived
 
-        key = derived.store_key(self.manifest, self.location if self.is_endpoint else None)
-        derived.register(key, self.location)
-        return derived.cache_path(folder, stem, key, format_version)
+        if self._derived_key is None:  # a hash of the manifest: once per open store, not once per lookup
+            self._derived_key = derived.store_key(self.manifest, self.location if self.is_endpoint else None)
+        derived.register(self._derived_key, self.location)
+        return derived.cache_path(folder, stem, self._derived_key, format_version)
 
 
 def _existing_build(store_dir: Path) -> Path:

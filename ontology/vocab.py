@@ -115,6 +115,15 @@ def synset_parts(iri: str) -> tuple[str, str, int]:
     return lemma, pos, int(number)
 
 
+def synset_pos(name: str) -> str:
+    """The part of speech of the synset NLTK names ``name`` (``s`` for a satellite adjective).
+
+    NLTK spells it into the name, and the build writes the store's ``pos``
+    triple from the same synset, so reading it here saves a lookup per sense.
+    """
+    return name.rsplit(".", 2)[1]
+
+
 def sense(synset_name_: str, lemma_name: str) -> str:
     """IRI of one lemma of one synset (a WordNet sense), e.g. ``cup.n.01.cup``."""
     return WN_SENSE + _local(f"{synset_name_}.{lemma_name}")

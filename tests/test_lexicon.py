@@ -62,3 +62,17 @@ def test_senses_derivations_and_hypernyms_equal_the_reader(pair) -> None:  # noq
                 assert sorted(s.name() for s in view.hyponyms()) == sorted(s.name() for s in synset.hyponyms())
                 assert sorted(lexicon.derived_synsets(sense.synset)) == sorted({
                     d.synset().name() for l in synset.lemmas() for d in l.derivationally_related_forms()})
+
+
+def test_a_synsets_name_carries_the_part_of_speech_the_store_records(wordnet_store: Path) -> None:
+    """The lexicon reads a sense's part of speech from its synset's name; the store's ``pos`` triples agree."""
+    import pyoxigraph as ox
+
+    from htask.ontology import vocab
+
+    db = store.open_local(wordnet_store).db
+    pairs = [(vocab.synset_name(q.subject.value), q.object.value)
+             for q in db.quads_for_pattern(None, ox.NamedNode(vocab.P_POS), None, None)]
+    assert len(pairs) > 100_000
+    assert {pos for _, pos in pairs} == set("nvasr")
+    assert [(name, pos) for name, pos in pairs if vocab.synset_pos(name) != pos] == []
