@@ -257,6 +257,7 @@ MODALS = frozenset({"can", "could", "may", "might", "must", "shall", "should", "
 LINKING_VERBS = frozenset({"be", "feel", "seem", "get", "look", "become", "appear", "sound", "grow", "stay",
                            "remain", "turn", "go", "keep"})
 """Verbs that link a subject to a state: the word after them ("I feel tired") is the content."""
+BE_FORMS = frozenset({"be", "am", "is", "are", "was", "were", "been", "being"})
 SUBJECT_PRONOUNS = frozenset({"i", "you", "we", "they", "he", "she"})
 OBJECT_PRONOUNS = frozenset({"me", "you", "us", "him", "her", "them"})
 DO_SUPPORT = frozenset({"do", "does", "did"})
@@ -334,6 +335,19 @@ def unstretch(words: list[str], knows: Callable[[str], bool]) -> list[str]:
     return out
 
 
+def restore_dropped_g(words: list[str], knows: Callable[[str], bool]) -> list[str]:
+    """Words typed without their final *g* back to the word meant, when only the restored spelling is one
+    ``knows`` ("starvin" -> starving, "freezin'" -> freezing); "cousin" and "Berlin" are words as typed."""
+    out: list[str] = []
+    for word in words:
+        stem = word[:-1] if word.endswith("'") else word
+        if len(stem) > 4 and stem.lower().endswith("in") and not knows(stem.lower()) and knows(stem.lower() + "g"):
+            out.append(stem + "g")
+        else:
+            out.append(word)
+    return out
+
+
 def _skip_modifiers(tokens: list[Token], j: int, step: int) -> int:
     """The first index from ``j`` (moving by ``step``) that is not an adverb or *not*."""
     while 0 <= j < len(tokens) and (tokens[j].tag.startswith("RB") or tokens[j].text.lower() in ("not", "so", "very",
@@ -364,6 +378,13 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
       is the adjective WordNet has, when it has it ("I am exhausted", "it is
       jammed"): the person names a state, not an action (a present participle
       after *be* stays the progressive verb: "we are moving");
+    * an *-ing* word after a form of *be* that the tagger took for a noun is
+      the progressive verb, when WordNet knows the verb and no compound noun
+      joins it to the next word ("I am craving tea", "they are painting the
+      house"; "it is baking soda" keeps its noun);
+    * a word tagged as a noun that WordNet knows as an adjective and not as
+      a noun is that adjective ("my voice is all croaky", "a bit nippy"):
+      a lexicon tagger calls the words it has never seen nouns;
     * a word right after a determiner or possessive that is tagged as a verb,
       or as an adjective with no noun after it, is the noun phrase's head
       noun when WordNet knows it as a noun ("a break", "the remote").
@@ -400,6 +421,13 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
                 morph.lemma(before, "v") in LINKING_VERBS and morph.is_adjective(lower):
             out[i] = Token(token.text, "JJ")
             continue
+        if token.tag.startswith("NN") and lower.endswith("ing") and before in BE_FORMS and \
+                morph.lemma(lower, "v") != lower and not (nxt is not None and morph.has(f"{lower}_{nxt.text.lower()}", "n")):
+            out[i] = Token(token.text, "VBG")  # "I am craving tea": the progressive, where a lexicon tagger says NN
+            continue
+        if token.tag in ("NN", "NNS") and not morph.has(lower, "n") and morph.has(lower, "a"):
+            out[i] = Token(token.text, "JJ")  # "all croaky": known only as an adjective
+            continue
         if i > 0 and out[i - 1].tag in ("DT", "PRP$") and token.tag.startswith("VB") and morph.has(lower, "n"):
             out[i] = Token(token.text, "NN")  # "a break", "the call": a determiner opens a noun phrase
             continue
@@ -428,7 +456,7 @@ def analyze(utterance: str, morphology: Morphology | None = None, *, grammar: bo
     morph = morphology or _default_morphology()
     words_in = tokenize(text)
     if grammar:
-        words_in = expand_contractions(expand_unmarked_contractions(unstretch(words_in, morph.knows)))
+        words_in = expand_contractions(expand_unmarked_contractions(restore_dropped_g(unstretch(words_in, morph.knows), morph.knows)))
     tokens_list = [Token(t, p) for t, p in tag(words_in)]
     if grammar:
         tokens_list = repair_tags(tokens_list, morph)

@@ -159,3 +159,20 @@ def test_stretched_words_are_read_as_the_word_meant() -> None:
     assert [w.lemma for w in analyze("sooo sleeepy").words] == ["sleepy"]  # "so" is a function word
     assert [w.lemma for w in analyze("that was goood").words] == ["good"]  # two letters before one
     assert analyze("zzzzt").tokens[0].text == "zzzzt"  # no reading WordNet knows: kept as typed
+
+
+def test_an_ing_word_after_be_is_the_progressive_verb() -> None:
+    word = next(w for w in analyze("I am craving a sandwich").words if w.text == "craving")
+    assert (word.pos, word.lemma) == ("v", "crave")
+    assert pos_of("They are painting the house")["painting"] == "v"
+    assert pos_of("It is baking soda")["baking"] != "v"  # WordNet's compound noun "baking soda" keeps its noun
+
+
+def test_a_word_known_only_as_an_adjective_is_not_a_noun() -> None:
+    assert pos_of("my voice is all croaky")["croaky"] == "a"
+    assert pos_of("the croissant is fresh")["croissant"] == "n"
+
+
+def test_a_dropped_final_g_is_restored_when_only_that_spelling_is_a_word() -> None:
+    assert [w.lemma for w in analyze("starvin over here").words][0] == "starve"
+    assert analyze("my cousin Robin").tokens[1].text == "cousin"  # words as typed stay
