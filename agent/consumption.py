@@ -13,7 +13,9 @@ ask for (:func:`htask.agent.decision.prepare`).
 A remark's *kinds* of consumption are read from its content words:
 
 * a noun whose first senses are, or are kinds of, a beverage (``drink``) or
-  other food (``eat``): *lunch*, *snack*, *cuppa*;
+  other food (``eat``): *lunch*, *snack*, *cuppa*; or the act of drinking or
+  of eating (*nibble*); or a quantity of the one kind its gloss names
+  (*drink* is first "a single serving of a beverage");
 * a verb whose first senses are, or are kinds of, ``eat.v.01`` ("take in
   solid food") or ``drink.v.01`` ("take in liquids"): *eat*, *nibble*, *sip*;
 * a word that names a drive (:mod:`htask.agent.bodily`: *hungry*,
@@ -30,7 +32,7 @@ The same words also tell when the speaker has just eaten or drunk
 need, and the decision model weighs that, as it weighs whether the remark is
 about what the proposed skill serves (:mod:`htask.agent.evidence`).
 
-Nothing here names a need or a dish: the two roots and two verbs are
+Nothing here names a need or a dish: the roots and the two verbs are
 WordNet's own division of what people consume.
 """
 
@@ -49,8 +51,12 @@ if TYPE_CHECKING:  # pragma: no cover
 
 DRINK = "drink"
 EAT = "eat"
-KIND_NOUNS = ((DRINK, "beverage.n.01"), (EAT, "food.n.01"))
-"""A noun's kind by the first root in its hypernyms, in this order: a beverage is also food, food is eaten."""
+KIND_NOUNS = ((DRINK, "beverage.n.01"), (EAT, "food.n.01"), (DRINK, "drinking.n.01"), (EAT, "eating.n.01"))
+"""A noun's kind by the first root in its hypernyms, in this order: a beverage is also food, food is eaten; the
+acts of consuming liquids and food are drinking and eating (*sip*, *nibble*)."""
+QUANTITY = "measure.n.02"
+"""WordNet's quantities ("how much there is of something"): a serving, a morsel, a helping.  Such a noun is
+about what its gloss says it is a quantity of ("a single serving of a beverage")."""
 KIND_VERBS = ((DRINK, "drink.v.01"), (EAT, "eat.v.01"))
 NOUN_DEPTH = 2
 """A noun's first senses, as :mod:`htask.agent.evidence` reads names: "bite" is a wound before it is a morsel."""
@@ -58,11 +64,34 @@ VERB_DEPTH = 3
 """A verb's first senses, as :mod:`htask.agent.bodily` reads states: *nibble* eats in its third."""
 
 
+@lru_cache(maxsize=8192)
 def synset_kind(name: str) -> str | None:
-    """The kind of consumption a noun or verb synset is (``drink``, ``eat``), or None."""
+    """The kind of consumption a noun or verb synset is (``drink``, ``eat``), or None.
+
+    A quantity (:data:`QUANTITY`) is of the one kind its gloss's nouns name:
+    *drink* is first "a single serving of a beverage", *bite* "a small amount
+    of solid food"; "a quantity of food or drink" is of neither alone.
+    """
     closure = hypernym_closure(name)
     roots = KIND_NOUNS if ".n." in name else KIND_VERBS
-    return next((kind for kind, root in roots if root in closure), None)
+    kind = next((kind for kind, root in roots if root in closure), None)
+    if kind is None and QUANTITY in closure:
+        kinds = _quantity_kinds(name)
+        kind = next(iter(kinds)) if len(kinds) == 1 else None
+    return kind
+
+
+def _quantity_kinds(name: str) -> set[str]:
+    """The kinds of the first noun sense of each word of the synset's gloss (roots only: no gloss of a gloss)."""
+    from htask.ontology.lexicon import wordnet
+
+    kinds: set[str] = set()
+    for word in wordnet().synset(name).definition().replace(";", " ").replace(",", " ").split():
+        senses = first_senses(word, "n", 1) if word.isalpha() else []
+        if senses:
+            closure = hypernym_closure(senses[0])
+            kinds.update(next(([kind] for kind, root in KIND_NOUNS if root in closure), []))
+    return kinds
 
 
 def _first_kinds(word: str, pos: str, depth: int) -> set[str]:

@@ -20,6 +20,10 @@ from htask.ontology.wordnet_source import open_wordnet
     ("devour", "v", {EAT}),
     ("famished", "a", {EAT}),  # "extremely hungry"; hunger is "a physiological need for food"
     ("thirsty", "a", {DRINK}),  # thirst is "a physiological need to drink"
+    ("drink", "n", {DRINK}),  # first "a single serving of a beverage": a quantity, of what its gloss names
+    ("bite", "n", {EAT}),  # a wound first, then "a small amount of solid food"
+    ("nibble", "n", {EAT}),  # "gentle biting", a kind of eating
+    ("cup", "n", set()),  # a container, then "the quantity a cup will hold": of nothing its gloss names
     ("chilly", "a", set()),  # a sensation, but of nothing to eat or drink
     ("stapler", "n", set()),
 ])
@@ -29,7 +33,10 @@ def test_word_kinds(lemma: str, pos: str, kinds: set[str]) -> None:
 
 def test_the_roots_are_wordnets_division_of_what_is_consumed() -> None:
     wn = open_wordnet()
-    assert "drinking" in wn.synset(dict(KIND_NOUNS)[DRINK]).definition()
+    roots = {kind: [root for k, root in KIND_NOUNS if k == kind] for kind in (DRINK, EAT)}
+    assert "drinking" in wn.synset(roots[DRINK][0]).definition()  # a beverage: "any liquid suitable for drinking"
+    assert "consuming liquids" in wn.synset(roots[DRINK][1]).definition()  # the act of drinking
+    assert "consuming food" in wn.synset(roots[EAT][1]).definition()  # the act of eating
     assert "liquids" in wn.synset(dict(KIND_VERBS)[DRINK]).definition()
     assert "solid food" in wn.synset(dict(KIND_VERBS)[EAT]).definition()
 
