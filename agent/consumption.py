@@ -53,10 +53,12 @@ DRINK = "drink"
 EAT = "eat"
 KIND_NOUNS = ((DRINK, "beverage.n.01"), (EAT, "food.n.01"), (DRINK, "drinking.n.01"), (EAT, "eating.n.01"))
 """A noun's kind by the first root in its hypernyms, in this order: a beverage is also food, food is eaten; the
-acts of consuming liquids and food are drinking and eating (*sip*, *nibble*)."""
-QUANTITY = "measure.n.02"
-"""WordNet's quantities ("how much there is of something"): a serving, a morsel, a helping.  Such a noun is
-about what its gloss says it is a quantity of ("a single serving of a beverage")."""
+acts of consuming liquids and food are drinking and eating (*nibble*)."""
+GLOSSED = ("measure.n.02", "consumption.n.01")
+"""WordNet's quantities ("how much there is of something": a serving, a morsel) and its acts of consuming
+(a sip): such a noun is about what its gloss says it is of ("a single serving of a beverage", "a small drink")."""
+GLOSS_DEPTH = 2
+"""How many glosses deep a quantity is read: a sip is "a small drink", a drink "a single serving of a beverage"."""
 KIND_VERBS = ((DRINK, "drink.v.01"), (EAT, "eat.v.01"))
 NOUN_DEPTH = 2
 """A noun's first senses, as :mod:`htask.agent.evidence` reads names: "bite" is a wound before it is a morsel."""
@@ -64,33 +66,41 @@ VERB_DEPTH = 3
 """A verb's first senses, as :mod:`htask.agent.bodily` reads states: *nibble* eats in its third."""
 
 
-@lru_cache(maxsize=8192)
 def synset_kind(name: str) -> str | None:
     """The kind of consumption a noun or verb synset is (``drink``, ``eat``), or None.
 
-    A quantity (:data:`QUANTITY`) is of the one kind its gloss's nouns name:
-    *drink* is first "a single serving of a beverage", *bite* "a small amount
-    of solid food"; "a quantity of food or drink" is of neither alone.
+    A quantity or an act of consuming (:data:`GLOSSED`) is of the one kind its
+    gloss's nouns name: *drink* is first "a single serving of a beverage",
+    *bite* "a small amount of solid food", *sip* "a small drink"; "a quantity
+    of food or drink" is of neither alone.
     """
+    return _kind(name, GLOSS_DEPTH)
+
+
+@lru_cache(maxsize=8192)
+def _kind(name: str, depth: int) -> str | None:
     closure = hypernym_closure(name)
     roots = KIND_NOUNS if ".n." in name else KIND_VERBS
     kind = next((kind for kind, root in roots if root in closure), None)
-    if kind is None and QUANTITY in closure:
-        kinds = _quantity_kinds(name)
-        kind = next(iter(kinds)) if len(kinds) == 1 else None
+    if kind is None and depth > 0 and any(root in closure for root in GLOSSED):
+        # The gloss's own words first ("a single serving of a beverage"), their glosses only when those name no kind.
+        for level in range(depth):
+            kinds = _gloss_noun_kinds(name, level)
+            if kinds:
+                return next(iter(kinds)) if len(kinds) == 1 else None
     return kind
 
 
-def _quantity_kinds(name: str) -> set[str]:
-    """The kinds of the first noun sense of each word of the synset's gloss (roots only: no gloss of a gloss)."""
+def _gloss_noun_kinds(name: str, depth: int) -> set[str]:
+    """The kinds of the first noun sense of each word of the synset's gloss, reading ``depth`` glosses further."""
     from htask.ontology.lexicon import wordnet
 
     kinds: set[str] = set()
     for word in wordnet().synset(name).definition().replace(";", " ").replace(",", " ").split():
         senses = first_senses(word, "n", 1) if word.isalpha() else []
-        if senses:
-            closure = hypernym_closure(senses[0])
-            kinds.update(next(([kind] for kind, root in KIND_NOUNS if root in closure), []))
+        kind = _kind(senses[0], depth) if senses else None
+        if kind is not None:
+            kinds.add(kind)
     return kinds
 
 

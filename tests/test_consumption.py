@@ -23,6 +23,8 @@ from htask.ontology.wordnet_source import open_wordnet
     ("drink", "n", {DRINK}),  # first "a single serving of a beverage": a quantity, of what its gloss names
     ("bite", "n", {EAT}),  # a wound first, then "a small amount of solid food"
     ("nibble", "n", {EAT}),  # "gentle biting", a kind of eating
+    ("sip", "n", {DRINK}),  # "a small drink", two glosses deep
+    ("helping", "n", {EAT}),  # "an individual quantity of food or drink": food is a root, drink only a quantity
     ("cup", "n", set()),  # a container, then "the quantity a cup will hold": of nothing its gloss names
     ("chilly", "a", set()),  # a sensation, but of nothing to eat or drink
     ("stapler", "n", set()),
