@@ -124,8 +124,12 @@ def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
     return past, first_person, conditional
 
 
-FUTURE_WORDS = frozenset({"will", "shall", "tomorrow", "tonight", "later", "next", "soon"})
+FUTURE_AUXILIARIES = frozenset({"will", "shall"})
+FUTURE_WORDS = FUTURE_AUXILIARIES | {"tomorrow", "tonight", "later", "next", "soon"}
 """The auxiliaries of the future and the deictic words for a time to come."""
+CONSEQUENCE_WORDS = frozenset({"or", "otherwise", "else"})
+"""Conjunctions after which a future says what will follow if nothing is done ("... or I'll pass out")."""
+INVERTED_SUBJECTS = frozenset({"i", "you", "we", "they", "he", "she", "it"})
 
 
 APPRAISING = frozenset({"sound", "sounds"})
@@ -152,10 +156,19 @@ def speaks_of_future(analysis: Analysis) -> bool:
     """
     tokens = analysis.tokens
     words = [t.text.lower() for t in tokens]
-    if any(w in FUTURE_WORDS for w in words):
+    if any(w in FUTURE_WORDS and not (w in FUTURE_AUXILIARIES and not _plans(words, i)) for i, w in enumerate(words)):
         return True
     return any(words[i] == "going" and words[i + 1] == "to" and _may_be_verb(tokens[i + 2])
                for i in range(len(words) - 2))
+
+
+def _plans(words: list[str], i: int) -> bool:
+    """Whether the auxiliary *will*/*shall* at ``i`` states a plan.  Not when it is negated (a state that
+    persists: "a cough that won't go away"), when it says what follows if nothing is done ("or I'll pass
+    out"), or when its subject follows it (a tag or a question: "Let's have tea, shall we?")."""
+    after = words[i + 1] if i + 1 < len(words) else None
+    before = [w for w in words[max(0, i - 2):i]]
+    return after != "not" and after not in INVERTED_SUBJECTS and not any(w in CONSEQUENCE_WORDS for w in before)
 
 
 def _may_be_verb(token: Token) -> bool:

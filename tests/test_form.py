@@ -97,6 +97,11 @@ def test_a_question_asks_for_a_thing_or_about_it(text: str, asks: bool) -> None:
     ("I'll phone her later", True),
     ("The fence is painted", False),
     ("I am going home", False),  # going, but not "going to" before a verb
+    ("We will paint the fence", True),
+    ("This rash won't go away", False),  # a negated will: a state that persists, no plan
+    ("Open the window or I'll faint", False),  # what follows if nothing is done
+    ("Let's paint the fence, shall we?", False),  # a tag: the subject follows the auxiliary
+    ("Will you phone her?", False),  # a question about now
 ])
 def test_the_future_is_read_from_closed_class_words(text: str, future: bool) -> None:
     assert remark_form(analyze(text)).future is future
