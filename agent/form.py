@@ -14,7 +14,7 @@ thing or a need.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
@@ -213,7 +213,8 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     """
     tokens = analysis.tokens
     words = _words(analysis)
-    negated = any(w in NEGATORS for w in words)
+    tagged = tag_question_tokens(tokens)
+    negated = any(t.text.lower() in NEGATORS for i, t in enumerate(tokens) if i not in tagged)
     if not words:
         return Form("narration", negated), None
     if all(w in FORMULAS for w in words):
@@ -254,6 +255,28 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         # "Not hungry, thanks." and "So cold." leave out "I am": an adjective with no verb at all is a feeling too.
         return Form("feeling", negated), None
     return Form("narration", negated), None
+
+
+TAG_AUXILIARIES = frozenset({"is", "are", "was", "were", "has", "have", "had", "do", "does", "did", "will", "would",
+                             "can", "could", "shall", "should"})
+
+
+def tag_question_tokens(tokens: Sequence[Token]) -> set[int]:
+    """The token indexes of each tag question: a comma, an auxiliary, perhaps *not*, a pronoun and a question mark
+    ("lovely, hasn't it?").  The tag asks the listener to agree; its negation denies nothing."""
+    out: set[int] = set()
+    for q, token in enumerate(tokens):
+        if token.text != "?" or q < 3:
+            continue
+        j = q - 1
+        if tokens[j].text.lower() not in INVERTED_SUBJECTS | {"there"}:
+            continue
+        j -= 1
+        if tokens[j].text.lower() == "not":
+            j -= 1
+        if j >= 1 and tokens[j].text.lower() in TAG_AUXILIARIES and tokens[j - 1].text == ",":
+            out.update(range(j, q + 1))
+    return out
 
 
 def _verb_tokens(analysis: Analysis) -> dict[int, str]:

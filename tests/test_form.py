@@ -115,3 +115,13 @@ def test_the_future_is_read_from_closed_class_words(text: str, future: bool) -> 
 ])
 def test_an_appraisal_welcomes_what_it_names(text: str, appraises_it: bool) -> None:
     assert appraises(analyze(text)) is appraises_it
+
+
+@pytest.mark.parametrize("text,negated", [
+    ("The garden looks lovely, doesn't it?", False),  # the tag asks for agreement and denies nothing
+    ("The garden is not lovely, is it?", True),
+    ("It's bitter in here, isn't it? I'm shivering.", False),
+    ("The garden doesn't look lovely", True),
+])
+def test_a_tag_questions_negation_denies_nothing(text: str, negated: bool) -> None:
+    assert remark_form(analyze(text)).negated is negated
