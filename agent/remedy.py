@@ -3,8 +3,10 @@
 "It's snowing outside" names no need and nothing on the table, yet ConceptNet
 says snow is cold and tea is hot, and WordNet says hot is the opposite of
 cold: tea would remedy what the remark is about.  A remark's properties are
-its content words themselves, read as adjectives, and what ConceptNet says
-they are like (:mod:`htask.ontology.properties`); a skill's are what
+its content words themselves, read as adjectives, what ConceptNet says
+they are like (:mod:`htask.ontology.properties`), and the words of an
+adjective's own WordNet gloss (*frozen* is "affected by freezing or by long
+and severe cold"); a skill's are what
 ConceptNet says its id's concept is like.  Each property word is read as its
 first WordNet adjective sense, a satellite by its head (*icy* -> *cold*), and
 the remark's heads are opposed by WordNet's antonymy.  A noun for a time
@@ -62,6 +64,20 @@ def _names_a_time(lemma: str, pos: str) -> bool:
     return pos == "n" and any(is_kind_of(lemma, "n", 1, root) for root in TIME_ROOTS)
 
 
+@lru_cache(maxsize=4096)
+def _gloss_words(lemma: str, pos: str) -> tuple[str, ...]:
+    """The words of an adjective's first sense's gloss: *frozen* is "affected by ... long and severe cold"."""
+    from htask.ontology.lexicon import wordnet
+
+    if pos != "a":
+        return ()
+    senses = first_senses(lemma, "a", 1)
+    if not senses:
+        return ()
+    text = wordnet().synset(senses[0]).definition().replace(";", " ").replace(",", " ")
+    return tuple(w.lower() for w in text.split() if w.isalpha())
+
+
 def _heads(words: Iterable[str]) -> set[str]:
     return {h for w in words for h in adjective_heads(w)}
 
@@ -95,5 +111,5 @@ def remedies(understanding: Understanding, skill: str | None) -> bool:
     if not wanted:
         return False
     said = {w for word in understanding.analysis.words if not _names_a_time(word.lemma, word.pos)
-            for w in (word.lemma, *understanding.properties.get(word.lemma, ()))}
+            for w in (word.lemma, *understanding.properties.get(word.lemma, ()), *_gloss_words(word.lemma, word.pos))}
     return any(adjective_heads(w) & wanted for w in said & candidates)

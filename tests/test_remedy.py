@@ -46,3 +46,18 @@ def test_a_word_for_a_time_says_when_not_what(request) -> None:
     assert "cold" in concept_properties(memory, "today")
     u = understand("The library closed early today", resolve_scene("table-1"), memory, uses=skill_uses(load_builtin_recipes()))
     assert not remedies(u, "tea")
+
+
+def test_an_adjectives_own_gloss_says_what_it_is_like() -> None:
+    from htask.agent.remedy import _gloss_words
+
+    # frozen.a.01: "turned into ice; affected by freezing or by long and severe cold"
+    assert "cold" in _gloss_words("frozen", "a")
+    assert _gloss_words("frozen", "n") == ()  # only adjectives are read by their gloss
+
+
+@pytest.mark.slow
+def test_tea_remedies_being_frozen_through_the_adjectives_gloss(request) -> None:
+    memory = open_memory(store_location(request, "conceptnet"))
+    u = understand("Honestly, we are frozen", resolve_scene("table-1"), memory, uses=skill_uses(load_builtin_recipes()))
+    assert remedies(u, "tea") and not remedies(u, "sandwich")
