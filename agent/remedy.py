@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING
 from htask.agent.senses import first_senses, is_kind_of
 
 if TYPE_CHECKING:  # pragma: no cover
+    from htask.ontology.analysis import Analysis
     from htask.ontology.pipeline import Understanding
 
 
@@ -110,6 +111,21 @@ def remedies(understanding: Understanding, skill: str | None) -> bool:
     wanted, candidates = _remedied(understanding.properties.get(skill, frozenset()))
     if not wanted:
         return False
-    said = {w for word in understanding.analysis.words if not _names_a_time(word.lemma, word.pos)
+    analysis = understanding.analysis
+    said = {w for word, at in zip(analysis.words, analysis.word_positions())
+            if not _names_a_time(word.lemma, word.pos) and not _describes_a_consumable(analysis, word.pos, at)
             for w in (word.lemma, *understanding.properties.get(word.lemma, ()), *_gloss_words(word.lemma, word.pos))}
     return any(adjective_heads(w) & wanted for w in said & candidates)
+
+
+def _describes_a_consumable(analysis: Analysis, pos: str, at: int | None) -> bool:
+    """Whether the adjective at token ``at`` stands right before a food or a drink: "cold drinks" says what the
+    drinks are like, not what the speaker needs."""
+    from htask.agent.consumption import word_kinds
+    from htask.ontology.analysis import Morphology
+
+    tokens = analysis.tokens
+    if pos != "a" or at is None or at + 1 >= len(tokens) or not tokens[at + 1].tag.startswith("NN"):
+        return False
+    noun = tokens[at + 1].text.lower()
+    return bool(word_kinds(Morphology().lemma(noun, "n"), "n"))

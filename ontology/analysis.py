@@ -348,6 +348,24 @@ def restore_dropped_g(words: list[str], knows: Callable[[str], bool]) -> list[st
     return out
 
 
+SENTENCE_ENDS = frozenset({".", "!", "?"})
+
+
+def retag_sentence_starts(tokens: list[Token], tag: Callable[[list[str]], list[tuple[str, str]]],
+                          knows: Callable[[str], bool]) -> list[Token]:
+    """A capitalised first word of a sentence that the tagger took for a proper noun, tagged as it would be in
+    lower case, when ``knows`` has it so: a lexicon tagger reads the capital alone ("Cold drinks ...": NNP).
+    The tokens keep the words as typed; other tags stay the tagger's."""
+    starts = [i for i, t in enumerate(tokens)
+              if (i == 0 or tokens[i - 1].text in SENTENCE_ENDS) and t.tag == "NNP" and t.text[:1].isupper()
+              and t.text[1:].islower() and knows(t.text.lower())]
+    if not starts:
+        return tokens
+    lowered = [t.text.lower() if i in starts else t.text for i, t in enumerate(tokens)]
+    tags = [p for _, p in tag(lowered)]
+    return [Token(t.text, tags[i]) if i in starts else t for i, t in enumerate(tokens)]
+
+
 def _skip_modifiers(tokens: list[Token], j: int, step: int) -> int:
     """The first index from ``j`` (moving by ``step``) that is not an adverb or *not*."""
     while 0 <= j < len(tokens) and (tokens[j].tag.startswith("RB") or tokens[j].text.lower() in ("not", "so", "very",
@@ -382,6 +400,8 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
       the progressive verb, when WordNet knows the verb and no compound noun
       joins it to the next word ("I am craving tea", "they are painting the
       house"; "it is baking soda" keeps its noun);
+    * (before these, :func:`retag_sentence_starts`: a capitalised sentence
+      start that the tagger called a proper noun is tagged as in lower case);
     * a word tagged as a noun that WordNet knows as an adjective and not as
       a noun is that adjective ("my voice is all croaky", "a bit nippy"):
       a lexicon tagger calls the words it has never seen nouns;
@@ -459,7 +479,7 @@ def analyze(utterance: str, morphology: Morphology | None = None, *, grammar: bo
         words_in = expand_contractions(expand_unmarked_contractions(restore_dropped_g(unstretch(words_in, morph.knows), morph.knows)))
     tokens_list = [Token(t, p) for t, p in tag(words_in)]
     if grammar:
-        tokens_list = repair_tags(tokens_list, morph)
+        tokens_list = repair_tags(retag_sentence_starts(tokens_list, tag, morph.knows), morph)
     tokens = tuple(tokens_list)
     words: list[ContentWord] = []
     for i, token in enumerate(tokens):

@@ -176,3 +176,8 @@ def test_a_word_known_only_as_an_adjective_is_not_a_noun() -> None:
 def test_a_dropped_final_g_is_restored_when_only_that_spelling_is_a_word() -> None:
     assert [w.lemma for w in analyze("starvin over here").words][0] == "starve"
     assert analyze("my cousin Robin").tokens[1].text == "cousin"  # words as typed stay
+
+
+def test_a_capitalised_sentence_start_is_tagged_as_the_word_not_a_name() -> None:
+    assert pos_of("Cold soup gives me a headache")["cold"] == "a"  # the lexicon tagger said NNP for "Cold"
+    assert analyze("Cold soup gives me a headache").tokens[0].text == "Cold"  # tokens keep the words as typed

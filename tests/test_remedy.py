@@ -61,3 +61,11 @@ def test_tea_remedies_being_frozen_through_the_adjectives_gloss(request) -> None
     memory = open_memory(store_location(request, "conceptnet"))
     u = understand("Honestly, we are frozen", resolve_scene("table-1"), memory, uses=skill_uses(load_builtin_recipes()))
     assert remedies(u, "tea") and not remedies(u, "sandwich")
+
+
+@pytest.mark.slow
+def test_an_adjective_before_a_food_or_drink_describes_it_not_the_speaker(request) -> None:
+    memory = open_memory(store_location(request, "conceptnet"))
+    uses, scene = skill_uses(load_builtin_recipes()), resolve_scene("table-1")
+    assert not remedies(understand("They sell cold lemonade at the fair", scene, memory, uses=uses), "tea")
+    assert remedies(understand("They stood in the cold wind at the fair", scene, memory, uses=uses), "tea")
