@@ -155,6 +155,7 @@ class Lexicon:
         self._index = SortedIndex(self._folder)
         self._senses: dict[str, tuple[Sense, ...]] = {}
         self._objects: dict[tuple[str, str], tuple[str, ...]] = {}
+        self._iris: dict[str, tuple[str, ...]] = {}
 
     # ------------------------------------------------------------------ raw access
 
@@ -189,24 +190,36 @@ class Lexicon:
     # ------------------------------------------------------------------ senses
 
     def _sense(self, iri: str) -> Sense | None:
-        """The sense a sense IRI names, with its synset's part of speech and its rank."""
-        synsets = self._targets(iri, vocab.P_SYNSET)
-        if not synsets:
-            return None
-        name = vocab.synset_name(synsets[0])
-        lemma = unquote(iri[len(vocab.WN_SENSE):])[len(name) + 1:]
-        pos = vocab.synset_pos(name)
+        """The sense a sense IRI names, with its synset's part of speech and its rank.
+
+        The IRI spells the synset's name and the lemma (:func:`vocab.sense_parts`), so
+        only the rank is looked up; an IRI of another shape is read through its triples.
+        """
+        parts = vocab.sense_parts(iri)
+        if parts is None:
+            synsets = self._targets(iri, vocab.P_SYNSET)
+            if not synsets:
+                return None
+            name = vocab.synset_name(synsets[0])
+            parts = (name, unquote(iri[len(vocab.WN_SENSE):])[len(name) + 1:])
+        name, lemma = parts
         rank = self._targets(iri, vocab.P_RANK)
-        return Sense(name, lemma, pos, int(rank[0]) if rank else UNRANKED)
+        return Sense(name, lemma, vocab.synset_pos(name), int(rank[0]) if rank else UNRANKED)
+
+    def _sense_iris(self, key: str) -> tuple[str, ...]:
+        """The sense IRIs of the normalised word ``key`` (word nodes are shared with ConceptNet's concepts)."""
+        found = self._iris.get(key)
+        if found is None:
+            found = self._iris[key] = tuple(iri for iri in self._subjects(vocab.P_WORD, vocab.word(key))
+                                            if iri.startswith(vocab.WN_SENSE))
+        return found
 
     def all_senses(self, word: str) -> tuple[Sense, ...]:
         """Every WordNet sense of ``word`` (any part of speech), by part of speech then rank."""
         key = vocab.normalise_word(word)
         found = self._senses.get(key)
         if found is None:
-            # Word nodes are shared with ConceptNet's concepts: only sense nodes count.
-            senses = [self._sense(iri) for iri in self._subjects(vocab.P_WORD, vocab.word(key))
-                      if iri.startswith(vocab.WN_SENSE)]
+            senses = [self._sense(iri) for iri in self._sense_iris(key)]
             found = tuple(sorted((s for s in senses if s is not None),
                                  key=lambda s: ("a" if s.pos == "s" else s.pos, s.rank, s.synset)))
             self._senses[key] = found
@@ -239,7 +252,18 @@ class Lexicon:
         return list(dict.fromkeys(names))
 
     def is_lemma(self, word: str, pos: str) -> bool:
-        return bool(self.senses(word, pos))
+        """Whether ``word`` has a sense in ``pos``: read from the sense IRIs alone (morphy asks this of every
+        candidate form, and most are no word at all)."""
+        key = vocab.normalise_word(word)
+        if key in self._senses:
+            return bool(self.senses(word, pos))
+        for iri in self._sense_iris(key):
+            parts = vocab.sense_parts(iri)
+            if parts is None:
+                return bool(self.senses(word, pos))
+            if _pos_matches(vocab.synset_pos(parts[0]), pos):
+                return True
+        return False
 
     # ------------------------------------------------------------------ morphology
 

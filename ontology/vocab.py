@@ -115,6 +115,22 @@ def synset_parts(iri: str) -> tuple[str, str, int]:
     return lemma, pos, int(number)
 
 
+_SENSE_PARTS = re.compile(r"^(.*?\.[nvasr]\.\d{2})\.(.*)$", re.S)
+
+
+def sense_parts(iri: str) -> tuple[str, str] | None:
+    """(synset name, lemma) of a sense IRI (inverse of :func:`sense`); None for an IRI of another shape.
+
+    The synset's name ends in its part of speech and a two-digit number, so the
+    first such ending splits it from the lemma (all 206,978 senses of WordNet 3.0
+    split so, as ``tests/test_lexicon.py`` checks against the store's triples).
+    """
+    if not iri.startswith(WN_SENSE):
+        return None
+    found = _SENSE_PARTS.match(unquote(iri[len(WN_SENSE):]))
+    return (found.group(1), found.group(2)) if found else None
+
+
 def synset_pos(name: str) -> str:
     """The part of speech of the synset NLTK names ``name`` (``s`` for a satellite adjective).
 

@@ -76,3 +76,19 @@ def test_a_synsets_name_carries_the_part_of_speech_the_store_records(wordnet_sto
     assert len(pairs) > 100_000
     assert {pos for _, pos in pairs} == set("nvasr")
     assert [(name, pos) for name, pos in pairs if vocab.synset_pos(name) != pos] == []
+
+
+def test_every_sense_iri_spells_its_synset_and_lemma(wordnet_store: Path) -> None:
+    """The lexicon reads a sense's synset and lemma from its IRI; the store's ``synset`` triples agree."""
+    import pyoxigraph as ox
+
+    from htask.ontology import vocab
+
+    db = store.open_local(wordnet_store).db
+    pairs = [(q.subject.value, vocab.synset_name(q.object.value))
+             for q in db.quads_for_pattern(None, ox.NamedNode(vocab.P_SYNSET), None, None)
+             if q.subject.value.startswith(vocab.WN_SENSE)]
+    assert len(pairs) > 200_000
+    assert [(iri, name) for iri, name in pairs if (vocab.sense_parts(iri) or ("",))[0] != name] == []
+    assert vocab.sense_parts(vocab.sense("st._john's_wort.n.01", "St._John's_wort")) == (
+        "st._john's_wort.n.01", "St._John's_wort")
