@@ -44,7 +44,7 @@ from typing import TYPE_CHECKING
 
 from htask.agent.bodily import bodily_synsets, state_synsets
 from htask.agent.denial import NEGATORS, clauses, in_negation_scope
-from htask.agent.senses import first_senses, hypernym_closure
+from htask.agent.senses import first_senses, gloss_words, hypernym_closure
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis, Token
@@ -93,11 +93,9 @@ def _kind(name: str, depth: int) -> str | None:
 
 def _gloss_noun_kinds(name: str, depth: int) -> set[str]:
     """The kinds of the first noun sense of each word of the synset's gloss, reading ``depth`` glosses further."""
-    from htask.ontology.lexicon import wordnet
-
     kinds: set[str] = set()
-    for word in wordnet().synset(name).definition().replace(";", " ").replace(",", " ").split():
-        senses = first_senses(word, "n", 1) if word.isalpha() else []
+    for word in gloss_words(name):
+        senses = first_senses(word, "n", 1)
         kind = _kind(senses[0], depth) if senses else None
         if kind is not None:
             kinds.add(kind)
@@ -112,10 +110,7 @@ def _first_kinds(word: str, pos: str, depth: int) -> set[str]:
 @lru_cache(maxsize=1024)
 def _gloss_kinds(name: str) -> frozenset[str]:
     """The kinds a drive's gloss names: each gloss word read by its first noun and first verb sense."""
-    from htask.ontology.lexicon import wordnet
-
-    words = wordnet().synset(name).definition().replace(";", " ").replace(",", " ").split()
-    return frozenset(k for w in words if w.isalpha() for k in _first_kinds(w, "n", 1) | _first_kinds(w, "v", 1))
+    return frozenset(k for w in gloss_words(name) for k in _first_kinds(w, "n", 1) | _first_kinds(w, "v", 1))
 
 
 @lru_cache(maxsize=8192)

@@ -27,7 +27,7 @@ from collections.abc import Iterable
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
-from htask.agent.senses import first_senses, is_kind_of
+from htask.agent.senses import first_senses, gloss_words, is_kind_of
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis
@@ -68,15 +68,10 @@ def _names_a_time(lemma: str, pos: str) -> bool:
 @lru_cache(maxsize=4096)
 def _gloss_words(lemma: str, pos: str) -> tuple[str, ...]:
     """The words of an adjective's first sense's gloss: *frozen* is "affected by ... long and severe cold"."""
-    from htask.ontology.lexicon import wordnet
-
     if pos != "a":
         return ()
     senses = first_senses(lemma, "a", 1)
-    if not senses:
-        return ()
-    text = wordnet().synset(senses[0]).definition().replace(";", " ").replace(",", " ")
-    return tuple(w.lower() for w in text.split() if w.isalpha())
+    return gloss_words(senses[0]) if senses else ()
 
 
 def _heads(words: Iterable[str]) -> set[str]:

@@ -1,4 +1,4 @@
-"""WordNet's hypernym closures, read once per synset: what a sense is, and every kind it is a kind of.
+"""WordNet's hypernym closures and glosses, read once per synset: what a sense is, and what it says it is.
 
 The decision's WordNet features (:mod:`htask.agent.bodily`,
 :mod:`htask.agent.consumption`) ask the same question of many words - is
@@ -31,3 +31,15 @@ def first_senses(lemma: str, pos: str, depth: int) -> tuple[str, ...]:
 def is_kind_of(lemma: str, pos: str, depth: int, root: str) -> bool:
     """Whether one of the word's first ``depth`` senses is ``root`` or a kind of it."""
     return any(root in hypernym_closure(s) for s in first_senses(lemma, pos, depth))
+
+
+@lru_cache(maxsize=16384)
+def gloss_words(name: str) -> tuple[str, ...]:
+    """The content words of the synset's gloss, lower-cased, in order: its alphabetic words that are no
+    closed-class word ("a single serving of a beverage" -> single, serving, beverage).  The closed-class
+    words say nothing of what the sense is, and each would cost a lookup of all its senses."""
+    from htask.ontology.analysis import FUNCTION_WORDS
+    from htask.ontology.lexicon import wordnet
+
+    text = wordnet().synset(name).definition().replace(";", " ").replace(",", " ")
+    return tuple(w for w in (t.lower() for t in text.split()) if w.isalpha() and w not in FUNCTION_WORDS)
