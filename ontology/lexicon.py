@@ -195,6 +195,15 @@ class Lexicon:
         The IRI spells the synset's name and the lemma (:func:`vocab.sense_parts`), so
         only the rank is looked up; an IRI of another shape is read through its triples.
         """
+        parts = self._synset_and_lemma(iri)
+        if parts is None:
+            return None
+        name, lemma = parts
+        rank = self._targets(iri, vocab.P_RANK)
+        return Sense(name, lemma, vocab.synset_pos(name), int(rank[0]) if rank else UNRANKED)
+
+    def _synset_and_lemma(self, iri: str) -> tuple[str, str] | None:
+        """(synset name, lemma) of a sense IRI: spelled in the IRI, else read from its triples; None if neither."""
         parts = vocab.sense_parts(iri)
         if parts is None:
             synsets = self._targets(iri, vocab.P_SYNSET)
@@ -202,9 +211,7 @@ class Lexicon:
                 return None
             name = vocab.synset_name(synsets[0])
             parts = (name, unquote(iri[len(vocab.WN_SENSE):])[len(name) + 1:])
-        name, lemma = parts
-        rank = self._targets(iri, vocab.P_RANK)
-        return Sense(name, lemma, vocab.synset_pos(name), int(rank[0]) if rank else UNRANKED)
+        return parts
 
     def _sense_iris(self, key: str) -> tuple[str, ...]:
         """The sense IRIs of the normalised word ``key`` (word nodes are shared with ConceptNet's concepts)."""
@@ -287,8 +294,8 @@ class Lexicon:
 
     def lemma_names(self, synset: str) -> list[str]:
         """The lemmas of a synset, as WordNet spells them."""
-        senses = (self._sense(iri) for iri in self._subjects(vocab.P_SYNSET, vocab.synset(synset)))
-        return sorted(s.lemma for s in senses if s is not None)
+        names = (self._synset_and_lemma(iri) for iri in self._subjects(vocab.P_SYNSET, vocab.synset(synset)))
+        return sorted(n[1] for n in names if n is not None)
 
     def derived(self, sense: Sense) -> list[Sense]:
         """The senses WordNet marks as derivationally related to ``sense``."""
@@ -309,9 +316,9 @@ class Lexicon:
         out: list[str] = []
         for iri in self._subjects(vocab.P_SYNSET, vocab.synset(synset)):
             for target in self._targets(iri, vocab.wordnet_relation("derivation")):
-                found = self._targets(target, vocab.P_SYNSET)
-                if found:
-                    out.append(vocab.synset_name(found[0]))
+                found = self._synset_and_lemma(target)
+                if found is not None:
+                    out.append(found[0])
         return tuple(dict.fromkeys(out))
 
     def hypernym_closure(self, synset: str, *, instances: bool = True) -> frozenset[str]:
