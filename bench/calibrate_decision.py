@@ -17,8 +17,12 @@ The procedure (docs/decision.md), rerunnable and seeded:
    from ``offer_at``) are the pair on a grid that minimises the total of
    :data:`COSTS` over all of them (one seed's folds alone moved ``act_at`` by
    up to 0.1: the thresholds fitted the folds' luck);
+   ... among the pairs whose ``act_at`` keeps the refitted model's starts on
+   the calibration null (:func:`bench.null.calibration_null`: WordNet example
+   sentences, none of them in the evaluation's null) within
+   :data:`NULL_BUDGET`;
 4. the weights are refitted on all rows and written with the thresholds,
-   the costs, the sample sizes and the store's key.
+   the costs, the sample sizes, the null's starts and the store's key.
 
 The held-out third is never read here.
 """
@@ -43,6 +47,9 @@ FOLDS = 5
 SEEDS = (11, 1, 2, 3, 4, 5, 6, 7)
 """Fold assignments the cross-validation averages over (11 alone until round 4)."""
 GRID = tuple(round(0.02 * i, 2) for i in range(5, 50))
+NULL_BUDGET = 0.015
+"""The most starts the act threshold may allow on the calibration null: half of issue 11's 3% on the
+evaluation's null, as a margin for the sampling error of 1,000 sentences (about 0.4 points at 1.5%)."""
 COSTS = {
     "act": {"right": 0.0, "wrong": 10.0, "none": 10.0},
     "offer": {"right": 1.0, "wrong": 2.0, "none": 2.0},
@@ -146,10 +153,11 @@ def outcome(p: float, act_at: float, offer_at: float) -> str:
     return "act" if p >= act_at else "offer" if p >= offer_at else "ask"
 
 
-def best_thresholds(rows: Sequence[Row], probs: Sequence[float]) -> tuple[float, float, float]:
-    """(act_at, offer_at, total cost): the grid pair with the lowest cost (ties: the higher thresholds)."""
+def best_thresholds(rows: Sequence[Row], probs: Sequence[float], lowest_act_at: float = 0.0) -> tuple[float, float, float]:
+    """(act_at, offer_at, total cost): the grid pair with the lowest cost (ties: the higher thresholds), with
+    ``act_at`` at least ``lowest_act_at``."""
     best = None
-    for act_at in GRID + (1.01,):
+    for act_at in tuple(a for a in GRID if a >= lowest_act_at) + (1.01,):
         for offer_at in GRID:
             if offer_at > act_at:
                 continue
@@ -173,9 +181,11 @@ def calibrate(memory: Any) -> dict[str, Any]:
     penalty = min(PENALTIES, key=lambda pen: (losses[pen], -pen))
     pooled_rows = [r for _ in SEEDS for r in rows]
     pooled = [p for seed in SEEDS for p in out_of_fold(rows, penalty, seed)]
-    act_at, offer_at, total = best_thresholds(pooled_rows, pooled)
-    cost = total / len(SEEDS)
     model = fit(FEATURES, [r.x for r in rows], [int(r.truth == "right") for r in rows], penalty)
+    null = null_probabilities(bench, model)
+    floor = lowest_act_at(null, NULL_BUDGET)
+    act_at, offer_at, total = best_thresholds(pooled_rows, pooled, floor)
+    cost = total / len(SEEDS)
     return {
         "store": store_key(memory.manifest), "measure": "ppr", "features": list(FEATURES),
         "weights": model.to_json(), "act_at": act_at, "offer_at": offer_at,
@@ -185,7 +195,38 @@ def calibrate(memory: Any) -> dict[str, Any]:
         "sample": {"development_remarks": len(remarks), "rows_reaching_the_model": len(rows),
                    "right": sum(r.truth == "right" for r in rows), "wrong": sum(r.truth == "wrong" for r in rows),
                    "none": sum(r.truth == "none" for r in rows)},
+        "calibration_null": {"sentences": len(null.sentences), "reaching_the_model": len(null.probabilities),
+                             "budget": NULL_BUDGET, "lowest_act_at": floor,
+                             "started_at_act_at": null.started(act_at)},
     }
+
+
+@dataclass(frozen=True)
+class NullScores:
+    sentences: tuple[str, ...]
+    probabilities: tuple[float, ...]
+    """The model's probability for each calibration-null sentence that reaches it (the others never start)."""
+
+    def started(self, act_at: float) -> float:
+        return round(sum(p >= act_at for p in self.probabilities) / max(len(self.sentences), 1), 4)
+
+
+def null_probabilities(bench: Bench, model: Any) -> NullScores:
+    """The refitted model's probabilities on the calibration null, each sentence said at table-1."""
+    from bench.null import calibration_null
+
+    sentences = tuple(calibration_null())
+    probs = []
+    for text in sentences:
+        prep = bench.prepare(text, "table-1")
+        if prep.early is None and prep.proposed is not None:
+            probs.append(model.probability(tuple(prep.evidence.vector())))
+    return NullScores(sentences, tuple(probs))
+
+
+def lowest_act_at(null: NullScores, budget: float) -> float:
+    """The lowest grid threshold whose starts on the calibration null stay within ``budget``."""
+    return next((a for a in GRID if null.started(a) <= budget), 1.01)
 
 
 def write(entry: dict[str, Any]) -> Path:

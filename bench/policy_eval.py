@@ -23,28 +23,17 @@ from __future__ import annotations
 
 import argparse
 import json
-import random
 import sys
 import time
 from collections import Counter
 from typing import Any
 
 from bench.calibrate_decision import Bench
+from bench.null import NULL_SEED, NULL_SIZE, example_sentences
 from bench.eval_relatedness import STATEMENTS
 from bench.remarks import NONE, read_remarks
 
 CELLS = ("act right", "act wrong", "offer right", "offer wrong", "ask", "decline", "missing")
-NULL_SIZE = 1000
-NULL_SEED = 7
-
-
-def example_sentences(size: int, seed: int) -> list[str]:
-    """A seeded sample of WordNet's example sentences, each once, in a fixed order."""
-    from htask.ontology.wordnet_source import open_wordnet
-
-    wn = open_wordnet()
-    found = sorted({e.strip() for s in wn.all_synsets() for e in s.examples() if len(e.split()) >= 3})
-    return random.Random(seed).sample(found, min(size, len(found)))
 
 
 def cell(kind: str, skill: str | None, label: str) -> str:

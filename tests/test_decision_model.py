@@ -41,6 +41,23 @@ def test_thresholds_minimise_the_costs() -> None:
     assert 0.1 < act_at <= 0.95 and offer_at <= act_at
 
 
+def test_the_act_threshold_keeps_within_the_null_budget() -> None:
+    null = cal.NullScores(tuple(f"s{i}" for i in range(100)), (0.99, 0.95, 0.91, 0.5))
+    assert null.started(0.9) == 0.03 and null.started(0.96) == 0.01
+    assert cal.lowest_act_at(null, 0.015) == 0.96  # 0.92-0.94 would start 2 of 100
+    rows = [cal.Row(Remark("table-1", "tea", "need", str(i)), "tea", (), "right") for i in range(10)]
+    act_at, _, _ = cal.best_thresholds(rows, [0.9] * 10, lowest_act_at=0.96)
+    assert act_at >= 0.96  # the cheapest pair below the floor is not taken
+
+
+def test_the_calibration_null_shares_no_sentence_with_the_evaluation_null() -> None:
+    from bench.null import CALIBRATION_NULL_SIZE, NULL_SIZE, calibration_null, evaluation_null
+
+    evaluation, calibration = evaluation_null(), calibration_null()
+    assert len(set(evaluation)) == NULL_SIZE and len(set(calibration)) == CALIBRATION_NULL_SIZE
+    assert not set(evaluation) & set(calibration)
+
+
 def test_the_held_out_split_depends_on_the_text_only() -> None:
     rows = read_remarks()
     assert len(rows) >= 300 and sum(r.scene == "table-1" for r in rows) >= 300

@@ -17,7 +17,8 @@ from __future__ import annotations
 import pytest
 
 from _approx_text import WALK
-from bench.policy_eval import Evaluator, cell, confusion, example_sentences, statements
+from bench.null import example_sentences
+from bench.policy_eval import Evaluator, cell, confusion, statements
 from bench.remarks import development
 from htask.ontology.store import open_memory
 
