@@ -54,9 +54,10 @@ EAT = "eat"
 KIND_NOUNS = ((DRINK, "beverage.n.01"), (EAT, "food.n.01"), (DRINK, "drinking.n.01"), (EAT, "eating.n.01"))
 """A noun's kind by the first root in its hypernyms, in this order: a beverage is also food, food is eaten; the
 acts of consuming liquids and food are drinking and eating (*nibble*)."""
-GLOSSED = ("measure.n.02", "consumption.n.01")
-"""WordNet's quantities ("how much there is of something": a serving, a morsel) and its acts of consuming
-(a sip): such a noun is about what its gloss says it is of ("a single serving of a beverage", "a small drink")."""
+GLOSSED = ("measure.n.02", "consumption.n.01", "clock_time.n.01")
+"""WordNet's quantities ("how much there is of something": a serving, a morsel), its acts of consuming (a
+sip) and its hours of the day (lunchtime): such a noun is about what its gloss says it is of ("a single
+serving of a beverage", "a small drink", "the customary or habitual hour for eating lunch")."""
 GLOSS_DEPTH = 2
 """How many glosses deep a quantity is read: a sip is "a small drink", a drink "a single serving of a beverage"."""
 KIND_VERBS = ((DRINK, "drink.v.01"), (EAT, "eat.v.01"))

@@ -25,6 +25,8 @@ from htask.ontology.wordnet_source import open_wordnet
     ("nibble", "n", {EAT}),  # "gentle biting", a kind of eating
     ("sip", "n", {DRINK}),  # "a small drink", two glosses deep
     ("helping", "n", {EAT}),  # "an individual quantity of food or drink": food is a root, drink only a quantity
+    ("lunchtime", "n", {EAT}),  # "the customary or habitual hour for eating lunch": an hour, of what its gloss says
+    ("bedtime", "n", set()),  # an hour of the day too, for nothing eaten
     ("cup", "n", set()),  # a container, then "the quantity a cup will hold": of nothing its gloss names
     ("chilly", "a", set()),  # a sensation, but of nothing to eat or drink
     ("stapler", "n", set()),
