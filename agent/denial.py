@@ -15,7 +15,9 @@ negation denies only when its *scope* covers the remark's *head*:
   clause, and a clause ends at punctuation or at a conjunction ("..., and not
   too strong", "... if it's no bother");
 * the remark is denied when every head lies in a negation's scope ("I'm not
-  hungry, just tired" states tiredness);
+  hungry, just tired" states tiredness) - a feeling only when a negated head
+  is a state of need, a drive or a bodily sensation ("I can't get warm" states
+  the cold; "I'm not fussy" says nothing of a need);
 * a refusal is denied whatever its head: an opening *no* / *nope* / *nah* on
   its own ("No, thanks."), or a clause opened by a negative quantifier with
   "for me/us" ("Nothing for me", "I'm on a diet, so no cake for us").
@@ -126,8 +128,15 @@ def in_negation_scope(tokens: Sequence[Token], index: int, clause_of: Sequence[i
 
 
 def denies(analysis: Analysis, kind: str, is_linking: Callable[[str], bool],
-           is_desire: Callable[[str], bool], request_verb: int | None = None) -> bool:
-    """Whether the remark, of form ``kind``, denies its own need (see the module docstring)."""
+           is_desire: Callable[[str], bool], request_verb: int | None = None,
+           is_need_state: Callable[[str], bool] = lambda _: True) -> bool:
+    """Whether the remark, of form ``kind``, denies its own need (see the module docstring).
+
+    A feeling is denied only when one of its negated heads is a state of need
+    (``is_need_state``: "I'm not hungry"); negating another state says the
+    opposite of it, which may be the need itself ("I can't get warm") or
+    nothing about one ("I'm not fussy").
+    """
     tokens = analysis.tokens
     if is_refusal(tokens):
         return True
@@ -137,4 +146,6 @@ def denies(analysis: Analysis, kind: str, is_linking: Callable[[str], bool],
     if not found:
         return False
     clause_of = clauses(tokens)
-    return all(in_negation_scope(tokens, i, clause_of) for i in found)
+    if not all(in_negation_scope(tokens, i, clause_of) for i in found):
+        return False
+    return kind != "feeling" or any(is_need_state(tokens[i].text.lower()) for i in found)

@@ -182,9 +182,17 @@ def remark_form(analysis: Analysis) -> Form:
     """The remark's form, with the grammar of :func:`grammar_of` (see :func:`_kind_of`) and whether it is denied."""
     form, request_verb = _kind_of(analysis)
     past, first_person, conditional = grammar_of(analysis)
-    denied = denies(analysis, form.kind, LINKING_FORMS.__contains__, _desire_test(analysis), request_verb) or (
-        declines_to_consume(analysis))
+    denied = denies(analysis, form.kind, LINKING_FORMS.__contains__, _desire_test(analysis), request_verb,
+                    _is_need_state) or declines_to_consume(analysis)
     return Form(form.kind, form.negated, form.verb, past, first_person, conditional, denied, speaks_of_future(analysis))
+
+
+def _is_need_state(word: str) -> bool:
+    """A drive or a bodily sensation (:func:`htask.agent.bodily.is_bodily`), read as an adjective or a participle."""
+    from htask.agent.bodily import is_bodily
+    from htask.ontology.analysis import Morphology
+
+    return is_bodily(word, "a") or is_bodily(Morphology().lemma(word, "v"), "v")
 
 
 def _desire_test(analysis: Analysis) -> Callable[[str], bool]:

@@ -9,8 +9,8 @@ from htask.ontology.analysis import analyze
 
 
 @pytest.mark.parametrize("text", [
-    "I am not sleepy",
-    "Not sleepy at all, thanks",  # no verb: the adjective is the head
+    "I am not thirsty",
+    "Not peckish at all, thanks",  # no verb: the adjective is the head
     "We do not want any biscuits",
     "Don't bring the soup",
     "Please never fetch the paper again",
@@ -23,6 +23,15 @@ from htask.ontology.analysis import analyze
 def test_a_negated_head_or_a_refusal_denies(text: str) -> None:
     form = remark_form(analyze(text))
     assert form.negated and form.denied, form
+
+
+@pytest.mark.parametrize("text", [
+    "I just can't get warm",  # not warm: the opposite state, which may be the need itself
+    "Any snack will do, I'm not fussy",  # a state that says nothing of a need
+])
+def test_a_negated_feeling_that_is_no_state_of_need_denies_nothing(text: str) -> None:
+    form = remark_form(analyze(text))
+    assert form.negated and not form.denied, form
 
 
 @pytest.mark.parametrize("text", [
