@@ -258,6 +258,7 @@ LINKING_VERBS = frozenset({"be", "feel", "seem", "get", "look", "become", "appea
                            "remain", "turn", "go", "keep"})
 """Verbs that link a subject to a state: the word after them ("I feel tired") is the content."""
 BE_FORMS = frozenset({"be", "am", "is", "are", "was", "were", "been", "being"})
+HAVE_FORMS = frozenset({"have", "has", "had"})
 SUBJECT_PRONOUNS = frozenset({"i", "you", "we", "they", "he", "she"})
 OBJECT_PRONOUNS = frozenset({"me", "you", "us", "him", "her", "them"})
 DO_SUPPORT = frozenset({"do", "does", "did"})
@@ -396,6 +397,9 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
       is the adjective WordNet has, when it has it ("I am exhausted", "it is
       jammed"): the person names a state, not an action (a present participle
       after *be* stays the progressive verb: "we are moving");
+    * after a form of *have* (adverbs between), an inflected verb form that
+      the tagger took for an adjective or a noun, with no noun or adjective
+      after it, is the perfect's participle ("I have just drunk a litre");
     * an *-ing* word after a form of *be* that the tagger took for a noun is
       the progressive verb, when WordNet knows the verb and no compound noun
       joins it to the next word ("I am craving tea", "they are painting the
@@ -440,6 +444,10 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
         if token.tag in ("VBN", "VBD") and before is not None and \
                 morph.lemma(before, "v") in LINKING_VERBS and morph.is_adjective(lower):
             out[i] = Token(token.text, "JJ")
+            continue
+        if before in HAVE_FORMS and not token.tag.startswith(("VB", "MD")) and morph.lemma(lower, "v") != lower and \
+                (nxt is None or not nxt.tag.startswith(("NN", "JJ"))):
+            out[i] = Token(token.text, "VBN")  # "I have just drunk a litre": the perfect's participle, not "drunk"
             continue
         if token.tag.startswith("NN") and lower.endswith("ing") and before in BE_FORMS and \
                 morph.lemma(lower, "v") != lower and not (nxt is not None and morph.has(f"{lower}_{nxt.text.lower()}", "n")):

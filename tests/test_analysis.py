@@ -181,3 +181,8 @@ def test_a_dropped_final_g_is_restored_when_only_that_spelling_is_a_word() -> No
 def test_a_capitalised_sentence_start_is_tagged_as_the_word_not_a_name() -> None:
     assert pos_of("Cold soup gives me a headache")["cold"] == "a"  # the lexicon tagger said NNP for "Cold"
     assert analyze("Cold soup gives me a headache").tokens[0].text == "Cold"  # tokens keep the words as typed
+
+
+def test_an_inflected_verb_after_have_is_the_perfects_participle() -> None:
+    assert pos_of("We have just drunk a whole jug")["drunk"] == "v"  # the lexicon tagger said JJ
+    assert pos_of("We have cold hands")["cold"] == "a"  # a base form after have stays what it is
