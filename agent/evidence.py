@@ -46,7 +46,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
-from htask.agent.bodily import names_body_part, states_bodily
+from htask.agent.bodily import is_bodily, names_body_part, states_bodily
 from htask.agent.consumption import consumed, remark_kinds, skill_kind
 from htask.agent.remedy import remedies
 from htask.agent.senses import first_senses, hypernym_closure, is_kind_of
@@ -177,8 +177,19 @@ def _of_modifiers(understanding: Understanding) -> set[str]:
 def _namings(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> list[tuple[str, str]]:
     """(noun text, skill) for each noun that names a skill, the partitive's measure noun left out."""
     names = skill_names(recipes)
-    tokens = [t.text.lower() for t in understanding.analysis.tokens]
-    nouns = [w for w in understanding.analysis.words if w.pos == "n"]
+    from htask.ontology.analysis import Morphology
+
+    analysis = understanding.analysis
+    tokens = [t.text.lower() for t in analysis.tokens]
+    at = analysis.word_positions()
+    morph = Morphology()
+
+    def modifies(i: int | None) -> bool:
+        # The first noun of a compound WordNet lists: "tea bags" are bags, "the bread knife" a knife.
+        return i is not None and i + 1 < len(tokens) and analysis.tokens[i + 1].tag.startswith("NN") and \
+            morph.has(f"{tokens[i]}_{tokens[i + 1]}", "n")
+
+    nouns = [w for w, i in zip(analysis.words, at) if w.pos == "n" and not modifies(i)]
     found: list[tuple[str, str]] = []  # (noun text, skill)
     for word in nouns:
         closure = _noun_senses_closure(word.lemma)
@@ -196,6 +207,27 @@ def _namings(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> 
 
 def listed_verbs(recipes: Mapping[str, SkillTree]) -> set[str]:
     return {v for tree in recipes.values() for v in tree.verbs}
+
+
+def shared_verbs(recipes: Mapping[str, SkillTree]) -> set[str]:
+    """The verbs every skill lists (*make*, *get*, *fix* ...): they say to act, not which skill; a verb that
+    only some skills list (*brew*, *assemble*) already points at those."""
+    verb_sets = [set(tree.verbs) for tree in recipes.values()]
+    return set.intersection(*verb_sets) if verb_sets else set()
+
+
+def asks_for_another_thing(understanding: Understanding) -> bool:
+    """Whether the remark's nouns are all things no skill makes: "Fetch my slippers", "Can you fix my bike?".
+
+    True when it has a noun, and none is about eating or drinking, a container, a measure or a portion in
+    any sense (a cup, a pot, a plate), or a drive or sensation ("something for the chills").  The caller
+    has already found that no noun names a skill or one of its objects.
+    """
+    words = [w for w in understanding.analysis.words if w.pos == "n"]
+    if not words or remark_kinds(understanding.analysis):
+        return False
+    return not any(is_kind_of(w.lemma, "n", QUANTITY_SENSES, root) for w in words for root in QUANTITY_ROOTS) and \
+        not any(is_bodily(w.lemma, "n") for w in words)
 
 
 def skill_scores(understanding: Understanding, uses: Mapping[str, Sequence[str]]) -> dict[str, float]:
@@ -243,7 +275,9 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     form = remark_form(understanding.analysis)
     named = named_skills(understanding, recipes)
     listed = listed_verbs(recipes)
-    other_action = form.kind == "request" and form.verb is not None and form.verb not in listed
+    other_action = form.kind == "request" and form.verb is not None and (
+        form.verb not in listed
+        or form.verb in shared_verbs(recipes) and not form.denied and asks_for_another_thing(understanding))
     names_proposed = proposed is not None and proposed in named
     asks = proposed in asked_skills(understanding, recipes) and not form.denied and not form.past and (
         form.kind in ASKING_FORMS or form.conditional or appraises(understanding.analysis)

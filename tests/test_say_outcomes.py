@@ -37,6 +37,21 @@ def test_a_request_for_another_action_is_declined(cli, request) -> None:
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("text", ["Could you fix my umbrella?", "Please bring me the newspaper"])
+def test_a_skills_verb_asked_of_a_thing_no_skill_makes_is_declined(cli, request, text: str) -> None:
+    # *fix* and *bring* are every skill's verbs (a sandwich is fixed, tea brought), but not of an umbrella.
+    doc = say(cli, request, text)
+    assert doc["decision"]["kind"] == "decline" and doc["skill"] is None, doc["decision"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("text", ["Could you fix me a plate of something?", "Bring me something for the chills"])
+def test_a_skills_verb_asked_of_a_container_or_a_need_is_not_declined(cli, request, text: str) -> None:
+    doc = say(cli, request, text)
+    assert doc["decision"]["kind"] != "decline", doc["decision"]
+
+
+@pytest.mark.slow
 def test_naming_a_skill_this_table_cannot_serve_says_what_is_missing(cli, request) -> None:
     doc = say(cli, request, "An espresso, please")
     assert doc["decision"]["kind"] == "missing_objects" and doc["skill"] is None
