@@ -177,19 +177,8 @@ def _of_modifiers(understanding: Understanding) -> set[str]:
 def _namings(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> list[tuple[str, str]]:
     """(noun text, skill) for each noun that names a skill, the partitive's measure noun left out."""
     names = skill_names(recipes)
-    from htask.ontology.analysis import Morphology
-
-    analysis = understanding.analysis
-    tokens = [t.text.lower() for t in analysis.tokens]
-    at = analysis.word_positions()
-    morph = Morphology()
-
-    def modifies(i: int | None) -> bool:
-        # The first noun of a compound WordNet lists: "tea bags" are bags, "the bread knife" a knife.
-        return i is not None and i + 1 < len(tokens) and analysis.tokens[i + 1].tag.startswith("NN") and \
-            morph.has(f"{tokens[i]}_{tokens[i + 1]}", "n")
-
-    nouns = [w for w, i in zip(analysis.words, at) if w.pos == "n" and not modifies(i)]
+    tokens = [t.text.lower() for t in understanding.analysis.tokens]
+    nouns = [w for w in understanding.analysis.words if w.pos == "n"]
     found: list[tuple[str, str]] = []  # (noun text, skill)
     for word in nouns:
         closure = _noun_senses_closure(word.lemma)

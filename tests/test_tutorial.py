@@ -45,8 +45,10 @@ def test_say_picks_the_taught_skill(cli, request) -> None:
                  "--store", location, "--json")
     assert result.code == 0, result.stderr
     doc = json.loads(result.stdout)
-    assert doc["skill"] == "coffee" and doc["chosen_object"] in ("mug", "coffee", "milk", "cream")
-    assert doc["reply"] == "I'll make you a coffee." and doc["execution"] is None
+    assert doc["decision"]["proposed"] == "coffee" and doc["chosen_object"] in ("mug", "coffee", "milk", "cream")
+    # The calibrated decision acts when it is nearly sure and otherwise offers the one likely skill.
+    assert doc["reply"] in ("I'll make you a coffee.", "Shall I make you a coffee?") and doc["execution"] is None
+    assert doc["skill"] == ("coffee" if doc["decision"]["kind"] == "act" else None)
 
 
 @pytest.mark.slow
