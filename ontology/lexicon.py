@@ -67,6 +67,12 @@ def _pos_matches(synset_pos: str, pos: str) -> bool:
     return synset_pos == pos or (pos == "a" and synset_pos == "s")
 
 
+def _sense_order(senses: Iterable[Sense | None]) -> tuple[Sense, ...]:
+    """Senses by part of speech (satellites with adjectives), then rank, then synset name; None dropped."""
+    return tuple(sorted((s for s in senses if s is not None),
+                        key=lambda s: ("a" if s.pos == "s" else s.pos, s.rank, s.synset)))
+
+
 @lru_cache(maxsize=4)
 def read_exceptions(folder: str) -> dict[str, dict[str, tuple[str, ...]]]:
     """pos -> inflected form -> base forms, from WordNet's ``*.exc`` files in ``folder`` (missing: empty)."""
@@ -155,6 +161,7 @@ class Lexicon:
         self._index = SortedIndex(self._folder)
         self._senses: dict[str, tuple[Sense, ...]] = {}
         self._objects: dict[tuple[str, str], tuple[str, ...]] = {}
+        self._subjects_of: dict[tuple[str, str], tuple[str, ...]] = {}
         self._iris: dict[str, tuple[str, ...]] = {}
 
     # ------------------------------------------------------------------ raw access
@@ -178,14 +185,22 @@ class Lexicon:
         return found
 
     def _subjects(self, predicate: str, obj: str) -> tuple[str, ...]:
-        db = self._memory.db
-        if db is not None:
-            import pyoxigraph as ox
+        """Subjects of ``?s predicate obj``, memoised (a synset's senses are asked for again by each relation)."""
+        key = (predicate, obj)
+        found = self._subjects_of.get(key)
+        if found is None:
+            db = self._memory.db
+            if db is not None:
+                import pyoxigraph as ox
 
-            return tuple(q.subject.value for q in db.quads_for_pattern(None, ox.NamedNode(predicate), ox.NamedNode(obj), None))
-        from rdflib import URIRef
+                found = tuple(q.subject.value
+                              for q in db.quads_for_pattern(None, ox.NamedNode(predicate), ox.NamedNode(obj), None))
+            else:
+                from rdflib import URIRef
 
-        return tuple(str(s) for s in self._memory.graph.subjects(URIRef(predicate), URIRef(obj)))
+                found = tuple(str(s) for s in self._memory.graph.subjects(URIRef(predicate), URIRef(obj)))
+            self._subjects_of[key] = found
+        return found
 
     # ------------------------------------------------------------------ senses
 
@@ -226,10 +241,7 @@ class Lexicon:
         key = vocab.normalise_word(word)
         found = self._senses.get(key)
         if found is None:
-            senses = [self._sense(iri) for iri in self._sense_iris(key)]
-            found = tuple(sorted((s for s in senses if s is not None),
-                                 key=lambda s: ("a" if s.pos == "s" else s.pos, s.rank, s.synset)))
-            self._senses[key] = found
+            found = self._senses[key] = _sense_order(self._sense(iri) for iri in self._sense_iris(key))
         return found
 
     def senses(self, word: str, pos: str) -> tuple[Sense, ...]:
