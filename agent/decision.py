@@ -9,8 +9,8 @@ Policies (``--policy``):
        this table cannot serve, and names no skill it can ("a latte, please"
        with no coffee here): the robot says what it lacks and what it can do;
     2. **decline** - the remark is a request whose verb no recipe lists
-       ("wash the dishes") and names no skill's object: it says so, and what
-       it can do;
+       ("water the plants"), names no skill's object and speaks of nothing
+       eaten or drunk: it says so, and what it can do;
     3. **ask (denied)** - a feeling, desire or request whose head is negated
        ("I'm not hungry", "I don't want tea", "Don't make tea"), or a refusal
        ("No, thanks"), denies the need (:mod:`htask.agent.denial`; "I'm so

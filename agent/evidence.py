@@ -25,7 +25,10 @@ One :class:`Evidence` per understood remark on one table:
   the proposed skill ("I'd like a cheese sandwich", "Can we have tea?", "A
   sandwich would be great") - naming an object in a narration ("the bread went
   stale") or asking about it ("Is this cheese cheddar?") is no request;
-* ``other_action``: a request whose verb no recipe lists;
+* ``other_action``: a request whose verb no recipe lists, about nothing eaten or drunk
+  (:func:`htask.agent.consumption.remark_kinds`): "Could you whip up a quick
+  lunch?" asks for what a skill makes, in words no recipe lists, while "Please
+  water the plants" asks for another action;
 * ``bodily_state``: a content word names a physiological drive or a bodily
   sensation (:mod:`htask.agent.bodily`: "famished", "chilly"), the need that
   a feeling of hunger or cold states and one of sadness does not;
@@ -265,7 +268,7 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     named = named_skills(understanding, recipes)
     listed = listed_verbs(recipes)
     other_action = form.kind == "request" and form.verb is not None and (
-        form.verb not in listed
+        form.verb not in listed and not remark_kinds(understanding.analysis)
         or form.verb in shared_verbs(recipes) and not form.denied and asks_for_another_thing(understanding))
     names_proposed = proposed is not None and proposed in named
     asks = proposed in asked_skills(understanding, recipes) and not form.denied and not form.past and (

@@ -40,6 +40,11 @@ DESIRE_SENSES = frozenset({"desire.v.01", "want.v.02", "necessitate.v.01", "like
 DESIRE_SENSE_DEPTH = 3
 PLEASE = frozenset({"please", "pls", "plz"})
 """*Please* and its written shorthands ("tea pls")."""
+COURTESY_OPENERS = frozenset({"if", "when", "whenever"})
+COURTESY_AUXILIARIES = frozenset({"do", "would", "will"})
+COURTESY_GETS = frozenset({"get", "have", "find"})
+COURTESY_TIMES = frozenset({"chance", "moment", "minute", "sec", "second"})
+"""The words of a courtesy clause: "if you don't mind", "when you get a chance", "when you have a moment"."""
 MAIN_DO = frozenset({"do", "does", "did"})
 MODAL_DESIRES = frozenset({"like", "love", "prefer", "use"})
 """Verbs that after a modal express a wish ("I'd like ...", "I could use ...")."""
@@ -221,14 +226,15 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     """
     tokens = analysis.tokens
     words = _words(analysis)
-    tagged = tag_question_tokens(tokens)
+    courtesy = courtesy_tokens(tokens)
+    tagged = tag_question_tokens(tokens) | courtesy
     negated = any(t.text.lower() in NEGATORS for i, t in enumerate(tokens) if i not in tagged)
     if not words:
         return Form("narration", negated), None
     if all(w in FORMULAS for w in words):
         return Form("greeting", negated), None
     content_verbs = [w.lemma for w in analysis.words if w.pos == "v"]
-    verbs = _verb_tokens(analysis)
+    verbs = {i: lemma for i, lemma in _verb_tokens(analysis).items() if i not in courtesy}
     first = words[0]
     polite = any(w in PLEASE for w in words)
     asks_you = len(words) > 1 and first in MODALS and words[1] == "you"
@@ -252,7 +258,7 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         return Form("request", negated, first), imperative
     if analysis.text.rstrip().endswith("?") or first in WH_WORDS or first in INVERTING:
         return Form("question", negated), None
-    verbless = not any(t.tag.startswith(("VB", "MD")) for t in tokens)
+    verbless = not any(t.tag.startswith(("VB", "MD")) for i, t in enumerate(tokens) if i not in courtesy)
     if verbless and not any(t.tag.startswith("JJ") for t in tokens) and any(t.tag.startswith("NN") for t in tokens):
         # "Robot, tea." and "One tea, two sugars." name what they ask for and leave out the rest: an elliptical request.
         return Form("request", negated), None
@@ -263,6 +269,29 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         # "Not hungry, thanks." and "So cold." leave out "I am": an adjective with no verb at all is a feeling too.
         return Form("feeling", negated), None
     return Form("narration", negated), None
+
+
+def courtesy_tokens(tokens: Sequence[Token]) -> set[int]:
+    """The token indexes of each courtesy clause: "if you (do not / would not) mind", "when you get a chance",
+    "when you have a moment" (:data:`COURTESY_TIMES`).  Its verb is not the
+    action asked for, its verb does not make the rest a sentence ("A cup of tea for me, if you don't mind" is as
+    elliptical a request as "A cup of tea for me"), and its negation denies nothing."""
+    words = [t.text.lower() for t in tokens]
+    out: set[int] = set()
+    for i, word in enumerate(words):
+        if word not in COURTESY_OPENERS or i + 2 >= len(words) or words[i + 1] != "you":
+            continue
+        j = i + 2
+        if words[j] in COURTESY_AUXILIARIES:
+            j += 1
+        if j < len(words) and words[j] == "not":
+            j += 1
+        if j < len(words) and word == "if" and words[j] == "mind":
+            out.update(range(i, j + 1))
+        elif (j + 2 < len(words) and words[j] in COURTESY_GETS and words[j + 1] in ("a", "the")
+              and words[j + 2] in COURTESY_TIMES):
+            out.update(range(i, j + 3))
+    return out
 
 
 TAG_AUXILIARIES = frozenset({"is", "are", "was", "were", "has", "have", "had", "do", "does", "did", "will", "would",
