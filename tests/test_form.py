@@ -125,3 +125,20 @@ def test_an_appraisal_welcomes_what_it_names(text: str, appraises_it: bool) -> N
 ])
 def test_a_tag_questions_negation_denies_nothing(text: str, negated: bool) -> None:
     assert remark_form(analyze(text)).negated is negated
+
+
+@pytest.mark.parametrize("text,kind,negated", [
+    ("Two slices of toast for me, if you don't mind.", "request", False),  # as elliptical as without the clause
+    ("A glass of milk when you get a chance", "request", False),
+    ("If you wouldn't mind, a mug of cocoa.", "request", False),
+    ("If you do not mind me asking, where do you live?", "question", False),
+    ("I don't mind the rain", "narration", True),  # no courtesy clause: the negation is the remark's own
+])
+def test_a_courtesy_clause_is_no_verb_and_denies_nothing(text: str, kind: str, negated: bool) -> None:
+    form = remark_form(analyze(text))
+    assert (form.kind, form.negated) == (kind, negated)
+
+
+def test_a_courtesy_clause_is_not_the_verb_asked_for() -> None:
+    form = remark_form(analyze("Sweep the porch when you have a moment"))
+    assert (form.kind, form.verb) == ("request", "sweep")

@@ -100,3 +100,11 @@ def test_asking_for_a_named_skill_is_read_from_the_form(cli, request, text: str,
     features = doc["decision"]["evidence"]["features"]
     assert features["names_proposed"] == 1.0, doc["decision"]
     assert features["asks_for_named"] == asks
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("text", ["Could you knock up some supper for me?", "Sort me out with something to drink"])
+def test_a_request_about_eating_or_drinking_in_unlisted_verbs_is_not_declined(cli, request, text: str) -> None:
+    # No recipe lists *knock* or *sort*, but supper is eaten and a drink drunk: what a skill makes.
+    doc = say(cli, request, text)
+    assert doc["decision"]["kind"] != "decline", doc["decision"]
