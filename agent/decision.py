@@ -55,7 +55,7 @@ from typing import TYPE_CHECKING, Any
 from htask.agent.consumption import remark_kinds, serving_skill
 from htask.agent.denial import DENIABLE
 from htask.agent.evidence import FEATURES, Evidence, gather, named_skills
-from htask.agent.model import Logistic
+from htask.agent.model import Logistic, crossing
 from htask.core.errors import InvalidInput, check_choice
 from htask.agent import policy as lift_policy
 from htask.agent.policy import (ACT, ASK_LOW, ASK_NOTHING, DECLINE, MISSING, OFFER, Decision, Thresholds,
@@ -108,9 +108,14 @@ def _read(path: str) -> dict[str, Any]:
 
 def model_of(entry: Mapping[str, Any]) -> DecisionModel:
     features = tuple(entry["features"])
-    if features != FEATURES:
-        raise InvalidInput(f"the decision model was fitted on features {features}, this htask computes {FEATURES}: "
-                           "rerun python -m bench.calibrate_decision --write")
+    try:
+        base, _ = crossing(features)
+    except ValueError as exc:
+        raise InvalidInput(f"the decision model's features are malformed ({exc}): "
+                           "rerun python -m bench.calibrate_decision --write") from None
+    if features[:base] != FEATURES:
+        raise InvalidInput(f"the decision model was fitted on features {features[:base]}, this htask computes "
+                           f"{FEATURES}: rerun python -m bench.calibrate_decision --write")
     weights = tuple(float(entry["weights"][f]) for f in features)
     extra = {k: v for k, v in entry.items() if k not in ("store", "measure", "features", "weights", "act_at", "offer_at")}
     return DecisionModel(Logistic(features, weights), float(entry["act_at"]), float(entry["offer_at"]),

@@ -5,6 +5,13 @@ penalty on every weight but the bias; numpy is all it needs.  The fit, the
 cross-validation that picks the penalty and the act/offer thresholds, and the
 file it is kept in are :mod:`bench.calibrate_decision`'s; this module only
 fits and predicts.
+
+Evidence often counts only together: a bodily sensation is a need when the
+speaker feels it now, not when it is narrated of last week.  So a model may
+also weigh *crossed* features, named ``a*b``: the product of the base
+features ``a`` and ``b``.  A model is given the base vector (the evidence's
+:data:`htask.agent.evidence.FEATURES` values) and crosses it itself, so the
+crossings are part of the fitted model, not of the evidence.
 """
 
 from __future__ import annotations
@@ -18,15 +25,50 @@ MAX_NEWTON_STEPS = 50
 TOLERANCE = 1e-8
 
 
+CROSS = "*"
+"""Joins the two base features of a crossed feature's name (``bodily_state*first_person``)."""
+
+
+def crossed(a: str, b: str) -> str:
+    return f"{a}{CROSS}{b}"
+
+
+def crossing(features: Sequence[str]) -> tuple[int, tuple[tuple[int, int], ...]]:
+    """(how many base features, the base index pairs of the crossed ones) of a feature list whose crossed
+    features come after its base ones; ValueError when a crossed name's parts are not base features."""
+    base = [f for f in features if CROSS not in f]
+    if list(features[:len(base)]) != base:
+        raise ValueError("crossed features must follow the base features")
+    at = {f: i for i, f in enumerate(base)}
+    pairs = []
+    for name in features[len(base):]:
+        parts = name.split(CROSS)
+        if len(parts) != 2 or not all(p in at for p in parts):
+            raise ValueError(f"the crossed feature {name!r} is not two base features")
+        pairs.append((at[parts[0]], at[parts[1]]))
+    return len(base), tuple(pairs)
+
+
+def inputs(features: Sequence[str], X: Sequence[Sequence[float]]) -> np.ndarray:
+    """The model's input rows for base rows ``X``: each row's base values, then the products its crossings name."""
+    n, pairs = crossing(features)
+    A = np.asarray(X, dtype=float).reshape(len(X), -1)[:, :n]
+    if not pairs:
+        return A
+    left, right = (np.array(side, dtype=int) for side in zip(*pairs))
+    return np.hstack([A, A[:, left] * A[:, right]])
+
+
 @dataclass(frozen=True)
 class Logistic:
-    """Weights over named features (the first is the bias)."""
+    """Weights over named features: the bias and the other base features, then any crossed ones (``a*b``)."""
 
     features: tuple[str, ...]
     weights: tuple[float, ...]
 
     def probability(self, x: Sequence[float]) -> float:
-        z = float(np.dot(np.asarray(self.weights), np.asarray(x, dtype=float)))
+        """P(right) for the base vector ``x`` (crossed by the model's own crossings)."""
+        z = float(np.dot(np.asarray(self.weights), inputs(self.features, [x])[0]))
         return float(1.0 / (1.0 + np.exp(-np.clip(z, -40.0, 40.0))))
 
     def to_json(self) -> dict[str, float]:
@@ -34,8 +76,9 @@ class Logistic:
 
 
 def fit(features: Sequence[str], X: Sequence[Sequence[float]], y: Sequence[int], penalty: float) -> Logistic:
-    """Maximum penalised likelihood; ``penalty`` is the L2 strength (the bias is not penalised)."""
-    A = np.asarray(X, dtype=float)
+    """Maximum penalised likelihood over base rows ``X`` crossed as ``features`` says; ``penalty`` is the L2
+    strength (the bias is not penalised)."""
+    A = inputs(features, X)
     t = np.asarray(y, dtype=float)
     w = np.zeros(A.shape[1])
     ridge = np.full(A.shape[1], penalty)

@@ -9,6 +9,9 @@ The procedure (docs/decision.md), rerunnable and seeded:
    policy's steps before the model (:func:`htask.agent.decision.prepare`);
    a remark that reaches the model is one training row: its evidence
    (:mod:`htask.agent.evidence`) and whether the proposed skill is its label;
+   the model also crosses every two base features (the bias aside) that are
+   each non-zero on at least :data:`CROSS_SHARE` of the rows
+   (:func:`crossed_features`; :mod:`htask.agent.model`);
 2. the L2 penalty is the one of :data:`PENALTIES` with the lowest
    :data:`FOLDS`-fold cross-validated log loss, averaged over the fold
    assignments of :data:`SEEDS`;
@@ -47,6 +50,10 @@ FOLDS = 5
 SEEDS = (11, 1, 2, 3, 4, 5, 6, 7)
 """Fold assignments the cross-validation averages over (11 alone until round 4)."""
 GRID = tuple(round(0.02 * i, 2) for i in range(5, 50))
+CROSS_SHARE = 0.05
+"""A base feature is crossed with the others when it is non-zero on at least this share of the training rows:
+a rarer one (a greeting, a plan, having just eaten) would give crossings that are non-zero on a handful of
+rows, whose weights fit those rows' luck."""
 NULL_BUDGET = 0.015
 """The most starts the act threshold may allow on the calibration null: half of issue 11's 3% on the
 evaluation's null, as a margin for the sampling error of 1,000 sentences (about 0.4 points at 1.5%)."""
@@ -121,15 +128,30 @@ def folds_of(n: int, seed: int = SEEDS[0]) -> list[int]:
     return fold
 
 
-def out_of_fold(rows: Sequence[Row], penalty: float, seed: int = SEEDS[0]) -> list[float]:
+def crossed_features(rows: Sequence[Row]) -> tuple[str, ...]:
+    """The model's features: the evidence's base features, then each pair of the base features (bias aside)
+    that are each non-zero on at least :data:`CROSS_SHARE` of ``rows``, in the base order."""
+    from itertools import combinations
+
+    from htask.agent.evidence import FEATURES
+    from htask.agent.model import crossed
+
+    common = [f for i, f in enumerate(FEATURES)
+              if f != "bias" and sum(r.x[i] != 0 for r in rows) >= CROSS_SHARE * len(rows)]
+    return FEATURES + tuple(crossed(a, b) for a, b in combinations(common, 2))
+
+
+def out_of_fold(rows: Sequence[Row], penalty: float, seed: int = SEEDS[0],
+                features: Sequence[str] | None = None) -> list[float]:
     from htask.agent.evidence import FEATURES
     from htask.agent.model import fit
 
+    features = FEATURES if features is None else features
     fold = folds_of(len(rows), seed)
     probs = [0.0] * len(rows)
     for k in range(FOLDS):
         train = [r for r, f in zip(rows, fold) if f != k]
-        model = fit(FEATURES, [r.x for r in train], [int(r.truth == "right") for r in train], penalty)
+        model = fit(features, [r.x for r in train], [int(r.truth == "right") for r in train], penalty)
         for i, (r, f) in enumerate(zip(rows, fold)):
             if f == k:
                 probs[i] = model.probability(r.x)
@@ -144,9 +166,10 @@ def log_loss_of(rows: Sequence[Row], probs: Sequence[float]) -> float:
                 for r, p in zip(rows, probs)) / max(len(rows), 1)
 
 
-def cv_log_loss(rows: Sequence[Row], penalty: float, seeds: Sequence[int] = SEEDS) -> float:
+def cv_log_loss(rows: Sequence[Row], penalty: float, seeds: Sequence[int] = SEEDS,
+                features: Sequence[str] | None = None) -> float:
     """The cross-validated log loss, averaged over the fold assignments of ``seeds``."""
-    return sum(log_loss_of(rows, out_of_fold(rows, penalty, seed)) for seed in seeds) / len(seeds)
+    return sum(log_loss_of(rows, out_of_fold(rows, penalty, seed, features)) for seed in seeds) / len(seeds)
 
 
 def outcome(p: float, act_at: float, offer_at: float) -> str:
@@ -170,24 +193,25 @@ def best_thresholds(rows: Sequence[Row], probs: Sequence[float], lowest_act_at: 
 
 
 def calibrate(memory: Any) -> dict[str, Any]:
-    from htask.agent.evidence import FEATURES
     from htask.agent.model import fit
     from htask.agent.policy import store_key
 
     bench = Bench(memory)
     remarks = development()
     rows = training_rows(bench, remarks)
-    losses = {pen: round(cv_log_loss(rows, pen), 5) for pen in PENALTIES}
+    features = crossed_features(rows)
+    losses = {pen: round(cv_log_loss(rows, pen, features=features), 5) for pen in PENALTIES}
     penalty = min(PENALTIES, key=lambda pen: (losses[pen], -pen))
     pooled_rows = [r for _ in SEEDS for r in rows]
-    pooled = [p for seed in SEEDS for p in out_of_fold(rows, penalty, seed)]
-    model = fit(FEATURES, [r.x for r in rows], [int(r.truth == "right") for r in rows], penalty)
+    pooled = [p for seed in SEEDS for p in out_of_fold(rows, penalty, seed, features)]
+    model = fit(features, [r.x for r in rows], [int(r.truth == "right") for r in rows], penalty)
     null = null_probabilities(bench, model)
     floor = lowest_act_at(null, NULL_BUDGET)
     act_at, offer_at, total = best_thresholds(pooled_rows, pooled, floor)
     cost = total / len(SEEDS)
     return {
-        "store": store_key(memory.manifest), "measure": "ppr", "features": list(FEATURES),
+        "store": store_key(memory.manifest), "measure": "ppr", "features": list(features),
+        "cross_share": CROSS_SHARE,
         "weights": model.to_json(), "act_at": act_at, "offer_at": offer_at,
         "procedure": "python -m bench.calibrate_decision (docs/decision.md)",
         "penalty": penalty, "cv_log_loss": {str(k): v for k, v in losses.items()},

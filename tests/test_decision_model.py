@@ -10,7 +10,7 @@ from bench import calibrate_decision as cal
 from bench.remarks import Remark, is_held_out, read_remarks
 from htask.agent.decision import DecisionModel, model_of, model_path
 from htask.agent.evidence import FEATURES
-from htask.agent.model import Logistic, fit, log_loss
+from htask.agent.model import Logistic, crossing, fit, inputs, log_loss
 
 
 def test_logistic_regression_recovers_a_separating_direction() -> None:
@@ -75,9 +75,45 @@ def test_the_committed_model_matches_the_features() -> None:
     assert {"wordnet", "wordnet+conceptnet"} <= stores
     for entry in doc["models"]:
         model = model_of(entry)
-        assert isinstance(model, DecisionModel) and model.logistic.features == FEATURES
+        assert isinstance(model, DecisionModel) and model.logistic.features[:len(FEATURES)] == FEATURES
+        assert crossing(entry["features"])[0] == len(FEATURES)  # its crossings are of this htask's base features
         assert 0 < model.offer_at <= model.act_at
         assert entry["sample"]["rows_reaching_the_model"] > 100
+
+
+def test_crossed_features_are_products_of_base_features() -> None:
+    features = ("bias", "a", "b", "c", "a*c")
+    assert inputs(features, [[1.0, 2.0, 5.0, 3.0]]).tolist() == [[1.0, 2.0, 5.0, 3.0, 6.0]]
+    with pytest.raises(ValueError):
+        crossing(("bias", "a", "a*z"))  # z is no base feature
+    with pytest.raises(ValueError):
+        crossing(("bias", "a*b", "a", "b"))  # crossings follow the base features
+
+
+def test_a_crossing_lets_the_model_learn_evidence_that_counts_only_together() -> None:
+    # y is likely only when a and b are both 1: no weighting of a and b alone gives that, their product does.
+    rng = random.Random(5)
+    X = [[1.0, float(rng.random() < 0.5), float(rng.random() < 0.5)] for _ in range(600)]
+    y = [int(rng.random() < (0.9 if x[1] and x[2] else 0.1)) for x in X]
+    plain = fit(("bias", "a", "b"), X, y, penalty=0.01)
+    both = fit(("bias", "a", "b", "a*b"), X, y, penalty=0.01)
+    assert log_loss(both, X, y) < log_loss(plain, X, y) - 0.05
+    assert both.probability([1.0, 1.0, 1.0]) > 0.8 and both.probability([1.0, 1.0, 0.0]) < 0.2
+
+
+def test_only_common_evidence_is_crossed() -> None:
+    n = len(FEATURES)
+    rare, common = FEATURES.index("future"), FEATURES.index("past")
+    rows = []
+    for i in range(100):
+        x = [1.0] + [0.0] * (n - 1)
+        x[common] = float(i % 2)
+        x[rare] = float(i < 2)  # non-zero on 2% of the rows
+        x[FEATURES.index("lift")] = 0.5 + i
+        rows.append(cal.Row(Remark("table-1", "tea", "need", str(i)), "tea", tuple(x), "right"))
+    features = cal.crossed_features(rows)
+    assert features[:n] == FEATURES and "lift*past" in features
+    assert not any("future" in f for f in features[n:])
 
 
 def test_a_model_fitted_on_other_features_is_refused() -> None:
