@@ -44,7 +44,7 @@ from typing import TYPE_CHECKING
 
 from htask.agent.bodily import bodily_synsets, state_synsets
 from htask.agent.denial import NEGATORS, clauses, in_negation_scope
-from htask.agent.senses import first_senses, gloss_words, hypernym_closure
+from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, hypernym_closure
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis, Token
@@ -57,7 +57,9 @@ acts of consuming liquids and food are drinking and eating (*nibble*)."""
 GLOSSED = ("measure.n.02", "consumption.n.01", "clock_time.n.01")
 """WordNet's quantities ("how much there is of something": a serving, a morsel), its acts of consuming (a
 sip) and its hours of the day (lunchtime): such a noun is about what its gloss says it is of ("a single
-serving of a beverage", "a small drink", "the customary or habitual hour for eating lunch")."""
+serving of a beverage", "a small drink", "the customary or habitual hour for eating lunch").  A measure of time
+(:data:`htask.agent.senses.TIME_ROOTS`: *Thursday*, a week) is not read so: it dates the remark, and its gloss
+counts ("the fifth day of the week", where *fifth* is first a quantity of liquor)."""
 GLOSS_DEPTH = 2
 """How many glosses deep a quantity is read: a sip is "a small drink", a drink "a single serving of a beverage"."""
 KIND_VERBS = ((DRINK, "drink.v.01"), (EAT, "eat.v.01"))
@@ -83,7 +85,8 @@ def _kind(name: str, depth: int) -> str | None:
     closure = hypernym_closure(name)
     roots = KIND_NOUNS if ".n." in name else KIND_VERBS
     kind = next((kind for kind, root in roots if root in closure), None)
-    if kind is None and depth > 0 and any(root in closure for root in GLOSSED):
+    if kind is None and depth > 0 and any(root in closure for root in GLOSSED) and not any(
+            root in closure for root in TIME_ROOTS):
         # The gloss's own words first ("a single serving of a beverage"), their glosses only when those name no kind.
         for level in range(depth):
             kinds = _gloss_noun_kinds(name, level)

@@ -27,7 +27,7 @@ from collections.abc import Iterable
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
-from htask.agent.senses import first_senses, gloss_words, is_kind_of
+from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, is_kind_of
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis
@@ -54,10 +54,6 @@ def opposites(head: str) -> frozenset[str]:
     from htask.ontology.lexicon import wordnet
 
     return frozenset(a.synset().name() for lemma in wordnet().synset(head).lemmas() for a in lemma.antonyms())
-
-
-TIME_ROOTS = ("time.n.05", "time_period.n.01", "time_unit.n.01")
-"""WordNet's present time (today, tonight), periods (morning, week, winter) and units of time (day, hour)."""
 
 
 def _names_a_time(lemma: str, pos: str) -> bool:

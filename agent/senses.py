@@ -10,6 +10,9 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+TIME_ROOTS = ("time.n.05", "time_period.n.01", "time_unit.n.01")
+"""WordNet's present time (today, tonight), periods (morning, week, winter, Thursday) and units of time (day, hour)."""
+
 
 @lru_cache(maxsize=16384)
 def hypernym_closure(name: str) -> frozenset[str]:

@@ -27,6 +27,8 @@ from htask.ontology.wordnet_source import open_wordnet
     ("helping", "n", {EAT}),  # "an individual quantity of food or drink": food is a root, drink only a quantity
     ("lunchtime", "n", {EAT}),  # "the customary or habitual hour for eating lunch": an hour, of what its gloss says
     ("bedtime", "n", set()),  # an hour of the day too, for nothing eaten
+    ("thursday", "n", set()),  # a time period, "the fifth day of the week": *fifth* is first a measure of liquor
+    ("fortnight", "n", set()),  # "a period of fourteen consecutive days"
     ("cup", "n", set()),  # a container, then "the quantity a cup will hold": of nothing its gloss names
     ("chilly", "a", set()),  # a sensation, but of nothing to eat or drink
     ("stapler", "n", set()),
