@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -51,7 +52,10 @@ def crossing(features: Sequence[str]) -> tuple[int, tuple[tuple[int, int], ...]]
 
 def inputs(features: Sequence[str], X: Sequence[Sequence[float]]) -> np.ndarray:
     """The model's input rows for base rows ``X``: each row's base values, then the products its crossings name."""
-    n, pairs = crossing(features)
+    return _crossed_rows(X, *crossing(features))
+
+
+def _crossed_rows(X: Sequence[Sequence[float]], n: int, pairs: tuple[tuple[int, int], ...]) -> np.ndarray:
     A = np.asarray(X, dtype=float).reshape(len(X), -1)[:, :n]
     if not pairs:
         return A
@@ -66,9 +70,13 @@ class Logistic:
     features: tuple[str, ...]
     weights: tuple[float, ...]
 
+    @cached_property
+    def _crossing(self) -> tuple[int, tuple[tuple[int, int], ...]]:
+        return crossing(self.features)  # read once: a decision asks for one probability, a calibration for many
+
     def probability(self, x: Sequence[float]) -> float:
         """P(right) for the base vector ``x`` (crossed by the model's own crossings)."""
-        z = float(np.dot(np.asarray(self.weights), inputs(self.features, [x])[0]))
+        z = float(np.dot(np.asarray(self.weights), _crossed_rows([x], *self._crossing)[0]))
         return float(1.0 / (1.0 + np.exp(-np.clip(z, -40.0, 40.0))))
 
     def to_json(self) -> dict[str, float]:
