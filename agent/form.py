@@ -70,12 +70,13 @@ class Form:
 
 
 @lru_cache(maxsize=4096)
-def is_desire_verb(lemma: str) -> bool:
-    """Whether one of the verb's first WordNet senses is, or falls under, a sense of wanting or needing."""
+def is_desire_verb(lemma: str, depth: int | None = DESIRE_SENSE_DEPTH) -> bool:
+    """Whether one of the verb's first ``depth`` WordNet senses (None: any) is, or falls under, a sense of
+    wanting or needing."""
     from htask.ontology.lexicon import wordnet
 
     wn = wordnet()
-    for synset in wn.synsets(lemma, pos="v")[:DESIRE_SENSE_DEPTH]:
+    for synset in wn.synsets(lemma, pos="v")[:depth]:
         names = {synset.name()} | {h.name() for h in synset.closure(lambda s: s.hypernyms())}
         if names & DESIRE_SENSES:
             return True
@@ -97,7 +98,8 @@ def question_asks_for(analysis: Analysis, listed: set[str]) -> bool:
     words = _words(analysis)
     if any(w in AVAILABILITY_WORDS or w in listed for w in words):
         return True
-    return any(w.pos == "v" and (w.lemma in listed or is_desire_verb(w.lemma)) for w in analysis.words)
+    return bool(wants_for(analysis)) or any(w.pos == "v" and (w.lemma in listed or is_desire_verb(w.lemma))
+                                            for w in analysis.words)
 
 
 def _words(analysis: Analysis) -> list[str]:
@@ -107,6 +109,7 @@ def _words(analysis: Analysis) -> list[str]:
 FIRST_PERSON = frozenset({"i", "me", "my", "mine", "myself", "we", "us", "our", "ours", "ourselves"})
 CONDITIONAL_MODALS = frozenset({"would", "could", "might"})
 FINITE_TAGS = frozenset({"VBD", "VBP", "VBZ", "MD", "VB"})
+PAST_TAGS = frozenset({"VBD", "VBN"})
 
 
 def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
@@ -206,10 +209,26 @@ def _desire_test(analysis: Analysis) -> Callable[[str], bool]:
     words = [t.text.lower() for t in analysis.tokens]
     after_modal = {words[i + 1] for i in range(len(words) - 1)
                    if words[i] in MODALS and words[i + 1] in MODAL_DESIRES}
+    wanting_for = {analysis.tokens[i].text.lower() for i in wants_for(analysis)}
 
     def test(word: str) -> bool:
-        return word in after_modal or (word in lemmas and is_desire_verb(lemmas[word]))
+        return word in after_modal or word in wanting_for or (word in lemmas and is_desire_verb(lemmas[word]))
     return test
+
+
+def wants_for(analysis: Analysis) -> list[int]:
+    """The token indexes of the verbs that *for* follows in a sense of wanting: "I'm dying for a cuppa"
+    (die.v.06, "languish as with love or desire"), "I could go for a sandwich" (WordNet's *go for*,
+    fancy.v.02), "itching for a biscuit".  The preposition selects the sense, so any of the verb's senses
+    counts, or any of the verb-and-*for* compound's, where :func:`is_desire_verb` reads only the first.
+    Not in the past tense: a want is felt now, and "He died for his country", "I went for a walk" are events."""
+    tokens = analysis.tokens
+    out = []
+    for i, lemma in _verb_tokens(analysis).items():
+        if i + 1 < len(tokens) and tokens[i + 1].text.lower() == "for" and tokens[i].tag not in PAST_TAGS and (
+                is_desire_verb(lemma, None) or is_desire_verb(f"{lemma}_for", None)):
+            out.append(i)
+    return out
 
 
 def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
@@ -262,7 +281,7 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     if verbless and not any(t.tag.startswith("JJ") for t in tokens) and any(t.tag.startswith("NN") for t in tokens):
         # "Robot, tea." and "One tea, two sugars." name what they ask for and leave out the rest: an elliptical request.
         return Form("request", negated), None
-    if any(is_desire_verb(v) for v in content_verbs) or any(
+    if any(is_desire_verb(v) for v in content_verbs) or wants_for(analysis) or any(
             words[i] in MODALS and words[i + 1] in MODAL_DESIRES for i in range(len(words) - 1)):
         return Form("desire", negated), None
     if any(t.tag.startswith("JJ") for t in tokens) and (verbless or any(t.text.lower() in LINKING_FORMS for t in tokens)):

@@ -142,3 +142,14 @@ def test_a_courtesy_clause_is_no_verb_and_denies_nothing(text: str, kind: str, n
 def test_a_courtesy_clause_is_not_the_verb_asked_for() -> None:
     form = remark_form(analyze("Sweep the porch when you have a moment"))
     assert (form.kind, form.verb) == ("request", "sweep")
+
+
+@pytest.mark.parametrize("text,kind", [
+    ("I'm dying for a mug of cocoa", "desire"),  # die.v.06, "languish as with love or desire", selected by *for*
+    ("We're itching for a picnic", "desire"),
+    ("I could go for a bowl of soup", "desire"),  # WordNet's *go for*: fancy.v.02
+    ("The soldiers died for their king", "narration"),  # past: an event, not a want
+    ("We are waiting for the bus", "narration"),  # *wait* has no sense of wanting
+])
+def test_a_verb_of_wanting_with_for_is_read_in_that_sense(text: str, kind: str) -> None:
+    assert remark_form(analyze(text)).kind == kind
