@@ -35,6 +35,10 @@ FORMULAS = frozenset({"hello", "hi", "hey", "hiya", "greetings", "morning", "aft
                       "you", "are", "there", "robot", "a", "to", "for", "your", "help", "very", "so", "all", "it"})
 """Discourse formulas (greetings, farewells, thanks, apologies) and the words that go with them:
 a remark made of nothing else asks for nothing."""
+THANKS = frozenset({"thanks", "thank", "cheers", "ta"})
+THANKS_COMPANIONS = frozenset({"you", "many", "so", "very", "much", "a", "lot", "oh", "well"})
+"""A thanking formula ("thanks", "thank you so much", "cheers", "ta"): opening a remark before *for*, it thanks for
+what follows ("Thanks for the tea"), which was given, not asked for."""
 DESIRE_SENSES = frozenset({"desire.v.01", "want.v.02", "necessitate.v.01", "like.v.02", "wish.v.02"})
 """WordNet's verb synsets for wanting and needing: a verb whose senses fall under one of these expresses a desire."""
 DESIRE_SENSE_DEPTH = 3
@@ -100,6 +104,15 @@ def question_asks_for(analysis: Analysis, listed: set[str]) -> bool:
         return True
     return bool(wants_for(analysis)) or any(w.pos == "v" and (w.lemma in listed or is_desire_verb(w.lemma))
                                             for w in analysis.words)
+
+
+def thanks_for(words: Sequence[str]) -> bool:
+    """Whether the remark's words open with a thanking formula and then *for* (:data:`THANKS`)."""
+    if "for" not in words:
+        return False
+    opening = words[:words.index("for")]
+    return bool(opening) and any(w in THANKS for w in opening) and all(
+        w in THANKS or w in THANKS_COMPANIONS for w in opening)
 
 
 def _words(analysis: Analysis) -> list[str]:
@@ -250,7 +263,7 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     negated = any(t.text.lower() in NEGATORS for i, t in enumerate(tokens) if i not in tagged)
     if not words:
         return Form("narration", negated), None
-    if all(w in FORMULAS for w in words):
+    if all(w in FORMULAS for w in words) or thanks_for(words):
         return Form("greeting", negated), None
     content_verbs = [w.lemma for w in analysis.words if w.pos == "v"]
     verbs = {i: lemma for i, lemma in _verb_tokens(analysis).items() if i not in courtesy}

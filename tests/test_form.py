@@ -153,3 +153,14 @@ def test_a_courtesy_clause_is_not_the_verb_asked_for() -> None:
 ])
 def test_a_verb_of_wanting_with_for_is_read_in_that_sense(text: str, kind: str) -> None:
     assert remark_form(analyze(text)).kind == kind
+
+
+@pytest.mark.parametrize("text,thanks", [
+    ("Thanks for the biscuits", True),  # thanks for what was given, not a request for it
+    ("Thank you so much for the soup", True),
+    ("Cheers for the lemonade", True),
+    ("I'm starving, thanks for asking", False),  # the formula does not open the remark
+    ("Thanks, but I need something for my cough", False),  # the formula ends before *for*
+])
+def test_thanking_for_something_asks_for_nothing(text: str, thanks: bool) -> None:
+    assert (remark_form(analyze(text)).kind == "greeting") is thanks
