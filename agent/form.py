@@ -229,7 +229,8 @@ def _desire_test(analysis: Analysis) -> Callable[[str], bool]:
     return test
 
 
-def wants_for(analysis: Analysis) -> list[int]:
+@lru_cache(maxsize=64)  # the form, the denial and a question's reading each ask, once per remark
+def wants_for(analysis: Analysis) -> tuple[int, ...]:
     """The token indexes of the verbs that *for* follows in a sense of wanting: "I'm dying for a cuppa"
     (die.v.06, "languish as with love or desire"), "I could go for a sandwich" (WordNet's *go for*,
     fancy.v.02), "itching for a biscuit".  The preposition selects the sense, so any of the verb's senses
@@ -241,7 +242,7 @@ def wants_for(analysis: Analysis) -> list[int]:
         if i + 1 < len(tokens) and tokens[i + 1].text.lower() == "for" and tokens[i].tag not in PAST_TAGS and (
                 is_desire_verb(lemma, None) or is_desire_verb(f"{lemma}_for", None)):
             out.append(i)
-    return out
+    return tuple(out)
 
 
 def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
