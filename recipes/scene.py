@@ -161,27 +161,61 @@ def near_pairs(objects: "list[SceneObject]", reach: float) -> list[tuple[int, in
     ``reach``, so a typical object covers one to four cells whatever the
     scene's size (10,000 objects in well under a second; ``python -m
     bench.scene_check``).  The old all-pairs loop was quadratic.
+
+    An object far larger than the median would cover a huge number of cells
+    (a radius of 1e300 m once exhausted the memory of a fuzz run), so an
+    object spanning more than ``WIDE_CELLS`` cells a side stays out of the
+    grid and is compared with every object directly: the cost is bounded by
+    the number of objects times the number of such giants.
     """
     if len(objects) < 2:
         return []
     radii = [bounding_radius(o) for o in objects]
     cell = 2.0 * sorted(radii)[len(radii) // 2] + reach
     grid: dict[tuple[int, int], list[int]] = {}
+    wide: list[int] = []
     for index, (obj, r) in enumerate(zip(objects, radii)):
         x, y = obj.position
         grow = r + reach / 2
+        span = 2.0 * grow / cell
+        if not math.isfinite(span) or span > WIDE_CELLS:
+            wide.append(index)
+            continue
         for cx in range(math.floor((x - grow) / cell), math.floor((x + grow) / cell) + 1):
             for cy in range(math.floor((y - grow) / cell), math.floor((y + grow) / cell) + 1):
                 grid.setdefault((cx, cy), []).append(index)
+
+    def near(i: int, j: int) -> bool:
+        return math.dist(objects[i].position, objects[j].position) <= radii[i] + radii[j] + reach
+
     pairs: set[tuple[int, int]] = set()
     for members in grid.values():
         for k, i in enumerate(members):
-            xi, yi = objects[i].position
             for j in members[k + 1:]:
-                xj, yj = objects[j].position
-                if math.hypot(xi - xj, yi - yj) <= radii[i] + radii[j] + reach:
+                if near(i, j):
                     pairs.add((i, j) if i < j else (j, i))
+    for i in wide:
+        for j in range(len(objects)):
+            if j != i and near(i, j):
+                pairs.add((i, j) if i < j else (j, i))
     return sorted(pairs, key=lambda p: (p[1], p[0]))
+
+
+WIDE_CELLS = 64
+"""Cells a side beyond which :func:`near_pairs` compares an object with all others instead of gridding it."""
+
+
+def fits_on(obj: "SceneObject", table: Table) -> bool:
+    """Whether the object's outline, at its yaw, is no wider than the table along either axis.
+
+    An object may overhang an edge (only its centre must be on the table), but
+    one wider than the table cannot stand on it at all; such sizes are typos
+    (a radius in millimetres) or fuzz, and would reach the simulator unchecked.
+    """
+    outline = obj.footprint()
+    xs, ys = [x for x, _ in outline], [y for _, y in outline]
+    width, depth = max(xs) - min(xs), max(ys) - min(ys)
+    return math.isfinite(width) and math.isfinite(depth) and width <= table.size[0] and depth <= table.size[1]
 
 
 def builtin_scene_path(name: str) -> Path:
@@ -332,6 +366,10 @@ class _SceneChecker:
                 continue
             placed = SceneObject(instance, category, int(tag), (position[0], position[1]), float(yaw),
                                  shape, tuple(size), float(mass), COLOURS[colour_name])
+            if table is not None and not fits_on(placed, table):
+                self.err(ptr + ("size",), f"object '{instance}' is larger than the table "
+                                          f"({table.size[0]:g} m x {table.size[1]:g} m) at its yaw")
+                continue
             result.append(placed)
             indices.append(index)
         self.neighbours(result, indices)

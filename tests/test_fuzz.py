@@ -6,6 +6,11 @@ code other than 0 or 1, or invalid JSON fails the test with the shrunk input.
 The number of cases per target is fixed (``EXAMPLES``, scaled by
 ``HTASK_FUZZ_SCALE``) so the whole suite stays near two minutes on CI;
 ``python -m bench.fuzz --minutes N`` runs the same targets for longer.
+
+The suite draws its cases from a fixed seed (``HTASK_FUZZ_SEED``, default 0),
+so a run of the suite is repeatable and a clean clone's CI cannot turn red on
+a case that no earlier run met; the search for new cases is the bench's job
+(a random seed each run), and every case it finds becomes a test of its own.
 """
 
 from __future__ import annotations
@@ -17,6 +22,7 @@ import pytest
 from bench import fuzz
 
 SCALE = float(os.environ.get("HTASK_FUZZ_SCALE", "1"))
+SEED = int(os.environ.get("HTASK_FUZZ_SEED", "0"))
 EXAMPLES = {  # about 120 s in all on two shared cores, store targets included
     "recipe_bytes": 300, "scene_bytes": 300, "recipe_tree": 150, "scene_doc": 120, "analyze_text": 100,
     "say": 60, "score": 40, "chat": 25,
@@ -27,7 +33,7 @@ TARGETS = {target.name: target for target in fuzz.targets()}
 def _run(name: str) -> None:
     target = TARGETS[name]
     before = target.counts["cases"]
-    fuzz.property_of(target, max(1, int(EXAMPLES[name] * SCALE)))()
+    fuzz.property_of(target, max(1, int(EXAMPLES[name] * SCALE)), seed=SEED)()
     assert target.counts["cases"] > before  # the target really ran
 
 

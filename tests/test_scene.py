@@ -160,6 +160,28 @@ def test_grid_neighbour_search_finds_exactly_the_brute_force_pairs():
     assert brute and near_pairs(objects, reach) == brute
 
 
+def test_a_giant_among_small_objects_is_compared_without_gridding_it():
+    """A bounding radius of 1e300 m once made the grid exhaust memory; it must still find every near pair."""
+    from htask.recipes.scene import SceneObject, bounding_radius, near_pairs
+
+    small = [SceneObject(f"o{i}", "thing", i, (0.1 * i, 0.0), 0.0, "cylinder", (0.01, 0.05), 0.1, (1, 1, 1, 1))
+             for i in range(6)]
+    giant = SceneObject("giant", "thing", 99, (0.25, 3.0), 0.0, "sphere", (1e300,), 0.1, (1, 1, 1, 1))
+    objects = small[:3] + [giant] + small[3:]
+    reach = 0.016
+    brute = sorted(((i, j) for i, j in itertools.combinations(range(len(objects)), 2)
+                    if math.dist(objects[i].position, objects[j].position)
+                    <= bounding_radius(objects[i]) + bounding_radius(objects[j]) + reach), key=lambda p: (p[1], p[0]))
+    assert near_pairs(objects, reach) == brute
+    assert {p for p in brute if 3 in p} == {(i, 3) for i in range(3)} | {(3, j) for j in range(4, 7)}
+
+
+def test_an_object_wider_than_the_table_is_reported_at_its_size(tmp_path):
+    text = GOOD_HEAD + CUP.replace("size: [0.022, 0.080]", "size: [22.0, 0.080]")
+    assert _problems(tmp_path, text) == [
+        "scene.yaml:15:11: error: object 'Cup' is larger than the table (0.7 m x 1.2 m) at its yaw"]
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", [2, 19, 41])
 def test_random_scene_objects_are_seen_reached_and_apart(seed):
