@@ -29,7 +29,8 @@ The arms never collide:
    arm runs an action whose gripper path on the table plane comes within
    :data:`WORK_AREA_GAP_M` of its own; an arm that is not working is parked
    (shoulder swung out, :data:`PARK_SWING_RAD`) while the working arm's path
-   comes near its home.  Waiting and parking are not charged to the waiting
+   comes near its home, and that arm sets off only once the parking motion
+   has ended.  Waiting and parking are not charged to the waiting
    action's step budget.
 3. **Clearance watch.**  Every physics step is covered: the arms' link
    bounding boxes give a lower bound of their distance, which stays valid for
@@ -535,17 +536,35 @@ class SimTeam:
             self._near_cache[key] = cached
         return cached[1]
 
+    def _about_to_work(self, run: _Running) -> bool:
+        """Whether ``run``'s arm works now or starts as soon as the gate lets it (it is neither parked nor
+        on a team motion): the other arm parks for it *before* it sets off, not once it is on its way."""
+        return run.program is not None and (run.started or (not self._parked[run.side]
+                                                            and run.side not in self._motions))
+
+    def _makes_room_for(self, side: str, own: _Running | None, other: _Running) -> bool:
+        """Must ``side`` (not working; ``own`` its pending action, if any) be parked for ``other``?
+
+        Yes while ``other`` works near this arm's home; and before it sets off, unless this arm sets off
+        too, for a work area apart from ``other``'s (both go at once, as before)."""
+        if other.side == side or other.plan is None or not self._near_home(other.plan, side):
+            return False
+        if other.started:
+            return True
+        if not self._about_to_work(other):
+            return False
+        return own is None or own.plan is None or _areas_overlap(own.plan, other.plan)
+
     def _update_parking(self) -> None:
-        """Park an arm that is not working while the working arm's area comes near its home; bring it back
-        when it has an action and nothing works near its home any more."""
+        """Park an arm that is not working while the other arm's area, worked or about to be, comes near its
+        home; bring it back when it has an action and nothing works near its home any more."""
         for side in kin.SIDES:
             if side in self._motions:
                 continue
             run = next((r for r in self._running.values() if r.side == side and r.program is not None), None)
             if run is not None and run.started:
                 continue
-            near = any(r.started and r.side != side and r.plan is not None
-                       and self._near_home(r.plan, side) for r in self._running.values())
+            near = any(self._makes_room_for(side, run, r) for r in self._running.values())
             ctx = self.contexts[side]
             if near and not self._parked[side]:
                 self._parked[side] = True
@@ -679,9 +698,12 @@ class SimTeam:
         Two reservations.  An action's first segment waits (at home) while the
         other arm runs an action whose working area - the gripper's path home,
         object, destination (the cup, for a pour), home, on the table plane -
-        comes within :data:`WORK_AREA_GAP_M` of this one's: the strip lock alone
-        let both arms work over the same cup.  Then each segment that enters
-        the middle strip needs the strip lock.
+        comes within :data:`WORK_AREA_GAP_M` of this one's (the strip lock alone
+        let both arms work over the same cup), and, when its area comes near the
+        other arm's home, while the other arm is on a team motion (parking for
+        this action: an arm that set off before the other had swung out came
+        within 4.8 cm of it).  Then each segment that
+        enters the middle strip needs the strip lock.
         """
         run = next((r for r in self._running.values() if r.side == side), None)
         if len(self._robots) == 1:
@@ -690,7 +712,11 @@ class SimTeam:
             return True
         if run is not None and not run.started:
             others = [r for r in self._running.values() if r is not run and r.started and r.plan is not None]
-            if run.plan is not None and any(_areas_overlap(run.plan, o.plan) for o in others):
+            other_moving = run.plan is not None and any(
+                s != side and s in self._motions and self._near_home(run.plan, s) for s in kin.SIDES)
+            # The other arm on a team motion (parking for this action, going home, coming back) near whose
+            # home this action works is not yet out of its way; this action sets off once it is.
+            if other_moving or (run.plan is not None and any(_areas_overlap(run.plan, o.plan) for o in others)):
                 self.stats.lock_wait_steps += 1
                 run.waited_steps += 1
                 return False
