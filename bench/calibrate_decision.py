@@ -34,7 +34,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import random
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -119,13 +118,22 @@ def training_rows(bench: Bench, remarks: Sequence[Remark]) -> list[Row]:
     return rows
 
 
-def folds_of(n: int, seed: int = SEEDS[0]) -> list[int]:
-    order = list(range(n))
-    random.Random(seed).shuffle(order)
-    fold = [0] * n
-    for rank, i in enumerate(order):
-        fold[i] = rank % FOLDS
-    return fold
+def folds_of(rows: Sequence[Row], seed: int = SEEDS[0]) -> list[int]:
+    """Each row's fold, from a hash of its remark (text and scene) and ``seed``.
+
+    Keyed by the remark, not by its position: a rule that moves one remark
+    into or out of the model's rows (an early decline, say) leaves every other
+    remark in its fold, so two versions of the code are compared on the same
+    splits and a change's cost is not drowned by a reshuffle of all the folds
+    (a positional shuffle moved the whole-policy cost by about 10 for one row).
+    """
+    import hashlib
+
+    def fold(row: Row) -> int:
+        key = f"{seed}\x1f{row.remark.scene}\x1f{row.remark.text}".encode("utf-8")
+        return int.from_bytes(hashlib.blake2b(key, digest_size=8).digest(), "big") % FOLDS
+
+    return [fold(r) for r in rows]
 
 
 def crossed_features(rows: Sequence[Row]) -> tuple[str, ...]:
@@ -147,7 +155,7 @@ def out_of_fold(rows: Sequence[Row], penalty: float, seed: int = SEEDS[0],
     from htask.agent.model import fit
 
     features = FEATURES if features is None else features
-    fold = folds_of(len(rows), seed)
+    fold = folds_of(rows, seed)
     probs = [0.0] * len(rows)
     for k in range(FOLDS):
         train = [r for r, f in zip(rows, fold) if f != k]
