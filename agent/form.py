@@ -285,11 +285,16 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         return Form("request", True, _action(analysis, verbs, negative_imperative)), negative_imperative
     imperative = next((i for i, t in enumerate(tokens) if any(c.isalpha() for c in t.text)), None)
     if imperative is not None and (tokens[imperative].tag == "VB" and first not in INVERTING and first not in WH_WORDS
-                                   or verbs.get(imperative) == "do"):
+                                   or verbs.get(imperative) == "do" and tokens[imperative].tag in ("VB", "VBP")):
+        # "Do the dishes" is an imperative whatever the tagger calls its "do"; "Did the whole 10k in the
+        # drizzle" leaves out its subject and narrates.
         if imperative in verbs:
             return Form("request", negated, _action(analysis, verbs, imperative)), imperative
         return Form("request", negated, first), imperative
-    if analysis.text.rstrip().endswith("?") or first in WH_WORDS or first in INVERTING:
+    inverted = first in INVERTING and not (first in MAIN_DO and imperative in verbs)
+    if analysis.text.rstrip().endswith("?") or first in WH_WORDS or inverted:
+        # A main-verb *do* first is no inverted auxiliary unless a question mark says so: "Did the whole 10k
+        # in the drizzle" narrates ("Did the dog eat?" asks).
         return Form("question", negated), None
     verbless = not any(t.tag.startswith(("VB", "MD")) for i, t in enumerate(tokens) if i not in courtesy)
     if verbless and not any(t.tag.startswith("JJ") for t in tokens) and any(t.tag.startswith("NN") for t in tokens):
