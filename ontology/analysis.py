@@ -367,6 +367,32 @@ def retag_sentence_starts(tokens: list[Token], tag: Callable[[list[str]], list[t
     return [Token(t.text, tags[i]) if i in starts else t for i, t in enumerate(tokens)]
 
 
+CLITIC_S = frozenset({"'s", "’s"})
+NOT_POSSESSED_TAGS = frozenset({"VBN", "VBD", "VBG", "RB", "RBR", "RBS", "IN", "RP"})
+"""Tags of a word that no possessive governs: after "throat's" a participle, an adverb or a preposition says
+that the clitic is *is* (or *has*): "my throat's parched", "the kettle's on", "my mum's making tea"."""
+
+
+def resolve_clitic_s(tokens: list[Token], tag: Callable[[list[str]], list[tuple[str, str]]]) -> list[Token]:
+    """A clitic *'s* after a noun, tagged possessive, read as *is* when the word after it cannot be what is
+    possessed: a participle, an adverb or a preposition, or an adjective that no noun follows ("my
+    throat's parched" / "my mum's old car").  :func:`expand_contractions` decides by the word before only
+    (*it's*, *that's*); after a noun only the tags after it tell.  The sentence is tagged again with *is*, so
+    that the participle after it is read as a state (:func:`repair_tags`)."""
+    def as_is(i: int) -> bool:
+        if tokens[i].text.lower() not in CLITIC_S or tokens[i].tag != "POS" or i + 1 >= len(tokens):
+            return False
+        nxt = tokens[i + 1]
+        after = tokens[i + 2] if i + 2 < len(tokens) else None
+        return nxt.tag in NOT_POSSESSED_TAGS or nxt.tag.startswith("JJ") and (
+            after is None or not after.tag.startswith(("NN", "JJ")))
+
+    found = [i for i in range(len(tokens)) if as_is(i)]
+    if not found:
+        return tokens
+    return [Token(t, p) for t, p in tag(["is" if i in found else t.text for i, t in enumerate(tokens)])]
+
+
 def _skip_modifiers(tokens: list[Token], j: int, step: int) -> int:
     """The first index from ``j`` (moving by ``step``) that is not an adverb or *not*."""
     while 0 <= j < len(tokens) and (tokens[j].tag.startswith("RB") or tokens[j].text.lower() in ("not", "so", "very",
@@ -487,7 +513,7 @@ def analyze(utterance: str, morphology: Morphology | None = None, *, grammar: bo
         words_in = expand_contractions(expand_unmarked_contractions(restore_dropped_g(unstretch(words_in, morph.knows), morph.knows)))
     tokens_list = [Token(t, p) for t, p in tag(words_in)]
     if grammar:
-        tokens_list = repair_tags(retag_sentence_starts(tokens_list, tag, morph.knows), morph)
+        tokens_list = repair_tags(retag_sentence_starts(resolve_clitic_s(tokens_list, tag), tag, morph.knows), morph)
     tokens = tuple(tokens_list)
     words: list[ContentWord] = []
     for i, token in enumerate(tokens):

@@ -186,3 +186,14 @@ def test_a_capitalised_sentence_start_is_tagged_as_the_word_not_a_name() -> None
 def test_an_inflected_verb_after_have_is_the_perfects_participle() -> None:
     assert pos_of("We have just drunk a whole jug")["drunk"] == "v"  # the lexicon tagger said JJ
     assert pos_of("We have cold hands")["cold"] == "a"  # a base form after have stays what it is
+
+
+def test_clitic_s_after_a_noun_is_is_when_nothing_possessed_follows() -> None:
+    """"The soup's boiling" and "my coat's soaked" say *is*; "my brother's car" keeps its possessive."""
+    soup = analyze("The soup's boiling over.")
+    assert [t.text for t in soup.tokens][:3] == ["The", "soup", "is"] and "boil" in lemmas("The soup's boiling over.")
+    coat = analyze("My coat's soaked through.")
+    assert ("soaked", "a") in [(w.lemma, w.pos) for w in coat.words]  # a state after *is*, not the verb soak
+    brother = analyze("My brother's car is red.")
+    assert [(t.text, t.tag) for t in brother.tokens][2] == ("'s", "POS")
+    assert [w.lemma for w in brother.words] == ["brother", "car", "red"]
