@@ -260,6 +260,8 @@ LINKING_VERBS = frozenset({"be", "feel", "seem", "get", "look", "become", "appea
 BE_FORMS = frozenset({"be", "am", "is", "are", "was", "were", "been", "being"})
 HAVE_FORMS = frozenset({"have", "has", "had"})
 SUBJECT_PRONOUNS = frozenset({"i", "you", "we", "they", "he", "she"})
+INDEFINITE_PRONOUNS = frozenset({"something", "anything", "nothing", "everything"})
+"""Pronouns that an adjective follows instead of preceding ("something warm", "anything hot")."""
 OBJECT_PRONOUNS = frozenset({"me", "you", "us", "him", "her", "them"})
 DO_SUPPORT = frozenset({"do", "does", "did"})
 """Do-support: the word after *do* (adverbs and *not* between: "I don't like ...") is the clause's verb."""
@@ -422,7 +424,11 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     * a past participle after a linking verb (*be*, *feel*, *seem*, *get* ...)
       is the adjective WordNet has, when it has it ("I am exhausted", "it is
       jammed"): the person names a state, not an action (a present participle
-      after *be* stays the progressive verb: "we are moving");
+      after *be* stays the progressive verb: "we are moving"), unless it is a
+      linking verb's own participle with an adjective after it ("is gone
+      dry");
+    * a participle or noun right after *something*, *anything* ... is the
+      adjective WordNet has, when it has it ("something warming");
     * after a form of *have* (adverbs between), an inflected verb form that
       the tagger took for an adjective or a noun, with no noun or adjective
       after it, is the perfect's participle ("I have just drunk a litre");
@@ -468,8 +474,15 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
             out[i] = Token(token.text, "VB")  # "to wash the car": an infinitive, where a lexicon tagger says NN
             continue
         if token.tag in ("VBN", "VBD") and before is not None and \
-                morph.lemma(before, "v") in LINKING_VERBS and morph.is_adjective(lower):
+                morph.lemma(before, "v") in LINKING_VERBS and morph.is_adjective(lower) and \
+                not (morph.lemma(lower, "v") in LINKING_VERBS and _is_linking(out, i, morph)):
+            # A linking verb's own participle with an adjective after it links in turn: "my mouth is gone
+            # completely dry" is dry, not *gone* (dead); "I am exhausted" is the state exhausted.
             out[i] = Token(token.text, "JJ")
+            continue
+        if i > 0 and out[i - 1].text.lower() in INDEFINITE_PRONOUNS and token.tag in ("VBG", "VBN", "NN") and \
+                morph.is_adjective(lower):
+            out[i] = Token(token.text, "JJ")  # "something warming": an adjective after the pronoun it qualifies
             continue
         if before in HAVE_FORMS and not token.tag.startswith(("VB", "MD")) and morph.lemma(lower, "v") != lower and \
                 (nxt is None or not nxt.tag.startswith(("NN", "JJ"))):

@@ -197,3 +197,11 @@ def test_clitic_s_after_a_noun_is_is_when_nothing_possessed_follows() -> None:
     brother = analyze("My brother's car is red.")
     assert [(t.text, t.tag) for t in brother.tokens][2] == ("'s", "POS")
     assert [w.lemma for w in brother.words] == ["brother", "car", "red"]
+
+
+def test_a_linking_participle_links_and_an_adjective_follows_an_indefinite_pronoun() -> None:
+    """"My tea is gone cold" is cold (not *gone*, dead); "something soothing" qualifies the pronoun."""
+    cold = [(w.lemma, w.pos) for w in analyze("My tea is gone cold.").words]
+    assert cold == [("tea", "n"), ("cold", "a")]
+    assert ("soothing", "a") in [(w.lemma, w.pos) for w in analyze("Something soothing, please.").words]
+    assert [(w.lemma, w.pos) for w in analyze("It is jammed").words] == [("jammed", "a")]
