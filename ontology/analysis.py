@@ -18,6 +18,10 @@ Rules (documented in ``docs/semantic-memory.md`` by reference to this module):
   Tokens without a letter are dropped too.
 * **Lemmas**: WordNet's ``morphy`` for the word's part of speech (``drinking``
   as a verb -> ``drink``); a word morphy does not know keeps its lower-cased form.
+  A plural is the plural of its singular when WordNet has one (``eyes`` ->
+  ``eye``, not WordNet's noun "eyes", an opinion), and two adjacent nouns that
+  WordNet knows as one noun are that one content word (``hay fever`` ->
+  ``hay_fever``, at the head noun's position; :func:`noun_compounds`).
 * **Terms to score**: the lemma, plus WordNet's derivational morphology in two
   cases where the paper's table uses the related form: an adjective also
   brings the nouns its senses are derivationally linked to
@@ -179,6 +183,18 @@ class Morphology:
             return min(forms, key=lambda f: (f != word, len(f)))
         return word
 
+    def singular(self, word: str) -> str:
+        """The noun a plural ``word`` is the plural of, when WordNet has one; else its noun lemma.
+
+        WordNet lists some plurals as nouns of their own ("eyes": an opinion, "hands": guardianship),
+        which :meth:`lemma` prefers; a word the sentence uses as a plural is first the plural of its
+        singular ("my eyes are itchy" speaks of eyes)."""
+        forms = self._wn._morphy(word, "n")
+        base = [f for f in forms if f != word]
+        if base:
+            return min(base, key=len)
+        return forms[0] if forms else word
+
     def has(self, word: str, pos: str) -> bool:
         """Whether WordNet knows ``word`` (any inflection) in part of speech ``pos``."""
         return bool(self._wn._morphy(word, pos))
@@ -260,6 +276,7 @@ LINKING_VERBS = frozenset({"be", "feel", "seem", "get", "look", "become", "appea
 BE_FORMS = frozenset({"be", "am", "is", "are", "was", "were", "been", "being"})
 HAVE_FORMS = frozenset({"have", "has", "had"})
 SUBJECT_PRONOUNS = frozenset({"i", "you", "we", "they", "he", "she"})
+PLURAL_TAGS = frozenset({"NNS"})
 INDEFINITE_PRONOUNS = frozenset({"something", "anything", "nothing", "everything"})
 """Pronouns that an adjective follows instead of preceding ("something warm", "anything hot")."""
 OBJECT_PRONOUNS = frozenset({"me", "you", "us", "him", "her", "them"})
@@ -504,6 +521,31 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     return out
 
 
+def noun_compounds(tokens: list[Token], morph: Morphology) -> dict[int, str]:
+    """Head token index -> WordNet's lemma, for each noun + noun pair that WordNet knows as one noun.
+
+    "hay fever" is an allergy, not hay and a fever; "blood sugar" is glucose,
+    not the sugar on the table; "tea bags" are bags.  Read apart, each word
+    walks to what it names alone (hay is fodder, so a sandwich).  Only two
+    adjacent nouns are joined: an adjective before a noun is as often a
+    description as part of a name ("hot water" is WordNet's "distressing
+    situation" only), and a phrase with a preposition ("cup of tea") is left
+    to its words.  The compound is one content word at its head's position.
+    """
+    out: dict[int, str] = {}
+    for i in range(1, len(tokens)):
+        first, head = tokens[i - 1], tokens[i]
+        if i - 1 in out or not (first.tag in ("NN", "NNS") and head.tag in ("NN", "NNS")):
+            continue
+        a, b = first.text.lower(), head.text.lower()
+        if not (a.isalpha() and b.isalpha()) or a in FUNCTION_WORDS or b in FUNCTION_WORDS:
+            continue
+        joined = f"{a}_{b}"
+        if morph.has(joined, "n"):
+            out[i] = morph.lemma(joined, "n")
+    return out
+
+
 def _is_linking(tokens: list[Token], i: int, morph: Morphology) -> bool:
     """A linking verb whose complement (adverbs between) is an adjective: it carries no content of its own."""
     j = _skip_modifiers(tokens, i + 1, 1)
@@ -528,10 +570,14 @@ def analyze(utterance: str, morphology: Morphology | None = None, *, grammar: bo
     if grammar:
         tokens_list = repair_tags(retag_sentence_starts(resolve_clitic_s(tokens_list, tag), tag, morph.knows), morph)
     tokens = tuple(tokens_list)
+    compounds = noun_compounds(tokens_list, morph) if grammar else {}
     words: list[ContentWord] = []
     for i, token in enumerate(tokens):
         pos = _content_pos(token.tag)
-        if pos is None or not _HAS_LETTER.search(token.text):
+        if pos is None or not _HAS_LETTER.search(token.text) or i + 1 in compounds:
+            continue
+        if i in compounds:
+            words.append(ContentWord(token.text, compounds[i], "n", token.tag, (compounds[i],), ("n",)))
             continue
         lower = token.text.lower()
         if grammar and (lower in FUNCTION_WORDS or lower in MODALS or lower in CONTRACTIONS):
@@ -539,7 +585,12 @@ def analyze(utterance: str, morphology: Morphology | None = None, *, grammar: bo
         if grammar and lower == "bit" and i > 0 and tokens[i - 1].text.lower() == "a" and \
                 i + 1 < len(tokens) and tokens[i + 1].tag.startswith("JJ"):
             continue  # "a bit cold": a degree modifier, not a piece
-        lemma = lower if (grammar and pos == "a" and morph.is_adjective(lower)) else morph.lemma(lower, pos)
+        if grammar and pos == "a" and morph.is_adjective(lower):
+            lemma = lower
+        elif grammar and token.tag in PLURAL_TAGS:
+            lemma = morph.singular(lower)
+        else:
+            lemma = morph.lemma(lower, pos)
         if pos == "v" and lemma in AUXILIARY_LEMMAS:
             continue
         if grammar and pos == "v" and lemma in LINKING_VERBS and _is_linking(tokens_list, i, morph):

@@ -165,7 +165,8 @@ def test_an_ing_word_after_be_is_the_progressive_verb() -> None:
     word = next(w for w in analyze("I am craving a sandwich").words if w.text == "craving")
     assert (word.pos, word.lemma) == ("v", "crave")
     assert pos_of("They are painting the house")["painting"] == "v"
-    assert pos_of("It is baking soda")["baking"] != "v"  # WordNet's compound noun "baking soda" keeps its noun
+    # WordNet's compound noun "baking soda" keeps its noun, and is read as the one noun it is
+    assert [(w.lemma, w.pos) for w in analyze("It is baking soda").words] == [("baking_soda", "n")]
 
 
 def test_a_word_known_only_as_an_adjective_is_not_a_noun() -> None:
@@ -205,3 +206,18 @@ def test_a_linking_participle_links_and_an_adjective_follows_an_indefinite_prono
     assert cold == [("tea", "n"), ("cold", "a")]
     assert ("soothing", "a") in [(w.lemma, w.pos) for w in analyze("Something soothing, please.").words]
     assert [(w.lemma, w.pos) for w in analyze("It is jammed").words] == [("jammed", "a")]
+
+
+def test_two_nouns_that_wordnet_knows_as_one_are_one_content_word() -> None:
+    """"hay fever" is an allergy (not fodder), and the word sits at its head noun; "cup of tea" stays apart."""
+    fever = analyze("The hay fever is awful this year.")
+    assert [(w.lemma, w.pos) for w in fever.words][0] == ("hay_fever", "n")
+    assert fever.tokens[fever.word_positions()[0]].text == "fever"
+    assert [w.lemma for w in analyze("a cup of tea").words] == ["cup", "tea"]
+    assert "hot" in [w.lemma for w in analyze("some hot water").words]  # an adjective is no part of a compound
+
+
+def test_a_plural_is_read_as_the_plural_of_its_singular() -> None:
+    """WordNet's noun "eyes" is an opinion; "my eyes are sore" speaks of eyes."""
+    assert [w.lemma for w in analyze("My eyes are sore").words] == ["eye", "sore"]
+    assert [w.lemma for w in analyze("the kids want biscuits").words] == ["kid", "want", "biscuit"]
