@@ -276,6 +276,9 @@ LINKING_VERBS = frozenset({"be", "feel", "seem", "get", "look", "become", "appea
 BE_FORMS = frozenset({"be", "am", "is", "are", "was", "were", "been", "being"})
 HAVE_FORMS = frozenset({"have", "has", "had"})
 SUBJECT_PRONOUNS = frozenset({"i", "you", "we", "they", "he", "she"})
+DEGREE_WORDS = frozenset({"right", "straight"})
+DEICTIC_ADVERBS = frozenset({"now", "here", "there", "away", "then", "back"})
+"""*right* / *straight* before these modifies the adverb ("right now", "straight away"): no noun, no adjective."""
 PLURAL_TAGS = frozenset({"NNS"})
 INDEFINITE_PRONOUNS = frozenset({"something", "anything", "nothing", "everything"})
 """Pronouns that an adjective follows instead of preceding ("something warm", "anything hot")."""
@@ -458,6 +461,8 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     * a word tagged as a noun that WordNet knows as an adjective and not as
       a noun is that adjective ("my voice is all croaky", "a bit nippy"):
       a lexicon tagger calls the words it has never seen nouns;
+    * *right* or *straight* before *now*, *here*, *away* ... is a degree
+      adverb ("right here": a tagger says the noun);
     * a word right after a determiner or possessive that is tagged as a verb,
       or as an adjective with no noun after it, is the noun phrase's head
       noun when WordNet knows it as a noun ("a break", "the remote").
@@ -465,6 +470,9 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     out = list(tokens)
     for i, token in enumerate(out):
         lower = token.text.lower()
+        if lower in DEGREE_WORDS and i + 1 < len(out) and out[i + 1].text.lower() in DEICTIC_ADVERBS:
+            out[i] = Token(token.text, "RB")  # "right here", "right now": a degree adverb, not a noun
+            continue
         if lower in FUNCTION_WORDS or not _HAS_LETTER.search(lower):
             continue
         j = _skip_modifiers(out, i - 1, -1)

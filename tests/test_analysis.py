@@ -221,3 +221,9 @@ def test_a_plural_is_read_as_the_plural_of_its_singular() -> None:
     """WordNet's noun "eyes" is an opinion; "my eyes are sore" speaks of eyes."""
     assert [w.lemma for w in analyze("My eyes are sore").words] == ["eye", "sore"]
     assert [w.lemma for w in analyze("the kids want biscuits").words] == ["kid", "want", "biscuit"]
+
+
+def test_right_before_a_deictic_adverb_is_a_degree_adverb() -> None:
+    """"a jug of milk right here" has no noun *right* (nor WordNet's compound "milk right"-style joins)."""
+    assert [w.lemma for w in analyze("I have a jug of milk right here.").words] == ["jug", "milk"]
+    assert "right" in [w.lemma for w in analyze("Turn right").words]
