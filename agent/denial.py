@@ -13,7 +13,8 @@ negation denies only when its *scope* covers the remark's *head*:
   no verb, the first noun ("*Lunch*, please, nothing fancy");
 * a negation (*not*, *never*, *no*, *nothing* ...) scopes over the rest of its
   clause, and a clause ends at punctuation or at a conjunction ("..., and not
-  too strong", "... if it's no bother");
+  too strong", "... if it's no bother"), except an *and* / *or* between two
+  words of one kind ("not to eat or drink");
 * the remark is denied when every head lies in a negation's scope ("I'm not
   hungry, just tired" states tiredness) - a feeling only when a negated head
   is a state of need, a drive or a bodily sensation ("I can't get warm" states
@@ -46,13 +47,28 @@ DENIABLE = frozenset({"feeling", "desire", "request"})
 """Forms whose negated head denies the need (a question or a narration states or asks nothing to deny)."""
 
 
+WORD_COORDINATORS = frozenset({"and", "or", "nor"})
+"""Conjunctions that may join two words of one clause ("not to eat or drink") instead of two clauses."""
+
+
+def _joins_words(tokens: Sequence[Token], i: int) -> bool:
+    """Whether the coordinator at ``i`` joins two words of one kind (verb or verb, noun and noun, adjective and
+    adjective): "I'm not to eat or drink anything" keeps *drink* under the *not*; "I'm not hungry and I'm
+    cold" opens a clause, for a subject follows the *and*."""
+    if tokens[i].text.lower() not in WORD_COORDINATORS or i == 0 or i + 1 >= len(tokens):
+        return False
+    before, after = tokens[i - 1].tag[:2], tokens[i + 1].tag[:2]
+    return before == after and before in ("VB", "NN", "JJ")
+
+
 def clauses(tokens: Sequence[Token]) -> list[int]:
-    """Each token's clause number: a clause ends at punctuation and before a conjunction."""
+    """Each token's clause number: a clause ends at punctuation and before a conjunction (unless it joins two
+    words of one kind: :func:`_joins_words`)."""
     out: list[int] = []
     clause = 0
-    for token in tokens:
+    for i, token in enumerate(tokens):
         lower = token.text.lower()
-        if lower in CLAUSE_CONJUNCTIONS:
+        if lower in CLAUSE_CONJUNCTIONS and not _joins_words(tokens, i):
             clause += 1
         out.append(clause)
         if token.tag in CLAUSE_PUNCTUATION or lower in CLAUSE_PUNCTUATION:

@@ -461,6 +461,8 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     * a word tagged as a noun that WordNet knows as an adjective and not as
       a noun is that adjective ("my voice is all croaky", "a bit nippy"):
       a lexicon tagger calls the words it has never seen nouns;
+    * a word after *and* / *or* that follows a base verb is a verb of the same
+      form when WordNet knows it as one ("not to eat or drink anything");
     * *right* or *straight* before *now*, *here*, *away* ... is a degree
       adverb ("right here": a tagger says the noun);
     * a word right after a determiner or possessive that is tagged as a verb,
@@ -474,6 +476,10 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
             out[i] = Token(token.text, "RB")  # "right here", "right now": a degree adverb, not a noun
             continue
         if lower in FUNCTION_WORDS or not _HAS_LETTER.search(lower):
+            continue
+        if i > 1 and out[i - 1].text.lower() in ("and", "or") and out[i - 2].tag in ("VB", "VBP") and \
+                token.tag.startswith("NN") and morph.has(lower, "v"):
+            out[i] = Token(token.text, out[i - 2].tag)  # "not to eat or drink anything": verbs coordinated
             continue
         j = _skip_modifiers(out, i - 1, -1)
         before = out[j].text.lower() if j >= 0 else None

@@ -55,3 +55,16 @@ def test_a_refusal_without_a_negator_denies() -> None:
 def test_a_question_or_narration_is_never_denied_except_as_a_refusal() -> None:
     assert not remark_form(analyze("Isn't the shop open today?")).denied
     assert not remark_form(analyze("The bus did not come")).denied
+
+
+def test_and_or_between_two_words_of_one_kind_keep_one_clause() -> None:
+    """"not to eat or drink": the *or* joins two verbs, so the *not* covers both; before a subject it opens a
+    clause."""
+    from htask.agent.denial import clauses, in_negation_scope
+
+    tokens = analyze("You are not to eat or drink anything").tokens
+    drink = next(i for i, t in enumerate(tokens) if t.text == "drink")
+    assert tokens[drink].tag.startswith("VB") and in_negation_scope(tokens, drink)
+    tokens = analyze("I am not sleepy and I am freezing").tokens
+    freezing = next(i for i, t in enumerate(tokens) if t.text == "freezing")
+    assert not in_negation_scope(tokens, freezing) and len(set(clauses(tokens))) == 2
