@@ -158,6 +158,34 @@ def asked_skills(understanding: Understanding, recipes: Mapping[str, SkillTree])
     return tuple(dict.fromkeys(skill for text, skill in _namings(understanding, recipes) if text not in modifiers))
 
 
+PURPOSE_SPAN = 6
+"""How many tokens after *for* its noun phrase may reach ("for a nice hot cup of tea")."""
+
+
+def purposed_skills(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> tuple[str, ...]:
+    """The skills named in a *for*-phrase that hangs on a verb, an adjective or a pronoun, not on a noun.
+
+    "Could I trouble you for a cup of tea?", "Is it too late for a cup of
+    tea?", "I'm in the mood for a sandwich": *for* names what the speaker is
+    after.  A *for* after a noun says what that thing is for ("a recipe for
+    scones"), so it asks for nothing; a past or denied remark asks for nothing
+    either (the caller checks).  The phrase runs to the next verb, preposition
+    (but *of*: "a cup of tea") or punctuation.
+    """
+    tokens = understanding.analysis.tokens
+    namings = _namings(understanding, recipes)
+    out: list[str] = []
+    for i, token in enumerate(tokens):
+        if token.text.lower() != "for" or i == 0 or tokens[i - 1].tag.startswith("NN"):
+            continue
+        for j in range(i + 1, min(len(tokens), i + 1 + PURPOSE_SPAN)):
+            nxt = tokens[j]
+            if nxt.tag.startswith(("VB", "MD", ".", ",", ":")) or nxt.tag == "IN" and nxt.text.lower() != "of":
+                break
+            out += [skill for text, skill in namings if text == nxt.text.lower()]
+    return tuple(dict.fromkeys(out))
+
+
 def _of_modifiers(understanding: Understanding) -> set[str]:
     tokens = understanding.analysis.tokens
     lemmas = {w.text.lower(): w.lemma for w in understanding.analysis.words if w.pos == "n"}
@@ -273,7 +301,8 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     names_proposed = proposed is not None and proposed in named
     asks = proposed in asked_skills(understanding, recipes) and not form.denied and not form.past and (
         form.kind in ASKING_FORMS or form.conditional or appraises(understanding.analysis)
-        or form.kind == "question" and question_asks_for(understanding.analysis, listed))
+        or form.kind == "question" and question_asks_for(understanding.analysis, listed)
+        or form.kind != "greeting" and proposed in purposed_skills(understanding, recipes))
     values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]
     values += [float(form.kind == f) for f in FORMS if f != "narration"]

@@ -94,6 +94,9 @@ def test_an_unknown_policy_is_a_usage_error(cli) -> None:
     ("Could we have some tea?", 1.0),  # a question that names the skill asks for it
     ("A cheese sandwich would be nice", 1.0),  # so does a wish in the conditional
     ("We had tea with the neighbours yesterday", 0.0),  # a past narration asks for nothing
+    ("Might I bother you for a slice of bread?", 1.0),  # a for-phrase on a verb names what is wanted
+    ("Is it too early for a pot of tea?", 1.0),  # ... or on an adjective
+    ("The recipe for this bread is my gran's.", 0.0),  # on a noun it says what that thing is for
 ])
 def test_asking_for_a_named_skill_is_read_from_the_form(cli, request, text: str, asks: float) -> None:
     doc = say(cli, request, text)
