@@ -249,8 +249,8 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     """The form of the remark (see the module docstring), and a request's verb's token index; the first matching
     rule wins.
 
-    greeting (only formula words) > question (a question mark, a wh-word or an
-    inverted auxiliary first, unless "can/could/would you ..." makes it a
+    greeting (only formula words) > question (a question mark in any of its
+    sentences, a wh-word or an inverted auxiliary first, unless "can/could/would you ..." makes it a
     request) > request (an imperative, *please*, "let us", "can you ...",
     "can I have/get ...") > elliptical request (nouns with no verb and no
     adjective: "Robot, tea.") > desire (a verb of wanting) > feeling (an
@@ -292,9 +292,10 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
             return Form("request", negated, _action(analysis, verbs, imperative)), imperative
         return Form("request", negated, first), imperative
     inverted = first in INVERTING and not (first in MAIN_DO and imperative in verbs)
-    if analysis.text.rstrip().endswith("?") or first in WH_WORDS or inverted:
+    if "?" in analysis.text or first in WH_WORDS or inverted:
         # A main-verb *do* first is no inverted auxiliary unless a question mark says so: "Did the whole 10k
-        # in the drizzle" narrates ("Did the dog eat?" asks).
+        # in the drizzle" narrates ("Did the dog eat?" asks).  A question mark counts in any sentence of the
+        # remark: "Any tea going? I'm gasping." asks first and explains after.
         return Form("question", negated), None
     verbless = not any(t.tag.startswith(("VB", "MD")) for i, t in enumerate(tokens) if i not in courtesy)
     if verbless and not any(t.tag.startswith("JJ") for t in tokens) and any(t.tag.startswith("NN") for t in tokens):

@@ -164,3 +164,9 @@ def test_a_verb_of_wanting_with_for_is_read_in_that_sense(text: str, kind: str) 
 ])
 def test_thanking_for_something_asks_for_nothing(text: str, thanks: bool) -> None:
     assert (remark_form(analyze(text)).kind == "greeting") is thanks
+
+
+def test_a_question_in_any_sentence_makes_the_remark_a_question() -> None:
+    """"Any biscuits going? I'm starving." asks first and explains after."""
+    assert remark_form(analyze("Any biscuits going? I'm starving.")).kind == "question"
+    assert remark_form(analyze("I'm starving. Biscuits would be lovely.")).kind != "question"
