@@ -158,6 +158,8 @@ def asked_skills(understanding: Understanding, recipes: Mapping[str, SkillTree])
     return tuple(dict.fromkeys(skill for text, skill in _namings(understanding, recipes) if text not in modifiers))
 
 
+FEELING = "feeling.n.01"
+"""A noun of feeling before *for* wants what follows: "in the mood for", "a craving for" (WordNet: both feelings)."""
 PURPOSE_SPAN = 6
 """How many tokens after *for* its noun phrase may reach ("for a nice hot cup of tea")."""
 
@@ -166,17 +168,22 @@ def purposed_skills(understanding: Understanding, recipes: Mapping[str, SkillTre
     """The skills named in a *for*-phrase that hangs on a verb, an adjective or a pronoun, not on a noun.
 
     "Could I trouble you for a cup of tea?", "Is it too late for a cup of
-    tea?", "I'm in the mood for a sandwich": *for* names what the speaker is
-    after.  A *for* after a noun says what that thing is for ("a recipe for
-    scones"), so it asks for nothing; a past or denied remark asks for nothing
+    tea?", "I've a real craving for a sandwich": *for* names what the speaker is
+    after.  A *for* after any other noun says what that thing is for ("a
+    recipe for scones"), so it asks for nothing; after a noun of feeling
+    (WordNet's first sense: a mood, a craving, a longing) it wants it; a past or denied remark asks for nothing
     either (the caller checks).  The phrase runs to the next verb, preposition
     (but *of*: "a cup of tea") or punctuation.
     """
     tokens = understanding.analysis.tokens
     namings = _namings(understanding, recipes)
+    lemmas = {w.text.lower(): w.lemma for w in understanding.analysis.words if w.pos == "n"}
     out: list[str] = []
     for i, token in enumerate(tokens):
-        if token.text.lower() != "for" or i == 0 or tokens[i - 1].tag.startswith("NN"):
+        if token.text.lower() != "for" or i == 0:
+            continue
+        before = tokens[i - 1]
+        if before.tag.startswith("NN") and not is_kind_of(lemmas.get(before.text.lower(), ""), "n", 1, FEELING):
             continue
         for j in range(i + 1, min(len(tokens), i + 1 + PURPOSE_SPAN)):
             nxt = tokens[j]
