@@ -135,6 +135,7 @@ def names_body_part(analysis: Analysis) -> bool:
     return any(w.pos == "n" and is_kind_of(w.lemma, "n", BODY_PART_DEPTH, BODY_PART) for w in analysis.words)
 
 
-def states_bodily(analysis: Analysis) -> bool:
-    """Whether one of the remark's content words names a drive or a bodily sensation."""
-    return any(is_bodily(word.lemma, word.pos) for word in analysis.words)
+def states_bodily(analysis: Analysis, since: int = 0) -> bool:
+    """Whether one of the remark's content words (from token ``since`` on) names a drive or a bodily sensation."""
+    return any(is_bodily(word.lemma, word.pos) for word, at in zip(analysis.words, analysis.word_positions())
+               if at is None or at >= since)

@@ -53,7 +53,8 @@ from htask.agent.bodily import is_bodily, names_body_part, states_bodily
 from htask.agent.consumption import consumed, remark_kinds, skill_kind
 from htask.agent.remedy import remedies
 from htask.agent.senses import first_senses, hypernym_closure, is_kind_of
-from htask.agent.form import AVAILABILITY_WORDS, FORMS, Form, appraises, question_asks_for, remark_form
+from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, question_asks_for,
+                              remark_form)
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
@@ -310,13 +311,14 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
         form.kind in ASKING_FORMS or form.conditional or appraises(understanding.analysis)
         or form.kind == "question" and question_asks_for(understanding.analysis, listed)
         or form.kind != "greeting" and proposed in purposed_skills(understanding, recipes))
+    point = contrast_start(understanding.analysis)  # "freezing outside but I'm warm": the point is after *but*
     values = [1.0, lift, lead, min(known, MAX_KNOWN) / MAX_KNOWN, float(names_proposed), float(asks),
               float(any(s != proposed for s in named)), float(form.negated), float(other_action)]
     values += [float(form.kind == f) for f in FORMS if f != "narration"]
     values += [float(form.past), float(form.first_person), float(form.conditional), word_lift,
-               float(states_bodily(understanding.analysis)),
+               float(states_bodily(understanding.analysis, point)),
                float(proposed is not None and skill_kind(proposed) in remark_kinds(understanding.analysis)),
                float(proposed is not None and skill_kind(proposed) in consumed(understanding.analysis)),
                float(names_body_part(understanding.analysis)), float(form.future),
-               float(remedies(understanding, proposed))]
+               float(remedies(understanding, proposed, point))]
     return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))

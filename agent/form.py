@@ -106,6 +106,25 @@ def question_asks_for(analysis: Analysis, listed: set[str]) -> bool:
                                             for w in analysis.words)
 
 
+CONTRASTIVE = frozenset({"but", "yet"})
+
+
+def contrast_start(analysis: Analysis) -> int:
+    """The token index where the remark's point begins: after its last *but* (or *yet*) when the part after
+    it states a state - an adjective - and 0 otherwise.
+
+    "It's freezing outside but I'm warm in this coat" sets the cold up to
+    deny it: what follows the *but* is what the speaker means.  A *but*
+    followed by no adjective ("I'm freezing, but whatever") leaves the remark
+    whole.
+    """
+    tokens = analysis.tokens
+    at = max((i for i, t in enumerate(tokens) if t.text.lower() in CONTRASTIVE), default=None)
+    if at is None or not any(t.tag.startswith("JJ") for t in tokens[at + 1:]):
+        return 0
+    return at + 1
+
+
 def thanks_for(words: Sequence[str]) -> bool:
     """Whether the remark's words open with a thanking formula and then *for* (:data:`THANKS`)."""
     if "for" not in words:

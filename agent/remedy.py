@@ -90,12 +90,13 @@ def _remedied(properties: frozenset[str]) -> tuple[frozenset[str], frozenset[str
     return wanted, frozenset(w for h in wanted for w in _words_of(h))
 
 
-def remedies(understanding: Understanding, skill: str | None) -> bool:
+def remedies(understanding: Understanding, skill: str | None, since: int = 0) -> bool:
     """Whether ``skill``'s product has a property opposite to one of the remark's (see the module docstring).
 
     Worked from the product's side: its properties' opposites, and the few
     words that can mean them, are read once per process; the remark's words
-    and their properties are then looked up among those words.
+    (from token ``since`` on: the point after a contrast) and their properties
+    are then looked up among those words.
     """
     if skill is None:
         return False
@@ -104,7 +105,8 @@ def remedies(understanding: Understanding, skill: str | None) -> bool:
         return False
     analysis = understanding.analysis
     said = {w for word, at in zip(analysis.words, analysis.word_positions())
-            if not _names_a_time(word.lemma, word.pos) and not _describes_a_consumable(analysis, word.pos, at)
+            if (at is None or at >= since)
+            and not _names_a_time(word.lemma, word.pos) and not _describes_a_consumable(analysis, word.pos, at)
             for w in (word.lemma, *understanding.properties.get(word.lemma, ()), *_gloss_words(word.lemma, word.pos))}
     return any(adjective_heads(w) & wanted for w in said & candidates)
 

@@ -170,3 +170,18 @@ def test_a_question_in_any_sentence_makes_the_remark_a_question() -> None:
     """"Any biscuits going? I'm starving." asks first and explains after."""
     assert remark_form(analyze("Any biscuits going? I'm starving.")).kind == "question"
     assert remark_form(analyze("I'm starving. Biscuits would be lovely.")).kind != "question"
+
+
+def test_the_point_of_a_contrast_is_after_its_but() -> None:
+    """"It's bitter out but I'm warm by the fire": the cold is set up to be denied; a *but* with no state after it
+    leaves the remark whole."""
+    from htask.agent.bodily import states_bodily
+    from htask.agent.form import contrast_start
+
+    warm = analyze("It's freezing out but I'm warm by the fire.")
+    start = contrast_start(warm)
+    assert start > 0 and warm.tokens[start - 1].text == "but"
+    assert states_bodily(warm) and not states_bodily(warm, start)
+    cold = analyze("The sun is out but I'm shivering and cold.")
+    assert states_bodily(cold, contrast_start(cold))
+    assert contrast_start(analyze("I'm freezing, but never mind.")) == 0
