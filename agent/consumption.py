@@ -220,6 +220,7 @@ def consumed(analysis: Analysis) -> frozenset[str]:
     drink after it in its clause ("I just had a huge lunch"), that no negation
     covers: "I haven't eaten" and "I've eaten nothing" state the lack.  "I had
     lunch already, but I'm dying for a cuppa" has eaten, and is about drinking.
+    Being back from a meal ("back from lunch") has eaten it too.
     """
     tokens = analysis.tokens
     clause_of = clauses(tokens)
@@ -236,7 +237,25 @@ def consumed(analysis: Analysis) -> frozenset[str]:
             for j in following:
                 if tokens[j].tag.startswith("NN"):
                     kinds |= _first_kinds(tokens[j].text.lower(), "n", NOUN_DEPTH)
-    return frozenset(kinds)
+    return frozenset(kinds | _back_from_a_meal(tokens, clause_of))
+
+
+def _back_from_a_meal(tokens: Sequence[Token], clause_of: Sequence[int]) -> set[str]:
+    """The kinds of a meal the speaker is *back from* ("We just got back from a huge dinner out", "I'm back
+    from lunch"): coming back from it, they have had it.  Determiners and adjectives may stand between."""
+    kinds: set[str] = set()
+    for i in range(len(tokens) - 2):
+        if tokens[i].text.lower() != "back" or tokens[i + 1].text.lower() != "from" or \
+                in_negation_scope(tokens, i, clause_of):
+            continue
+        j = i + 2
+        while j < len(tokens) and tokens[j].tag.startswith(("DT", "JJ", "PRP$")):
+            j += 1
+        while j + 1 < len(tokens) and tokens[j].tag.startswith("NN") and tokens[j + 1].tag.startswith("NN"):
+            j += 1  # the noun phrase's head is its last noun: "a birthday lunch"
+        if j < len(tokens) and tokens[j].tag.startswith("NN"):
+            kinds |= _first_kinds(tokens[j].text.lower(), "n", NOUN_DEPTH)
+    return kinds
 
 
 def is_consuming_verb(lemma: str) -> bool:

@@ -80,6 +80,8 @@ def test_the_serving_skill_replaces_only_a_proposal_of_the_other_kind() -> None:
     ("I've eaten nothing today", set()),
     ("We skipped breakfast", set()),  # skipping is no way of consuming
     ("I had breakfast early, and I would love a lemonade", {EAT}),
+    ("The kids are back from a birthday lunch", {EAT}),  # back from a meal: they have had it
+    ("Back from the shops and starving", set()),  # back from somewhere else
 ])
 def test_consumed(text: str, kinds: set[str]) -> None:
     assert consumed(analyze(text)) == kinds
