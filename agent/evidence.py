@@ -137,7 +137,8 @@ def named_skills(understanding: Understanding, recipes: Mapping[str, SkillTree])
     """The skills whose objects (or own names) the remark's nouns name, in the order they are named.
 
     In "a cup of coffee" the measure noun before *of* gives way to the noun after it
-    (a partitive construction names its contents).
+    (a partitive construction names its contents), whether or not that noun names a skill: "a
+    cup of joe" asks for no tea because a cup is one of tea's objects.
     """
     return tuple(dict.fromkeys(skill for _, skill in _namings(understanding, recipes)))
 
@@ -226,10 +227,11 @@ def _namings(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> 
             if word.lemma in words or closure & synsets:
                 found.append((word.text.lower(), skill))
     texts = [t for t, _ in found]
+    noun_texts = {w.text.lower() for w in nouns}
     partitive = set()
     for i, tok in enumerate(tokens[:-2]):
-        if tok in texts and tokens[i + 1] == "of" and any(t in texts for t in tokens[i + 2:i + 4]):
-            partitive.add(tok)
+        if tok in texts and tokens[i + 1] == "of" and any(t in noun_texts for t in tokens[i + 2:i + 4]):
+            partitive.add(tok)  # "a cup of joe": the cup holds what is meant, named or not
     return [(t, s) for t, s in found if t not in partitive]
 
 

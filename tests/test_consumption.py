@@ -122,3 +122,15 @@ def test_a_noun_after_of_is_asked_for_only_after_a_quantity() -> None:
     assert "sandwich" not in asked_skills(remark("We adore the aroma of fresh bread"), recipes)  # the aroma is wanted
     assert "tea" in asked_skills(remark("I would adore a pot of tea"), recipes)  # a pot holds what is wanted
     assert "tea" in asked_skills(remark("Any chance of some tea"), recipes)
+
+
+def test_a_container_before_of_gives_way_to_any_noun_after_it() -> None:
+    """"a cup of cocoa": the cup (one of tea's objects) holds what is meant, which names no skill here."""
+    from types import SimpleNamespace
+
+    from htask.agent.evidence import named_skills
+    from htask.recipes.loader import load_builtin_recipes
+
+    recipes = load_builtin_recipes()
+    assert "tea" not in named_skills(SimpleNamespace(analysis=analyze("Could I have a cup of cocoa?")), recipes)
+    assert "tea" in named_skills(SimpleNamespace(analysis=analyze("Could I have a cup, please?")), recipes)
