@@ -535,6 +535,10 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     return out
 
 
+MIN_CLOSED_PART = 3
+"""Each part of a closed compound typed as two words is at least this long ("tea pot": teapot; "a b" is no "ab")."""
+
+
 def noun_compounds(tokens: list[Token], morph: Morphology) -> dict[int, str]:
     """Head token index -> WordNet's lemma, for each noun + noun pair that WordNet knows as one noun.
 
@@ -554,9 +558,10 @@ def noun_compounds(tokens: list[Token], morph: Morphology) -> dict[int, str]:
         a, b = first.text.lower(), head.text.lower()
         if not (a.isalpha() and b.isalpha()) or a in FUNCTION_WORDS or b in FUNCTION_WORDS:
             continue
-        joined = f"{a}_{b}"
-        if morph.has(joined, "n"):
-            out[i] = morph.lemma(joined, "n")
+        for joined in (f"{a}_{b}", f"{a}{b}" if min(len(a), len(b)) >= MIN_CLOSED_PART else ""):
+            if joined and morph.has(joined, "n"):
+                out[i] = morph.lemma(joined, "n")  # WordNet's compound, spaced or closed ("tea time": teatime)
+                break
     return out
 
 

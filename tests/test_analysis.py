@@ -227,3 +227,9 @@ def test_right_before_a_deictic_adverb_is_a_degree_adverb() -> None:
     """"a jug of milk right here" has no noun *right* (nor WordNet's compound "milk right"-style joins)."""
     assert [w.lemma for w in analyze("I have a jug of milk right here.").words] == ["jug", "milk"]
     assert "right" in [w.lemma for w in analyze("Turn right").words]
+
+
+def test_a_closed_compound_typed_as_two_words_is_one_word() -> None:
+    """"the tea pot" is WordNet's *teapot*; "a cup of tea" stays two words."""
+    assert [w.lemma for w in analyze("Where is the tea pot?").words] == ["teapot"]
+    assert [w.lemma for w in analyze("a cup of tea").words] == ["cup", "tea"]
