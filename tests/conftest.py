@@ -20,6 +20,23 @@ SHARED = REPO.parent / "shared"
 REGENERATE = os.environ.get("HTASK_REGENERATE_GOLDEN") == "1"
 
 
+def _hypothesis_profile() -> None:
+    """The property tests draw the same cases on every run unless ``HTASK_HYPOTHESIS_RANDOM=1``.
+
+    A clean clone's CI must not turn red on a case no earlier run met; a search for new cases is a
+    deliberate run (``HTASK_HYPOTHESIS_RANDOM=1 pytest tests/test_*_property.py``, or ``python -m
+    bench.fuzz``), and what it finds becomes a test of its own.  Each test's ``@settings`` still sets its
+    number of cases."""
+    from hypothesis import settings
+
+    settings.register_profile("repeatable", derandomize=True, database=None)
+    settings.register_profile("search", derandomize=False)
+    settings.load_profile("search" if os.environ.get("HTASK_HYPOTHESIS_RANDOM") == "1" else "repeatable")
+
+
+_hypothesis_profile()
+
+
 @dataclass
 class CliResult:
     code: int
