@@ -136,21 +136,37 @@ def remark_kinds(analysis: Analysis) -> frozenset[str]:
 
     The words no negation covers say it ("I'm not thirsty, just really
     hungry"); when all are covered, the covered ones do, for a lack is about
-    what is lacking ("I never got lunch").  A meal after a temporal
+    what is lacking ("I never got lunch"); what a negated *to* forbids ("I'm not
+    to eat anything") is neither.  A meal after a temporal
     preposition names a time, not a want ("nothing to drink since
     breakfast").  What the speaker narrates having just consumed
     (:func:`consumed`) is no longer wanted: "I had lunch already, but I'm
     dying for a cuppa" is about drinking.
     """
     clause_of = clauses(analysis.tokens)
+    forbidden = _forbidden(analysis.tokens, clause_of)
     free: set[str] = set()
     covered: set[str] = set()
     for word, index in zip(analysis.words, analysis.word_positions()):
-        if index is not None and _names_a_time(analysis.tokens, index):
+        if index is not None and (_names_a_time(analysis.tokens, index) or index in forbidden):
             continue
         negated = index is not None and in_negation_scope(analysis.tokens, index, clause_of)
         (covered if negated else free).update(word_kinds(word.lemma, word.pos))
     return frozenset((free or covered) - consumed(analysis))
+
+
+FORBIDDING = frozenset({"not", "never"})
+"""Negators that, before *to*, forbid what follows ("not to eat"); "nothing to eat" is a lack."""
+
+
+def _forbidden(tokens: Sequence[Token], clause_of: Sequence[int]) -> set[int]:
+    """Token indices after *not to* / *never to* in its clause: "I'm not to eat or drink anything" and "trying
+    not to snack" forbid the eating, which is neither wanted nor lacked ("nothing to eat" lacks it)."""
+    out: set[int] = set()
+    for i in range(len(tokens) - 1):
+        if tokens[i].text.lower() in FORBIDDING and tokens[i + 1].text.lower() == "to":
+            out |= {j for j in range(i + 2, len(tokens)) if clause_of[j] == clause_of[i]}
+    return out
 
 
 TEMPORAL_PREPOSITIONS = frozenset({"since", "before", "after", "until", "till"})

@@ -53,6 +53,8 @@ def test_a_negated_word_says_nothing_of_what_is_wanted() -> None:
     assert remark_kinds(analyze("We never got any breakfast")) == {EAT}  # all covered: a lack of what it names
     assert remark_kinds(analyze("Not a drop of lemonade since breakfast")) == {DRINK}  # a meal as a time
     assert remark_kinds(analyze("I had breakfast early, and I would love a lemonade")) == {DRINK}  # eaten already
+    assert remark_kinds(analyze("The nurse told us not to eat before the scan")) == set()  # forbidden, not lacked
+    assert remark_kinds(analyze("We have nothing to eat")) == {EAT}  # a lack
 
 
 def test_skills_are_drunk_or_eaten_by_their_own_sense() -> None:
