@@ -24,6 +24,7 @@ noun itself; a verb sense that WordNet defines as a state, "be cold"
 from __future__ import annotations
 
 from functools import lru_cache
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from htask.agent.senses import is_kind_of
@@ -135,7 +136,10 @@ def names_body_part(analysis: Analysis) -> bool:
     return any(w.pos == "n" and is_kind_of(w.lemma, "n", BODY_PART_DEPTH, BODY_PART) for w in analysis.words)
 
 
-def states_bodily(analysis: Analysis, since: int = 0) -> bool:
-    """Whether one of the remark's content words (from token ``since`` on) names a drive or a bodily sensation."""
+def states_bodily(analysis: Analysis, since: int = 0, describes: Callable[[str, int | None], bool] | None = None) -> bool:
+    """Whether one of the remark's content words (from token ``since`` on) names a drive or a bodily sensation.
+
+    ``describes(pos, at)``: whether the word at token ``at`` only describes a thing ("*cold* drinks"), and so
+    states nothing of the speaker."""
     return any(is_bodily(word.lemma, word.pos) for word, at in zip(analysis.words, analysis.word_positions())
-               if at is None or at >= since)
+               if (at is None or at >= since) and not (describes is not None and describes(word.pos, at)))

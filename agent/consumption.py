@@ -301,3 +301,15 @@ def declines_to_consume(analysis: Analysis) -> bool:
                     return True
                 break
     return False
+
+
+def describes_a_consumable(analysis: Analysis, pos: str, at: int | None) -> bool:
+    """Whether the adjective at token ``at`` stands right before a food or a drink: "cold drinks" says what the
+    drinks are like, not what the speaker needs or feels."""
+    from htask.ontology.analysis import Morphology
+
+    tokens = analysis.tokens
+    if pos != "a" or at is None or at + 1 >= len(tokens) or not tokens[at + 1].tag.startswith("NN"):
+        return False
+    noun = tokens[at + 1].text.lower()
+    return bool(word_kinds(Morphology().lemma(noun, "n"), "n"))

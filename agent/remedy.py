@@ -27,6 +27,7 @@ from collections.abc import Iterable
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
+from htask.agent.consumption import describes_a_consumable
 from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, is_kind_of
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -106,19 +107,6 @@ def remedies(understanding: Understanding, skill: str | None, since: int = 0) ->
     analysis = understanding.analysis
     said = {w for word, at in zip(analysis.words, analysis.word_positions())
             if (at is None or at >= since)
-            and not _names_a_time(word.lemma, word.pos) and not _describes_a_consumable(analysis, word.pos, at)
+            and not _names_a_time(word.lemma, word.pos) and not describes_a_consumable(analysis, word.pos, at)
             for w in (word.lemma, *understanding.properties.get(word.lemma, ()), *_gloss_words(word.lemma, word.pos))}
     return any(adjective_heads(w) & wanted for w in said & candidates)
-
-
-def _describes_a_consumable(analysis: Analysis, pos: str, at: int | None) -> bool:
-    """Whether the adjective at token ``at`` stands right before a food or a drink: "cold drinks" says what the
-    drinks are like, not what the speaker needs."""
-    from htask.agent.consumption import word_kinds
-    from htask.ontology.analysis import Morphology
-
-    tokens = analysis.tokens
-    if pos != "a" or at is None or at + 1 >= len(tokens) or not tokens[at + 1].tag.startswith("NN"):
-        return False
-    noun = tokens[at + 1].text.lower()
-    return bool(word_kinds(Morphology().lemma(noun, "n"), "n"))

@@ -41,3 +41,15 @@ def test_the_synsets_below_the_roots_are_those_above_which_a_root_lies() -> None
     for name in below:
         ancestors = {name} | {h.name() for h in wn.synset(name).closure(lambda s: s.hypernyms())}
         assert ancestors & BODILY_ROOTS, name
+
+
+def test_an_adjective_that_describes_a_food_or_drink_states_nothing_of_the_speaker() -> None:
+    """"Iced drinks hurt my teeth": *iced*/*cold* say what the drinks are like; "I'm cold" says how I am."""
+    from htask.agent.bodily import states_bodily
+    from htask.agent.consumption import describes_a_consumable
+    from htask.ontology.analysis import analyze
+
+    drinks = analyze("Cold drinks hurt my teeth.")
+    assert states_bodily(drinks) and not states_bodily(drinks, 0, lambda p, at: describes_a_consumable(drinks, p, at))
+    me = analyze("I am cold.")
+    assert states_bodily(me, 0, lambda p, at: describes_a_consumable(me, p, at))
