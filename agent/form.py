@@ -190,7 +190,8 @@ def appraises(analysis: Analysis) -> bool:
 
 
 def speaks_of_future(analysis: Analysis) -> bool:
-    """Whether the remark speaks of a time to come: :data:`FUTURE_WORDS`, or "going to" before a verb.
+    """Whether the remark speaks of a time to come: :data:`FUTURE_WORDS`, "going to" before a verb, or a day of
+    the week to come.
 
     A plan ("I'm cooking dinner for everyone tonight") is no present need, though its words are about one.
     """
@@ -198,8 +199,25 @@ def speaks_of_future(analysis: Analysis) -> bool:
     words = [t.text.lower() for t in tokens]
     if any(w in FUTURE_WORDS and not (w in FUTURE_AUXILIARIES and not _plans(words, i)) for i, w in enumerate(words)):
         return True
-    return any(words[i] == "going" and words[i + 1] == "to" and _may_be_verb(tokens[i + 2])
-               for i in range(len(words) - 2))
+    if any(words[i] == "going" and words[i + 1] == "to" and _may_be_verb(tokens[i + 2])
+           for i in range(len(words) - 2)):
+        return True
+    return _names_a_coming_day(analysis, words)
+
+
+DAY_OF_THE_WEEK = "day_of_the_week.n.01"
+"""WordNet's days of the week: "on Saturday" in a remark not in the past is a day to come."""
+
+
+def _names_a_coming_day(analysis: Analysis, words: list[str]) -> bool:
+    """"We're having a barbecue on Saturday": a day of the week after *on*, *this* or *next*, in a remark whose
+    first finite verb is not past, is a plan (a past remark's *on Saturday* is gone)."""
+    from htask.agent.senses import is_kind_of
+
+    if grammar_of(analysis)[0]:
+        return False
+    return any(w in ("on", "this", "next") and is_kind_of(words[i + 1], "n", 1, DAY_OF_THE_WEEK)
+               for i, w in enumerate(words[:-1]))
 
 
 def _plans(words: list[str], i: int) -> bool:

@@ -102,6 +102,8 @@ def test_a_question_asks_for_a_thing_or_about_it(text: str, asks: bool) -> None:
     ("Open the window or I'll faint", False),  # what follows if nothing is done
     ("Let's paint the fence, shall we?", False),  # a tag: the subject follows the auxiliary
     ("Will you phone her?", False),  # a question about now
+    ("We are painting the fence on Sunday", True),  # a day of the week to come (WordNet's day_of_the_week)
+    ("We painted the fence on Sunday", False),  # ... or gone
 ])
 def test_the_future_is_read_from_closed_class_words(text: str, future: bool) -> None:
     assert remark_form(analyze(text)).future is future
