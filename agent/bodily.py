@@ -23,8 +23,8 @@ noun itself; a verb sense that WordNet defines as a state, "be cold"
 
 from __future__ import annotations
 
-from functools import lru_cache
 from collections.abc import Callable
+from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
 from htask.agent.senses import is_kind_of

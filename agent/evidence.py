@@ -171,11 +171,11 @@ def purposed_skills(understanding: Understanding, recipes: Mapping[str, SkillTre
 
     "Could I trouble you for a cup of tea?", "Is it too late for a cup of
     tea?", "I've a real craving for a sandwich": *for* names what the speaker is
-    after.  A *for* after any other noun says what that thing is for ("a
-    recipe for scones"), so it asks for nothing; after a noun of feeling
-    (WordNet's first sense: a mood, a craving, a longing) it wants it; a past or denied remark asks for nothing
-    either (the caller checks).  The phrase runs to the next verb, preposition
-    (but *of*: "a cup of tea") or punctuation.
+    after.  A *for* after a noun says what that thing is for ("a recipe for
+    scones"), so it asks for nothing, unless the noun is a feeling (WordNet's
+    first sense: a mood, a craving, a longing), which wants it.  A past or
+    denied remark asks for nothing either (the caller checks).  The phrase runs
+    to the next verb, preposition (but *of*: "a cup of tea") or punctuation.
     """
     tokens = understanding.analysis.tokens
     namings = _namings(understanding, recipes)

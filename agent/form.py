@@ -287,8 +287,8 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     rule wins.
 
     greeting (only formula words) > question (a question mark in any of its
-    sentences, a wh-word or an inverted auxiliary first, unless "can/could/would you ..." makes it a
-    request) > request (an imperative, *please*, "let us", "can you ...",
+    sentences, a wh-word or an inverted auxiliary first, unless "can/could/would
+    you ..." makes it a request) > request (an imperative, *please*, "let us", "can you ...",
     "can I have/get ...") > elliptical request (nouns with no verb and no
     adjective: "Robot, tea.") > desire (a verb of wanting) > feeling (an
     adjective after a linking verb, or in a remark with no verb at all) >
