@@ -106,6 +106,11 @@ class Sighting:
     yaw: float
 
 
+DESTINATION_LOOKS = 5
+"""Head-camera frames averaged for the support an object is stacked on.  Its release point is planned from
+the head alone (nothing corrects it later, as the hand camera corrects a grasp), and one frame's 4 mm noise
+per axis left a lettuce 2.4 cm off its bread in a random scene (seed 7046): five frames halve it and more."""
+
 Perceive = Callable[[int, str], Sighting]
 """(tag id, camera name "head" | "left_hand" | "right_hand") -> Sighting; raises ObjectNotFound."""
 
@@ -358,8 +363,9 @@ class Planner:
         name = action.destination
         while name in ctx.stacks and ctx.stacks[name] != action.obj:
             name = ctx.stacks[name]
-        seen = ctx.perceive(ctx.knowledge[name].tag, "head")
-        return seen.top[:2].copy(), float(seen.top[2]), name
+        tag = ctx.knowledge[name].tag
+        top = np.mean([ctx.perceive(tag, "head").top for _ in range(DESTINATION_LOOKS)], axis=0)
+        return top[:2].copy(), float(top[2]), name
 
     def _plan_rest(self, action: PickAndPlace, obj: SceneObject, seen: Sighting, grasp_point: np.ndarray,
                    hover: np.ndarray, yaw: float, q_hover: np.ndarray, q_descend: list[np.ndarray],
