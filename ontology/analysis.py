@@ -545,7 +545,9 @@ def noun_compounds(tokens: list[Token], morph: Morphology) -> dict[int, str]:
     "hay fever" is an allergy, not hay and a fever; "blood sugar" is glucose,
     not the sugar on the table; "tea bags" are bags.  Read apart, each word
     walks to what it names alone (hay is fodder, so a sandwich).  Only two
-    adjacent nouns are joined: an adjective before a noun is as often a
+    adjacent nouns are joined, as WordNet spells the compound (``hay_fever``)
+    or closed up when each part has :data:`MIN_CLOSED_PART` letters or more
+    ("tea pot" is *teapot*); an adjective before a noun is as often a
     description as part of a name ("hot water" is WordNet's "distressing
     situation" only), and a phrase with a preposition ("cup of tea") is left
     to its words.  The compound is one content word at its head's position.
