@@ -100,10 +100,16 @@ def question_asks_for(analysis: Analysis, listed: set[str]) -> bool:
     to (``listed``: the recipes' verbs - have, get, make ...) or a verb of wanting ("Fancy a cuppa?").
     """
     words = _words(analysis)
-    if any(w in AVAILABILITY_WORDS or w in listed for w in words):
+    if any(w in AVAILABILITY_WORDS or w in listed for w in words) or _serves(words):
         return True
     return bool(wants_for(analysis)) or any(w.pos == "v" and (w.lemma in listed or is_desire_verb(w.lemma))
                                             for w in analysis.words)
+
+
+def _serves(words: Sequence[str]) -> bool:
+    """Whether the question asks what the listener provides with a main-verb *do* after "do you": "Do you do
+    tea?" asks to be served tea, as a cafe is asked."""
+    return any(a in ("do", "does") and b == "you" and c == "do" for a, b, c in zip(words, words[1:], words[2:]))
 
 
 CONTRASTIVE = frozenset({"but", "yet"})
@@ -155,13 +161,21 @@ def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
     """
     words = _words(analysis)
     past = False
-    for token in analysis.tokens:
+    for i, token in enumerate(analysis.tokens):
         if token.tag in FINITE_TAGS:
-            past = token.tag == "VBD"
+            past = token.tag == "VBD" and not _elliptical_got(analysis.tokens, i)
             break
     first_person = any(w in FIRST_PERSON for w in words)
     conditional = bool(words) and words[0] not in INVERTING and any(w in CONDITIONAL_MODALS for w in words[1:])
     return past, first_person, conditional
+
+
+def _elliptical_got(tokens: Sequence[Token], index: int) -> bool:
+    """Whether the *got* at ``index`` opens a question with its auxiliary and subject left out: "Got any tea?" is
+    "Have you got any tea?", present in meaning though tagged as a past."""
+    if tokens[index].text.lower() != "got" or any(any(c.isalpha() for c in t.text) for t in tokens[:index]):
+        return False
+    return any(t.text == "?" for t in tokens[index + 1:])
 
 
 FUTURE_AUXILIARIES = frozenset({"will", "shall"})

@@ -50,6 +50,9 @@ def test_verbs_of_wanting_come_from_wordnet() -> None:
     ("I could murder a pizza", False, True, True),
     ("Would you pass the salt", False, False, False),  # a question's inverted modal is no mood
     ("Fetch my slippers", False, True, False),
+    ("Got any biscuits? I'm famished.", False, True, False),  # "(have you) got": elliptical, present
+    ("Got soaked on the way in.", True, False, False),  # no question: a statement's subject left out
+    ("I got soaked on the way in?", True, True, False),  # *got* after its subject is a past
 ])
 def test_tense_person_and_mood(text: str, past: bool, first: bool, conditional: bool) -> None:
     form = remark_form(analyze(text))
@@ -84,6 +87,8 @@ def test_the_verb_a_request_asks_for(text: str, verb: str | None) -> None:
     ("Do you fancy making some porridge?", True),  # a verb of wanting
     ("Is this soup vegetarian?", False),  # a question about the thing
     ("How many calories are in a biscuit?", False),
+    ("Do you do porridge?", True),  # a main-verb *do* after "do you": served, as a cafe is asked
+    ("Do you remember the porridge?", False),
 ])
 def test_a_question_asks_for_a_thing_or_about_it(text: str, asks: bool) -> None:
     from htask.agent.form import question_asks_for
