@@ -32,7 +32,8 @@ from htask.agent.senses import is_kind_of
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis
 
-BODILY_ROOTS = frozenset({"drive.n.09", "somesthesia.n.01"})
+DRIVE = "drive.n.09"
+BODILY_ROOTS = frozenset({DRIVE, "somesthesia.n.01"})
 """WordNet's physiological drives (hunger, thirst) and the body's sensations (cold, pain, touch)."""
 SENSE_DEPTH = 3
 BODY_PART = "body_part.n.01"
@@ -65,11 +66,16 @@ def bodily_synsets() -> frozenset[str]:
 
     Going down from the two roots once is cheaper than going up from every word's nouns.
     """
+    return _below(BODILY_ROOTS)
+
+
+def _below(roots: frozenset[str]) -> frozenset[str]:
+    """``roots`` and every synset below them."""
     from htask.ontology.lexicon import wordnet
 
     wn = wordnet()
-    found = set(BODILY_ROOTS)
-    todo = list(BODILY_ROOTS)
+    found = set(roots)
+    todo = list(roots)
     while todo:
         for child in wn.synset(todo.pop()).hyponyms():
             if child.name() not in found:
@@ -123,6 +129,18 @@ def state_synsets(lemma: str, pos: str) -> frozenset[str]:
             for adjective in copular_adjectives(synset):
                 out |= related_synsets(adjective, "a")
     return frozenset(out)
+
+
+@lru_cache(maxsize=1)
+def drive_synsets() -> frozenset[str]:
+    """WordNet's physiological drives alone (hunger, thirst ...): the part of :func:`bodily_synsets` under
+    ``drive.n.09``, the states that may take an object ("hungry for success")."""
+    return _below(frozenset({DRIVE}))
+
+
+def is_drive(lemma: str, pos: str) -> bool:
+    """Whether the word ``lemma`` in part of speech ``pos`` names a physiological drive (:func:`drive_synsets`)."""
+    return bool(state_synsets(lemma, pos) & drive_synsets())
 
 
 def is_bodily(lemma: str, pos: str) -> bool:

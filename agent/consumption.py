@@ -42,7 +42,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
-from htask.agent.bodily import bodily_synsets, state_synsets
+from htask.agent.bodily import bodily_synsets, is_drive, state_synsets
 from htask.agent.denial import NEGATORS, clauses, in_negation_scope
 from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, hypernym_closure
 
@@ -139,7 +139,8 @@ def remark_kinds(analysis: Analysis) -> frozenset[str]:
     what is lacking ("I never got lunch"); what a negated *to* forbids ("I'm not
     to eat anything") is neither.  A meal after a temporal
     preposition names a time, not a want ("nothing to drink since
-    breakfast").  What the speaker narrates having just consumed
+    breakfast"); a drive towards a thing that is not eaten or drunk is no
+    hunger (:func:`drives_towards_another_thing`).  What the speaker narrates having just consumed
     (:func:`consumed`) is no longer wanted: "I had lunch already, but I'm
     dying for a cuppa" is about drinking.
     """
@@ -148,7 +149,8 @@ def remark_kinds(analysis: Analysis) -> frozenset[str]:
     free: set[str] = set()
     covered: set[str] = set()
     for word, index in zip(analysis.words, analysis.word_positions()):
-        if index is not None and (_names_a_time(analysis.tokens, index) or index in forbidden):
+        if index is not None and (_names_a_time(analysis.tokens, index) or index in forbidden
+                                  or drives_towards_another_thing(analysis, word.pos, index)):
             continue
         negated = index is not None and in_negation_scope(analysis.tokens, index, clause_of)
         (covered if negated else free).update(word_kinds(word.lemma, word.pos))
@@ -313,3 +315,28 @@ def describes_a_consumable(analysis: Analysis, pos: str, at: int | None) -> bool
         return False
     noun = tokens[at + 1].text.lower()
     return bool(word_kinds(Morphology().lemma(noun, "n"), "n"))
+
+
+OBJECT_SKIPPED_TAGS = ("DT", "PRP$", "JJ", "CD", "RB")
+"""Tags between a preposition and the head noun of its object: determiners, possessives, adjectives, numbers."""
+
+
+def drives_towards_another_thing(analysis: Analysis, pos: str, at: int | None) -> bool:
+    """Whether the word at token ``at`` names a drive (:func:`htask.agent.bodily.is_drive`) whose *for* object
+    is nothing eaten or drunk: "hungry for success", "starving for attention" speak of ambition, not of a
+    body that needs food.  A drive with no *for* object, or one towards a food ("hungry for a sandwich"), is
+    left alone.  The object is every noun up to the end of its phrase, *of* included ("a bowl of soup")."""
+    tokens = analysis.tokens
+    if at is None or pos not in ("a", "v") or at + 1 >= len(tokens) or tokens[at + 1].text.lower() != "for":
+        return False
+    from htask.ontology.analysis import Morphology
+
+    if not is_drive(Morphology().lemma(tokens[at].text.lower(), pos), pos):
+        return False
+    nouns = []
+    for token in tokens[at + 2:]:
+        if token.tag.startswith("NN"):
+            nouns.append(Morphology().singular(token.text.lower()))
+        elif not (token.tag.startswith(OBJECT_SKIPPED_TAGS) or token.text.lower() == "of"):
+            break
+    return bool(nouns) and not any(word_kinds(noun, "n") for noun in nouns)

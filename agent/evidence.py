@@ -50,7 +50,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
 from htask.agent.bodily import is_bodily, names_body_part, states_bodily
-from htask.agent.consumption import consumed, describes_a_consumable, remark_kinds, skill_kind
+from htask.agent.consumption import consumed, describes_a_consumable, drives_towards_another_thing, remark_kinds, skill_kind
 from htask.agent.remedy import remedies
 from htask.agent.senses import first_senses, hypernym_closure, is_kind_of
 from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, question_asks_for,
@@ -319,7 +319,8 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     values += [float(form.kind == f) for f in FORMS if f != "narration"]
     values += [float(form.past), float(form.first_person), float(form.conditional), word_lift,
                float(states_bodily(understanding.analysis, point,
-                                   lambda pos, at: describes_a_consumable(understanding.analysis, pos, at))),
+                                   lambda pos, at: describes_a_consumable(understanding.analysis, pos, at)
+                                   or drives_towards_another_thing(understanding.analysis, pos, at))),
                float(proposed is not None and skill_kind(proposed) in remark_kinds(understanding.analysis)),
                float(proposed is not None and skill_kind(proposed) in consumed(understanding.analysis)),
                float(names_body_part(understanding.analysis)), float(form.future),

@@ -53,3 +53,20 @@ def test_an_adjective_that_describes_a_food_or_drink_states_nothing_of_the_speak
     assert states_bodily(drinks) and not states_bodily(drinks, 0, lambda p, at: describes_a_consumable(drinks, p, at))
     me = analyze("I am cold.")
     assert states_bodily(me, 0, lambda p, at: describes_a_consumable(me, p, at))
+
+
+def test_a_drive_towards_something_not_eaten_or_drunk_states_no_need() -> None:
+    """"Hungry for success" is ambition: the drive's *for* object is nothing eaten or drunk, so the remark states no
+    bodily need and is about no eating; "hungry for a bowl of soup" and a drive with no object are needs still."""
+    from htask.agent.bodily import drive_synsets, is_drive, states_bodily
+    from htask.agent.consumption import drives_towards_another_thing, remark_kinds
+    from htask.ontology.analysis import analyze
+
+    assert {"hunger.n.01", "thirst.n.01"} <= drive_synsets() and "cold.n.03" not in drive_synsets()
+    assert is_drive("famished", "a") and not is_drive("chilly", "a")
+    for text, need in (("We are hungry for a win this season.", False), ("She is thirsty for knowledge.", False),
+                       ("I'm hungry for a bowl of soup.", True), ("I'm so hungry.", True),
+                       ("I'm cold for the first time this year.", True)):  # cold is no drive
+        remark = analyze(text)
+        assert states_bodily(remark, 0, lambda p, at: drives_towards_another_thing(remark, p, at)) is need, text
+        assert bool(remark_kinds(remark)) is need or "cold" in text, text
