@@ -50,11 +50,12 @@ from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
 from htask.agent.bodily import is_bodily, names_body_part, states_bodily
-from htask.agent.consumption import consumed, describes_a_consumable, drives_towards_another_thing, remark_kinds, skill_kind
+from htask.agent.consumption import (consumed, describes_a_consumable, drives_towards_another_thing, remark_kinds,
+                                     skill_kind, word_kinds)
 from htask.agent.remedy import remedies
 from htask.agent.senses import first_senses, hypernym_closure, is_kind_of
-from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, question_asks_for,
-                              remark_form)
+from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, desired_action,
+                              question_asks_for, remark_form)
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding
@@ -246,6 +247,30 @@ def shared_verbs(recipes: Mapping[str, SkillTree]) -> set[str]:
     return set.intersection(*verb_sets) if verb_sets else set()
 
 
+OWN_CHANGE_FILES = frozenset({"verb.body", "verb.change"})
+"""WordNet's verbs of the body (relax, wake) and of change (warm, thaw, cool)."""
+
+
+def wants_another_action(analysis: Analysis, listed: set[str]) -> bool:
+    """Whether a desire wants an action that no skill does: "We need to buy bread", "I'd like to learn French".
+
+    The wanted verb (:func:`htask.agent.form.desired_action`) is another action when no recipe lists it and it
+    is no verb of eating or drinking, no linking verb ("I want to be warm", "I need to get warm"), no verb of a
+    bodily state, and its first sense is no change of the body or of a state (WordNet's lexicographer files
+    :data:`OWN_CHANGE_FILES`: "I need to warm up", "I'd love to thaw out" may state the need itself).
+    """
+    from htask.agent.consumption import is_consuming_verb
+    from htask.ontology.analysis import LINKING_VERBS
+    from htask.ontology.lexicon import wordnet
+
+    verb = desired_action(analysis)
+    if verb is None or verb in listed or verb in LINKING_VERBS or is_consuming_verb(verb) or word_kinds(verb, "v") \
+            or is_bodily(verb, "v"):
+        return False
+    senses = wordnet().synsets(verb, pos="v")
+    return bool(senses) and senses[0].lexname() not in OWN_CHANGE_FILES
+
+
 def asks_for_another_thing(understanding: Understanding) -> bool:
     """Whether the remark's nouns are all things no skill makes: "Fetch my slippers", "Can you fix my bike?".
 
@@ -307,7 +332,9 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     listed = listed_verbs(recipes)
     other_action = form.kind == "request" and form.verb is not None and (
         form.verb not in listed and not remark_kinds(understanding.analysis)
-        or form.verb in shared_verbs(recipes) and not form.denied and asks_for_another_thing(understanding))
+        or form.verb in shared_verbs(recipes) and not form.denied and asks_for_another_thing(understanding)
+    ) or form.kind == "desire" and not remark_kinds(understanding.analysis) and wants_another_action(
+        understanding.analysis, listed)
     names_proposed = proposed is not None and proposed in named
     asks = proposed in asked_skills(understanding, recipes) and not form.denied and not form.past and (
         form.kind in ASKING_FORMS or form.conditional or appraises(understanding.analysis)

@@ -280,6 +280,21 @@ def _desire_test(analysis: Analysis) -> Callable[[str], bool]:
     return test
 
 
+def desired_action(analysis: Analysis) -> str | None:
+    """The verb a verb of wanting takes after *to*, as a lemma: "We need to *buy* bread", "I'd like to *learn*
+    French"; None when no verb of wanting is followed by *to* and a verb.  What is wanted is then an action,
+    and the caller asks whether a skill does it."""
+    from htask.ontology.analysis import Morphology
+
+    tokens = analysis.tokens
+    wanting = _desire_test(analysis)
+    for i in range(len(tokens) - 2):
+        if tokens[i].tag.startswith("VB") and wanting(tokens[i].text.lower()) and tokens[i + 1].text.lower() == "to" \
+                and (tokens[i + 2].tag.startswith("VB") or _may_be_verb(tokens[i + 2])):  # "to knit" is tagged VBN
+            return Morphology().lemma(tokens[i + 2].text.lower(), "v")
+    return None
+
+
 @lru_cache(maxsize=64)  # the form, the denial and a question's reading each ask, once per remark
 def wants_for(analysis: Analysis) -> tuple[int, ...]:
     """The token indexes of the verbs that *for* follows in a sense of wanting: "I'm dying for a cuppa"

@@ -392,6 +392,11 @@ class SynsetView:
         values = self._lexicon._targets(vocab.synset(self._name), vocab.SKOS_DEFINITION)
         return values[0] if values else ""
 
+    def lexname(self) -> str:
+        """The synset's lexicographer file ("verb.change", "noun.food"), as the store recorded it."""
+        values = self._lexicon._targets(vocab.synset(self._name), vocab.P_LEXNAME)
+        return values[0] if values else ""
+
     def similar_tos(self) -> list[SynsetView]:
         return self._related("similar_to")
 

@@ -192,3 +192,16 @@ def test_the_point_of_a_contrast_is_after_its_but() -> None:
     cold = analyze("The sun is out but I'm shivering and cold.")
     assert states_bodily(cold, contrast_start(cold))
     assert contrast_start(analyze("I'm freezing, but never mind.")) == 0
+
+
+@pytest.mark.parametrize("text,verb", [
+    ("We need to buy more milk", "buy"),
+    ("I'd like to learn Spanish", "learn"),
+    ("I want to be warm", "be"),
+    ("I need a biscuit", None),  # a thing is wanted, not an action
+    ("I went to see a film", None),  # no verb of wanting
+])
+def test_the_action_a_desire_wants(text: str, verb: str | None) -> None:
+    from htask.agent.form import desired_action
+
+    assert desired_action(analyze(text)) == verb

@@ -59,6 +59,7 @@ def test_senses_derivations_and_hypernyms_equal_the_reader(pair) -> None:  # noq
                 view = WordNetView(lexicon).synset(sense.synset)
                 assert sorted(s.name() for s in view.similar_tos()) == sorted(s.name() for s in synset.similar_tos())
                 assert view.definition() == synset.definition()
+                assert view.lexname() == synset.lexname()
                 assert sorted(s.name() for s in view.hyponyms()) == sorted(s.name() for s in synset.hyponyms())
                 assert sorted(lexicon.derived_synsets(sense.synset)) == sorted({
                     d.synset().name() for l in synset.lemmas() for d in l.derivationally_related_forms()})

@@ -112,3 +112,15 @@ def test_a_request_about_eating_or_drinking_in_unlisted_verbs_is_not_declined(cl
     # No recipe lists *knock* or *sort*, but supper is eaten and a drink drunk: what a skill makes.
     doc = say(cli, request, text)
     assert doc["decision"]["kind"] != "decline", doc["decision"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("text,declined", [
+    ("I'd love to play chess tonight", True),  # a wanted action no skill does
+    ("I want to knit a scarf", True),
+    ("I need to grab a bite", False),  # the words are about eating
+    ("I'd like to warm up a bit", False),  # a change of one's own state may be the need itself
+])
+def test_a_desire_for_an_action_no_skill_does_is_declined(cli, request, text: str, declined: bool) -> None:
+    doc = say(cli, request, text)
+    assert (doc["decision"]["kind"] == "decline") is declined, doc["decision"]
