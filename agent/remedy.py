@@ -23,10 +23,11 @@ nothing remedies anything.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
+from htask.agent.bodily import is_bodily, is_drive
 from htask.agent.consumption import describes_a_consumable
 from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, is_kind_of
 
@@ -110,3 +111,25 @@ def remedies(understanding: Understanding, skill: str | None, since: int = 0) ->
             and not _names_a_time(word.lemma, word.pos) and not describes_a_consumable(analysis, word.pos, at)
             for w in (word.lemma, *understanding.properties.get(word.lemma, ()), *_gloss_words(word.lemma, word.pos))}
     return any(adjective_heads(w) & wanted for w in said & candidates)
+
+
+def feels_a_sensation(analysis: Analysis) -> bool:
+    """Whether the remark states a bodily sensation and no drive: "My body is cold", not "I'm cold and hungry"
+    (:mod:`htask.agent.bodily`)."""
+    words = analysis.words
+    return any(is_bodily(w.lemma, w.pos) for w in words) and not any(is_drive(w.lemma, w.pos) for w in words)
+
+
+def remedying_skill(understanding: Understanding, proposed: str | None, possible: Sequence[str]) -> str | None:
+    """The one skill that remedies a sensation the remark states, when the proposal does not: None otherwise.
+
+    A walk from "My body is cold, very cold" can reach the sandwich's things first (ConceptNet keeps cold
+    food in a fridge), yet the sensation is of the body, and only tea is hot.  Only a sensation is read
+    so: a drive says itself what it needs (:mod:`htask.agent.consumption`), and a remedy for anything else
+    the remark is about ("It's snowing outside") is left to the decision model's ``remedies`` weight (round 8:
+    proposing the remedying skill for any remark raised the development remarks' whole-policy cost by 23.7).
+    """
+    if proposed is None or not feels_a_sensation(understanding.analysis) or remedies(understanding, proposed):
+        return None
+    remedying = [s for s in possible if s != proposed and remedies(understanding, s)]
+    return remedying[0] if len(remedying) == 1 else None

@@ -69,3 +69,22 @@ def test_an_adjective_before_a_food_or_drink_describes_it_not_the_speaker(reques
     uses, scene = skill_uses(load_builtin_recipes()), resolve_scene("table-1")
     assert not remedies(understand("They sell cold lemonade at the fair", scene, memory, uses=uses), "tea")
     assert remedies(understand("They stood in the cold wind at the fair", scene, memory, uses=uses), "tea")
+
+
+@pytest.mark.slow
+def test_the_one_skill_that_remedies_a_sensation_is_proposed(request) -> None:
+    """A sensation of the body (no drive) that only tea's product remedies proposes tea whatever the walk reached
+    first; a drive, or a proposal that already remedies, is left alone."""
+    from htask.agent.remedy import feels_a_sensation, remedying_skill
+    from htask.ontology.analysis import analyze
+
+    assert feels_a_sensation(analyze("My whole body is cold.")) and not feels_a_sensation(analyze("I'm cold and hungry."))
+    memory = open_memory(store_location(request, "conceptnet"))
+    uses = skill_uses(load_builtin_recipes())
+    scene = resolve_scene("table-1")
+    possible = ["sandwich", "tea"]
+    cold = understand("My whole body is cold.", scene, memory, uses=uses)
+    assert remedying_skill(cold, "sandwich", possible) == "tea"
+    assert remedying_skill(cold, "tea", possible) is None
+    hungry = understand("I'm cold and hungry.", scene, memory, uses=uses)
+    assert remedying_skill(hungry, "sandwich", possible) is None
