@@ -65,7 +65,8 @@ if TYPE_CHECKING:  # pragma: no cover
 FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named", "names_other", "negated",
             "other_action") + tuple(
     f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift",
-                                                             "bodily_state", "serves_kind", "consumed", "body_part", "future", "remedies")
+                                                             "bodily_state", "serves_kind", "consumed", "body_part", "future", "remedies",
+                                                             "names_animal")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 ASKING_FORMS = frozenset({"request", "desire"})
 """Forms that ask for what they name ("Tea, please", "I'd like a sandwich"), with the conditional mood of wishing
@@ -247,6 +248,24 @@ def shared_verbs(recipes: Mapping[str, SkillTree]) -> set[str]:
     return set.intersection(*verb_sets) if verb_sets else set()
 
 
+ANIMAL = "animal.n.01"
+"""WordNet's "a living organism characterized by voluntary movement": dogs, cats, sheep (people are organisms
+but no animals in WordNet's hierarchy)."""
+
+
+SOLID_FOOD = "food.n.02"
+"""WordNet's "any solid substance ... used as a source of nourishment", where the meat of fish and lamb is filed."""
+ANIMAL_FOOD_DEPTH = 2
+
+
+def names_an_animal(analysis: Analysis) -> bool:
+    """Whether one of the remark's nouns names an animal by its first sense, and is not itself eaten (*fish*,
+    *lamb* are food in their second senses): "My dog is always hungry" states an animal's hunger, which no
+    skill here serves.  How much that counts is the model's to weigh (sheep in the snow may chill a farmer)."""
+    return any(w.pos == "n" and is_kind_of(w.lemma, "n", 1, ANIMAL) and not word_kinds(w.lemma, "n")
+               and not is_kind_of(w.lemma, "n", ANIMAL_FOOD_DEPTH, SOLID_FOOD) for w in analysis.words)
+
+
 OWN_CHANGE_FILES = frozenset({"verb.body", "verb.change"})
 """WordNet's verbs of the body (relax, wake) and of change (warm, thaw, cool)."""
 
@@ -351,5 +370,6 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
                float(proposed is not None and skill_kind(proposed) in remark_kinds(understanding.analysis)),
                float(proposed is not None and skill_kind(proposed) in consumed(understanding.analysis)),
                float(names_body_part(understanding.analysis)), float(form.future),
-               float(remedies(understanding, proposed, point))]
+               float(remedies(understanding, proposed, point)),
+               float(names_an_animal(understanding.analysis))]
     return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))

@@ -136,3 +136,12 @@ def test_a_container_before_of_gives_way_to_any_noun_after_it() -> None:
     recipes = load_builtin_recipes()
     assert "tea" not in named_skills(SimpleNamespace(analysis=analyze("Could I have a cup of cocoa?")), recipes)
     assert "tea" in named_skills(SimpleNamespace(analysis=analyze("Could I have a cup, please?")), recipes)
+
+
+def test_an_animal_is_named_by_a_nouns_first_sense_unless_it_is_eaten() -> None:
+    from htask.agent.evidence import names_an_animal
+
+    assert names_an_animal(analyze("My dog is always hungry."))
+    assert names_an_animal(analyze("The neighbour's cat was starving."))
+    assert not names_an_animal(analyze("My son is always hungry."))  # a person is no animal in WordNet
+    assert not names_an_animal(analyze("I fancy some fish."))  # fish is eaten (its second sense)
