@@ -425,6 +425,14 @@ def _skip_modifiers(tokens: list[Token], j: int, step: int) -> int:
     return j
 
 
+def _opens_with_adjectives(tokens: list[Token], i: int) -> bool:
+    """Whether adjectives right before ``tokens[i]`` follow a determiner or a possessive ("the polar ...")."""
+    j = i - 1
+    while j >= 0 and tokens[j].tag.startswith("JJ"):
+        j -= 1
+    return j < i - 1 and j >= 0 and tokens[j].tag in ("DT", "PRP$")
+
+
 def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     """Fix the tags that English clause structure decides, where a lexicon tagger guesses from the word alone.
 
@@ -467,7 +475,9 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
       adverb ("right here": a tagger says the noun);
     * a word right after a determiner or possessive that is tagged as a verb,
       or as an adjective with no noun after it, is the noun phrase's head
-      noun when WordNet knows it as a noun ("a break", "the remote").
+      noun when WordNet knows it as a noun ("a break", "the remote"); so is a
+      word tagged as a present verb after a determiner and adjectives, with a
+      verb after it ("the polar bears were starving").
     """
     out = list(tokens)
     for i, token in enumerate(out):
@@ -528,6 +538,10 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
             continue
         if i > 0 and out[i - 1].tag in ("DT", "PRP$") and token.tag.startswith("VB") and morph.has(lower, "n"):
             out[i] = Token(token.text, "NN")  # "a break", "the call": a determiner opens a noun phrase
+            continue
+        if token.tag in ("VBZ", "VBP") and _opens_with_adjectives(out, i) and nxt is not None and \
+                nxt.tag.startswith(("VB", "MD")) and morph.has(lower, "n"):
+            out[i] = Token(token.text, "NNS" if lower.endswith("s") else "NN")  # "the polar bears were": the head
             continue
         if i > 0 and out[i - 1].tag in ("DT", "PRP$") and token.tag.startswith("JJ") and morph.has(lower, "n") and \
                 (nxt is None or not nxt.tag.startswith(("NN", "JJ"))):

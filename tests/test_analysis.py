@@ -106,6 +106,8 @@ def test_past_participle_after_a_linking_verb_is_the_wordnet_adjective() -> None
 
 def test_the_head_of_a_noun_phrase_is_a_noun() -> None:
     assert pos_of("I need a break")["break"] == "n"
+    assert pos_of("The polar bears were starving")["bears"] == "n"  # after adjectives, before a verb
+    assert pos_of("The old man runs fast")["runs"] == "v"  # the phrase already has its head
 
 
 def test_grammar_off_is_the_old_front_end() -> None:
