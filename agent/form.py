@@ -289,7 +289,7 @@ def desired_action(analysis: Analysis) -> str | None:
     tokens = analysis.tokens
     wanting = _desire_test(analysis)
     for i in range(len(tokens) - 2):
-        if tokens[i].tag.startswith("VB") and wanting(tokens[i].text.lower()) and tokens[i + 1].text.lower() == "to" \
+        if tokens[i + 1].text.lower() == "to" and tokens[i].tag.startswith("VB") and wanting(tokens[i].text.lower()) \
                 and (tokens[i + 2].tag.startswith("VB") or _may_be_verb(tokens[i + 2])):  # "to knit" is tagged VBN
             return Morphology().lemma(tokens[i + 2].text.lower(), "v")
     return None
