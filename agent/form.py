@@ -166,8 +166,18 @@ def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
             past = token.tag == "VBD" and not _elliptical_got(analysis.tokens, i)
             break
     first_person = any(w in FIRST_PERSON for w in words)
-    conditional = bool(words) and words[0] not in INVERTING and any(w in CONDITIONAL_MODALS for w in words[1:])
+    conditional = bool(words) and (words[0] not in INVERTING and any(w in CONDITIONAL_MODALS for w in words[1:])
+                                   or words[0] in CONDITIONAL_MODALS and drops_its_subject(analysis))
     return past, first_person, conditional
+
+
+def drops_its_subject(analysis: Analysis) -> bool:
+    """Whether the remark opens with a modal and then a verb, leaving its subject out, and asks nothing: "Could
+    murder a cup of tea.", "Would love a cuppa." state a wish as "I could ..." does; "Could you ...?" and
+    "Could I ...?" keep their subject, and a question mark makes the modal an inverted one."""
+    tokens = [t for t in analysis.tokens if any(c.isalpha() for c in t.text)]
+    return len(tokens) > 1 and tokens[0].text.lower() in MODALS and tokens[1].tag.startswith("VB") \
+        and "?" not in analysis.text
 
 
 def _elliptical_got(tokens: Sequence[Token], index: int) -> bool:
@@ -357,7 +367,7 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         if imperative in verbs:
             return Form("request", negated, _action(analysis, verbs, imperative)), imperative
         return Form("request", negated, first), imperative
-    inverted = first in INVERTING and not (first in MAIN_DO and imperative in verbs)
+    inverted = first in INVERTING and not (first in MAIN_DO and imperative in verbs) and not drops_its_subject(analysis)
     if "?" in analysis.text or first in WH_WORDS or inverted:
         # A main-verb *do* first is no inverted auxiliary unless a question mark says so: "Did the whole 10k
         # in the drizzle" narrates ("Did the dog eat?" asks).  A question mark counts in any sentence of the

@@ -13,6 +13,7 @@ from htask.ontology.analysis import analyze
     ("Thanks so much", "greeting"),
     ("Where are my glasses?", "question"),
     ("Is the shop open", "question"),
+    ("Would love a lemonade.", "desire"),  # a modal and a verb, no subject and no question mark
     ("Open the door, please", "request"),
     ("Could you hand me the pen", "request"),
     ("Tidy the desk", "request"),
@@ -53,6 +54,8 @@ def test_verbs_of_wanting_come_from_wordnet() -> None:
     ("Got any biscuits? I'm famished.", False, True, False),  # "(have you) got": elliptical, present
     ("Got soaked on the way in.", True, False, False),  # no question: a statement's subject left out
     ("I got soaked on the way in?", True, True, False),  # *got* after its subject is a past
+    ("Could murder a plate of chips.", False, False, True),  # the subject left out: a wish, not a question
+    ("Could you pass the salt", False, False, False),  # the subject kept: an inverted modal
 ])
 def test_tense_person_and_mood(text: str, past: bool, first: bool, conditional: bool) -> None:
     form = remark_form(analyze(text))
