@@ -236,7 +236,8 @@ def consumed(analysis: Analysis) -> frozenset[str]:
     A past or perfect verb of eating or drinking ("I already ate"), or a verb
     of consuming (``consume.v.02``'s lemmas: *have*, *take* ...) with a food or
     drink after it in its clause ("I just had a huge lunch"), that no negation
-    covers: "I haven't eaten" and "I've eaten nothing" state the lack.  "I had
+    covers: "I haven't eaten" and "I've eaten nothing" state the lack, and so does a consumption that
+    *only* or *all* restricts ("all I've had is a packet of crisps").  "I had
     lunch already, but I'm dying for a cuppa" has eaten, and is about drinking.
     Being back from a meal ("back from lunch") has eaten it too.
     """
@@ -247,7 +248,7 @@ def consumed(analysis: Analysis) -> frozenset[str]:
         if token.tag not in PAST_TAGS or in_negation_scope(tokens, i, clause_of):
             continue
         following = [j for j in range(i + 1, len(tokens)) if clause_of[j] == clause_of[i]]
-        if following and tokens[following[0]].text.lower() in NEGATIVE_OBJECTS:
+        if following and tokens[following[0]].text.lower() in NEGATIVE_OBJECTS or _restricted(tokens, i, clause_of):
             continue
         lemma = _verb_lemma(token.text.lower())
         kinds |= _first_kinds(lemma, "v", VERB_DEPTH)
@@ -256,6 +257,18 @@ def consumed(analysis: Analysis) -> frozenset[str]:
                 if tokens[j].tag.startswith("NN"):
                     kinds |= _first_kinds(tokens[j].text.lower(), "n", NOUN_DEPTH)
     return frozenset(kinds | _back_from_a_meal(tokens, clause_of))
+
+
+RESTRICTING = frozenset({"only", "all"})
+"""Focus words that make what was consumed all there was: "all I've had is a packet of crisps", "the only thing
+I've eaten is a mint", "I've only had a coffee" state too little, not a meal."""
+RESTRICTING_SPAN = 4
+
+
+def _restricted(tokens: Sequence[Token], index: int, clause_of: Sequence[int]) -> bool:
+    """Whether a :data:`RESTRICTING` word stands in the few tokens before the verb at ``index``, in its clause."""
+    return any(tokens[j].text.lower() in RESTRICTING and clause_of[j] == clause_of[index]
+               for j in range(max(0, index - RESTRICTING_SPAN), index))
 
 
 def _back_from_a_meal(tokens: Sequence[Token], clause_of: Sequence[int]) -> set[str]:

@@ -84,6 +84,8 @@ def test_the_serving_skill_replaces_only_a_proposal_of_the_other_kind() -> None:
     ("I had breakfast early, and I would love a lemonade", {EAT}),
     ("The kids are back from a birthday lunch", {EAT}),  # back from a meal: they have had it
     ("Back from the shops and starving", set()),  # back from somewhere else
+    ("All we've had today is a biscuit", set()),  # *all* and *only* restrict it to too little
+    ("I've only drunk one lemonade since noon", set()),
 ])
 def test_consumed(text: str, kinds: set[str]) -> None:
     assert consumed(analyze(text)) == kinds
