@@ -344,12 +344,13 @@ def drives_towards_another_thing(analysis: Analysis, pos: str, at: int | None) -
         return False
     from htask.ontology.analysis import Morphology
 
-    if not is_drive(Morphology().lemma(tokens[at].text.lower(), pos), pos):
+    morph = Morphology()
+    if not is_drive(morph.lemma(tokens[at].text.lower(), pos), pos):
         return False
     nouns = []
     for token in tokens[at + 2:]:
         if token.tag.startswith("NN"):
-            nouns.append(Morphology().singular(token.text.lower()))
+            nouns.append(morph.singular(token.text.lower()))
         elif not (token.tag.startswith(OBJECT_SKIPPED_TAGS) or token.text.lower() == "of"):
             break
     return bool(nouns) and not any(word_kinds(noun, "n") for noun in nouns)
