@@ -359,8 +359,9 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     negative_imperative = _negative_imperative(analysis, verbs)
     if negative_imperative is not None:
         return Form("request", True, _action(analysis, verbs, negative_imperative)), negative_imperative
-    imperative = next((i for i, t in enumerate(tokens) if any(c.isalpha() for c in t.text)), None)
-    if imperative is not None and (tokens[imperative].tag == "VB" and first not in INVERTING and first not in WH_WORDS
+    imperative = imperative_opening(tokens)
+    opener = tokens[imperative].text.lower() if imperative is not None else first
+    if imperative is not None and (tokens[imperative].tag == "VB" and opener not in INVERTING and opener not in WH_WORDS
                                    or verbs.get(imperative) == "do" and tokens[imperative].tag in ("VB", "VBP")):
         # "Do the dishes" is an imperative whatever the tagger calls its "do"; "Did the whole 10k in the
         # drizzle" leaves out its subject and narrates.
@@ -384,6 +385,30 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         # "Not hungry, thanks." and "So cold." leave out "I am": an adjective with no verb at all is a feeling too.
         return Form("feeling", negated), None
     return Form("narration", negated), None
+
+
+OPENER_LIMIT = 3
+"""The most words a verbless opening before a comma may have to be an address or an interjection ("Robot,",
+"Oh dear,", "Right then,"), not a clause of its own."""
+
+
+def imperative_opening(tokens: Sequence[Token]) -> int | None:
+    """The index of the token an imperative would open with: the first word, past a verbless address or
+    interjection before a comma ("Robot, make me a tea", "Quickly, ...") and past adverbs that are no
+    negation ("Just make me a sandwich", "Kindly assemble ...").  ``None`` when the remark has no word."""
+    alpha = [i for i, t in enumerate(tokens) if any(c.isalpha() for c in t.text)]
+    if not alpha:
+        return None
+    at = alpha[0]
+    comma = next((i for i in range(at, len(tokens)) if tokens[i].text == ","), None)
+    if comma is not None and 0 < sum(i < comma for i in alpha) <= OPENER_LIMIT and \
+            not any(tokens[i].tag.startswith(("VB", "MD")) for i in range(at, comma)):
+        after = [i for i in alpha if i > comma]
+        if after:
+            at = after[0]
+    while at < len(tokens) - 1 and tokens[at].tag == "RB" and tokens[at].text.lower() not in NEGATORS:
+        at += 1
+    return at
 
 
 def courtesy_tokens(tokens: Sequence[Token]) -> set[int]:

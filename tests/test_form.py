@@ -29,6 +29,26 @@ def test_forms(text: str, kind: str) -> None:
     assert remark_form(analyze(text)).kind == kind
 
 
+@pytest.mark.parametrize("text,verb", [
+    ("Waiter, fetch the menu.", "fetch"),  # a verbless address before a comma opens no clause
+    ("Just open the window.", "open"),  # an adverb before the verb
+    ("Kindly repaint the shed.", "repaint"),
+    ("Quickly, close the door.", "close"),
+])
+def test_an_imperative_may_open_after_an_address_or_adverbs(text: str, verb: str) -> None:
+    form = remark_form(analyze(text))
+    assert (form.kind, form.verb) == ("request", verb)
+
+
+@pytest.mark.parametrize("text,kind", [
+    ("Honestly, I walked home.", "narration"),  # after the comma a subject, not a verb
+    ("Never touch the stove.", "request"),  # a negative imperative
+    ("Just got back from the gym.", "narration"),  # a past participle is no imperative
+])
+def test_what_follows_an_opening_decides_the_imperative(text: str, kind: str) -> None:
+    assert remark_form(analyze(text)).kind == kind
+
+
 def test_a_request_names_its_verb_and_negation_is_seen() -> None:
     form = remark_form(analyze("Please repaint the shed"))
     assert (form.kind, form.verb) == ("request", "repaint")
