@@ -260,6 +260,17 @@ UNMARKED_CONTRACTIONS = {
 }
 """Contractions typed without their apostrophe ("I cant feel my fingers", "im so cold"), and their full forms.
 Only spellings that are not also everyday words: *ill*, *id*, *its*, *lets*, *were*, *well* and *shes* are left."""
+SHORTHANDS = {
+    "u": ("you",), "ur": ("your",), "r": ("are",), "rn": ("right", "now"), "cn": ("can",), "wud": ("would",),
+    "shud": ("should",), "luv": ("love",), "smth": ("something",), "sth": ("something",), "thx": ("thanks",),
+    "b4": ("before",), "pls": ("please",), "plz": ("please",), "tbh": ("honestly",), "ngl": ("honestly",),
+}
+"""Closed-class words and everyday verbs as chat shorthand types them ("wud luv a tea rn", "r u ok"), and the
+words meant.  *tbh* and *ngl* ("to be honest", "not gonna lie") only hedge, so they become the one adverb
+that does; *ngl* denies nothing.  None of these spellings is a word WordNet knows."""
+SUBJECT_SHORTHANDS = {"cud": "could"}
+"""Shorthands that are also words ("chew the cud"): read as the shorthand only right after a subject pronoun
+("i cud eat a horse")."""
 MIN_ELONGATION = 3
 """A letter written this many times or more in a row is stretched for emphasis ("hungryyyy", "Pleeeease")."""
 _STRETCHED = re.compile(r"([A-Za-z])\1{%d,}" % (MIN_ELONGATION - 1))
@@ -335,6 +346,22 @@ def expand_unmarked_contractions(words: list[str]) -> list[str]:
             continue
         first, second = full
         out += [first.capitalize() if word[:1].isupper() or first == "i" else first, second]
+    return out
+
+
+def expand_shorthands(words: list[str]) -> list[str]:
+    """:data:`SHORTHANDS` to the words meant, and :data:`SUBJECT_SHORTHANDS` after a subject pronoun, keeping
+    a capital ("U ok?" -> "You ok?")."""
+    out: list[str] = []
+    for i, word in enumerate(words):
+        lower = word.lower()
+        full = SHORTHANDS.get(lower)
+        if full is None and lower in SUBJECT_SHORTHANDS and i > 0 and words[i - 1].lower() in SUBJECT_PRONOUNS | {"u"}:
+            full = (SUBJECT_SHORTHANDS[lower],)
+        if full is None:
+            out.append(word)
+            continue
+        out += [full[0].capitalize() if word[:1].isupper() else full[0], *full[1:]]
     return out
 
 
@@ -600,7 +627,8 @@ def analyze(utterance: str, morphology: Morphology | None = None, *, grammar: bo
     morph = morphology or _default_morphology()
     words_in = tokenize(text)
     if grammar:
-        words_in = expand_contractions(expand_unmarked_contractions(restore_dropped_g(unstretch(words_in, morph.knows), morph.knows)))
+        words_in = expand_contractions(expand_unmarked_contractions(expand_shorthands(
+            restore_dropped_g(unstretch(words_in, morph.knows), morph.knows))))
     tokens_list = [Token(t, p) for t, p in tag(words_in)]
     if grammar:
         tokens_list = repair_tags(retag_sentence_starts(resolve_clitic_s(tokens_list, tag), tag, morph.knows), morph)

@@ -176,6 +176,14 @@ def test_a_word_known_only_as_an_adjective_is_not_a_noun() -> None:
     assert pos_of("the croissant is fresh")["croissant"] == "n"
 
 
+def test_chat_shorthand_is_read_as_the_words_meant() -> None:
+    assert [t.text for t in analyze("wud luv a nap rn").tokens] == ["would", "love", "a", "nap", "right", "now"]
+    assert [t.text for t in analyze("R u ok").tokens][:2] == ["Are", "you"]  # a capital kept
+    assert analyze("i cud sleep for a week").tokens[1].text == "could"  # after a subject pronoun ...
+    assert analyze("The cow chewed the cud").tokens[-1].text == "cud"  # ... else the word WordNet knows
+    assert not any(t.text.lower() == "not" for t in analyze("ngl the film was long").tokens)  # a hedge denies nothing
+
+
 def test_a_dropped_final_g_is_restored_when_only_that_spelling_is_a_word() -> None:
     assert [w.lemma for w in analyze("starvin over here").words][0] == "starve"
     assert analyze("my cousin Robin").tokens[1].text == "cousin"  # words as typed stay
