@@ -37,7 +37,8 @@ def test_a_request_for_another_action_is_declined(cli, request) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("text", ["Could you fix my umbrella?", "Please bring me the newspaper"])
+@pytest.mark.parametrize("text", ["Could you fix my umbrella?", "Please bring me the newspaper",
+                                  "Bring me the newspaper, Gromit"])  # a name is no thing a skill might make
 def test_a_skills_verb_asked_of_a_thing_no_skill_makes_is_declined(cli, request, text: str) -> None:
     # *fix* and *bring* are every skill's verbs (a sandwich is fixed, tea brought), but not of an umbrella.
     doc = say(cli, request, text)
@@ -45,7 +46,8 @@ def test_a_skills_verb_asked_of_a_thing_no_skill_makes_is_declined(cli, request,
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("text", ["Could you fix me a plate of something?", "Bring me something for the chills"])
+@pytest.mark.parametrize("text", ["Could you fix me a plate of something?", "Bring me something for the chills",
+                                  "Could you make me a wibblenut?"])  # a noun WordNet does not know may be food
 def test_a_skills_verb_asked_of_a_container_or_a_need_is_not_declined(cli, request, text: str) -> None:
     doc = say(cli, request, text)
     assert doc["decision"]["kind"] != "decline", doc["decision"]
