@@ -66,7 +66,7 @@ FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named",
             "other_action") + tuple(
     f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift",
                                                              "bodily_state", "serves_kind", "consumed", "body_part", "future", "remedies",
-                                                             "names_animal")
+                                                             "names_animal", "gone")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 ASKING_FORMS = frozenset({"request", "desire"})
 """Forms that ask for what they name ("Tea, please", "I'd like a sandwich"), with the conditional mood of wishing
@@ -376,5 +376,5 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
                float(proposed is not None and skill_kind(proposed) in consumed(understanding.analysis)),
                float(names_body_part(understanding.analysis)), float(form.future),
                float(remedies(understanding, proposed, point)),
-               float(names_an_animal(understanding.analysis))]
+               float(names_an_animal(understanding.analysis)), float(form.gone)]
     return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))

@@ -66,11 +66,12 @@ class Form:
     conditional: bool = False  # a declarative with would/could/might ("a tea would be nice", "I could eat")
     denied: bool = False  # the negation covers the feeling, the want or the request itself (htask.agent.denial)
     future: bool = False  # the remark speaks of a time to come ("we're going out for dinner tonight")
+    gone: bool = False  # the remark dates what it says before today ("last winter", "years ago")
 
     def to_json(self) -> dict[str, Any]:
         return {"kind": self.kind, "negated": self.negated, "verb": self.verb, "past": self.past,
                 "first_person": self.first_person, "conditional": self.conditional, "denied": self.denied,
-                "future": self.future}
+                "future": self.future, "gone": self.gone}
 
 
 @lru_cache(maxsize=4096)
@@ -229,6 +230,50 @@ def speaks_of_future(analysis: Analysis) -> bool:
     return _names_a_coming_day(analysis, words)
 
 
+GONE_DAYS = frozenset({"yesterday"})
+TIME_PERIOD = "time_period.n.01"
+"""WordNet's periods of time (night, week, winter, January, year): "last" before one, or one before "ago", dates
+an event before today; hours and days (``time_unit.n.01``) are too near to be gone ("ran out hours ago")."""
+SPAN_WORDS = frozenset({"since", "until", "till", "before"})
+"""Prepositions after which a gone time opens a span that reaches now ("I haven't eaten since yesterday")."""
+
+
+def speaks_of_a_gone_time(analysis: Analysis) -> bool:
+    """Whether the remark dates what it says before today: *yesterday*, "last" + a period ("last winter"), a
+    period + "ago" ("years ago"), or the habitual "used to" + a verb ("We used to brew our own beer").
+
+    "The canal froze solid last January" narrates no present need, though its words are about the cold.
+    A gone time after :data:`SPAN_WORDS` opens a span that reaches now ("since last night"): not gone.
+    """
+    from htask.agent.senses import is_kind_of
+
+    tokens = analysis.tokens
+    words = [t.text.lower() for t in tokens]
+    for i, word in enumerate(words):
+        start = i
+        if word == "last" and i + 1 < len(words) and is_kind_of(words[i + 1], "n", 1, TIME_PERIOD):
+            gone = True
+        elif word == "ago" and i > 0 and is_kind_of(analysis_singular(words[i - 1]), "n", 1, TIME_PERIOD):
+            gone, start = True, i - 1
+        elif word in GONE_DAYS:
+            gone = True
+        elif word == "used" and i + 2 < len(words) and words[i + 1] == "to" and _may_be_verb(tokens[i + 2]):
+            gone = True
+        else:
+            gone = False
+        before = [w for w in words[max(0, start - 2):start] if w.isalpha()]
+        if gone and not any(w in SPAN_WORDS for w in before):
+            return True
+    return False
+
+
+def analysis_singular(word: str) -> str:
+    """The singular of a plural noun ("years" -> year), as the front end reads it."""
+    from htask.ontology.analysis import Morphology
+
+    return Morphology().singular(word)
+
+
 DAY_OF_THE_WEEK = "day_of_the_week.n.01"
 """WordNet's days of the week: "on Saturday" in a remark not in the past is a day to come."""
 
@@ -266,7 +311,8 @@ def remark_form(analysis: Analysis) -> Form:
     past, first_person, conditional = grammar_of(analysis)
     denied = denies(analysis, form.kind, LINKING_FORMS.__contains__, _desire_test(analysis), request_verb,
                     _is_need_state) or declines_to_consume(analysis)
-    return Form(form.kind, form.negated, form.verb, past, first_person, conditional, denied, speaks_of_future(analysis))
+    return Form(form.kind, form.negated, form.verb, past, first_person, conditional, denied, speaks_of_future(analysis),
+                speaks_of_a_gone_time(analysis))
 
 
 def _is_need_state(word: str) -> bool:

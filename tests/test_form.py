@@ -49,6 +49,20 @@ def test_what_follows_an_opening_decides_the_imperative(text: str, kind: str) ->
     assert remark_form(analyze(text)).kind == kind
 
 
+@pytest.mark.parametrize("text,gone", [
+    ("The pond froze over last winter.", True),  # "last" + a period of time
+    ("We moved house three years ago.", True),  # a period + "ago"
+    ("I saw her yesterday.", True),
+    ("We used to keep bees.", True),  # the habitual past
+    ("I haven't slept since last night.", False),  # a span that reaches now
+    ("The bus left minutes ago.", False),  # minutes and hours are too near to be gone
+    ("The last time I swam was fun.", False),  # "last time" is no period
+    ("I am tired.", False),
+])
+def test_a_time_before_today_is_read_from_wordnet_periods(text: str, gone: bool) -> None:
+    assert remark_form(analyze(text)).gone is gone
+
+
 def test_a_request_names_its_verb_and_negation_is_seen() -> None:
     form = remark_form(analyze("Please repaint the shed"))
     assert (form.kind, form.verb) == ("request", "repaint")
