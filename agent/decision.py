@@ -56,6 +56,7 @@ from htask.agent.consumption import remark_kinds, serving_skill
 from htask.agent.denial import DENIABLE
 from htask.agent.evidence import FEATURES, Evidence, gather, named_skills
 from htask.agent.model import Logistic, crossing
+from htask.agent.lack import filling_skill
 from htask.agent.remedy import remedying_skill
 from htask.core.errors import InvalidInput, check_choice
 from htask.agent import policy as lift_policy
@@ -235,7 +236,8 @@ def prepare(understanding: Understanding, scene: Scene, recipes: Mapping[str, Sk
         evidence = gather(understanding, recipes, thresholds, proposed=proposed)
     elif not named:
         serving = serving_skill(remark_kinds(understanding.analysis), proposed, possible, base.skill_scores) \
-            or remedying_skill(understanding, proposed, possible)
+            or remedying_skill(understanding, proposed, possible) \
+            or filling_skill(understanding.analysis, proposed, possible)
         if serving is not None:
             proposed = serving
             evidence = gather(understanding, recipes, thresholds, proposed=proposed)

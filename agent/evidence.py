@@ -52,6 +52,7 @@ from typing import TYPE_CHECKING, Any
 from htask.agent.bodily import is_bodily, names_body_part, states_bodily
 from htask.agent.consumption import (consumed, describes_a_consumable, drives_towards_another_thing, remark_kinds,
                                      skill_kind, word_kinds)
+from htask.agent.lack import fills_a_lack
 from htask.agent.remedy import remedies
 from htask.agent.senses import first_senses, hypernym_closure, is_kind_of
 from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, desired_action,
@@ -66,7 +67,7 @@ FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named",
             "other_action") + tuple(
     f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift",
                                                              "bodily_state", "serves_kind", "consumed", "body_part", "future", "remedies",
-                                                             "names_animal", "gone")
+                                                             "names_animal", "gone", "fills_lack")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 ASKING_FORMS = frozenset({"request", "desire"})
 """Forms that ask for what they name ("Tea, please", "I'd like a sandwich"), with the conditional mood of wishing
@@ -376,5 +377,6 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
                float(proposed is not None and skill_kind(proposed) in consumed(understanding.analysis)),
                float(names_body_part(understanding.analysis)), float(form.future),
                float(remedies(understanding, proposed, point)),
-               float(names_an_animal(understanding.analysis)), float(form.gone)]
+               float(names_an_animal(understanding.analysis)), float(form.gone),
+               float(fills_a_lack(understanding.analysis, proposed))]
     return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))
