@@ -27,7 +27,7 @@ from collections.abc import Callable
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
-from htask.agent.senses import is_kind_of
+from htask.agent.senses import first_senses, is_kind_of
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis
@@ -152,6 +152,27 @@ def names_body_part(analysis: Analysis) -> bool:
     """Whether one of the remark's nouns names a part of the body ("my throat", "our fingers"): a first sense under
     :data:`BODY_PART`.  A body part is where a sensation is felt; how much that says of a need is fitted, not set."""
     return any(w.pos == "n" and is_kind_of(w.lemma, "n", BODY_PART_DEPTH, BODY_PART) for w in analysis.words)
+
+
+DIGESTIVE_SYSTEM = "digestive_system.n.01"
+"""WordNet's "the system that makes food absorbable into the body": the throat, the tongue, the stomach are its
+parts (by WordNet's part holonyms), a knee or a toe is not."""
+
+
+@lru_cache(maxsize=4096)
+def _part_of(name: str, whole: str) -> bool:
+    """Whether the synset ``name`` is, through WordNet's part holonyms, a part of ``whole``."""
+    from htask.ontology.lexicon import wordnet
+
+    parts = wordnet().synset(name).closure(lambda s: s.part_holonyms())
+    return any(p.name() == whole for p in parts)
+
+
+def names_digestive_part(analysis: Analysis) -> bool:
+    """Whether one of the remark's nouns names a part of the digestive system by one of its first senses ("my
+    throat is sore", "my tummy is rumbling"): where what a skill makes goes, unlike a knee or a toe."""
+    return any(w.pos == "n" and any(_part_of(s, DIGESTIVE_SYSTEM) for s in first_senses(w.lemma, "n", BODY_PART_DEPTH))
+               for w in analysis.words)
 
 
 def states_bodily(analysis: Analysis, since: int = 0, describes: Callable[[str, int | None], bool] | None = None) -> bool:

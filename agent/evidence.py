@@ -49,7 +49,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
-from htask.agent.bodily import is_bodily, names_body_part, states_bodily
+from htask.agent.bodily import is_bodily, names_body_part, names_digestive_part, states_bodily
 from htask.agent.consumption import (consumed, describes_a_consumable, drives_towards_another_thing, remark_kinds,
                                      skill_kind, word_kinds)
 from htask.agent.lack import fills_a_lack
@@ -67,7 +67,8 @@ FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named",
             "other_action") + tuple(
     f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift",
                                                              "bodily_state", "serves_kind", "consumed", "body_part", "future", "remedies",
-                                                             "names_animal", "gone", "fills_lack")
+                                                             "names_animal", "gone", "fills_lack",
+                                                             "digestive_part")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 ASKING_FORMS = frozenset({"request", "desire"})
 """Forms that ask for what they name ("Tea, please", "I'd like a sandwich"), with the conditional mood of wishing
@@ -378,5 +379,6 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
                float(names_body_part(understanding.analysis)), float(form.future),
                float(remedies(understanding, proposed, point)),
                float(names_an_animal(understanding.analysis)), float(form.gone),
-               float(fills_a_lack(understanding.analysis, proposed))]
+               float(fills_a_lack(understanding.analysis, proposed)),
+               float(names_digestive_part(understanding.analysis))]
     return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))

@@ -400,6 +400,9 @@ class SynsetView:
     def similar_tos(self) -> list[SynsetView]:
         return self._related("similar_to")
 
+    def part_holonyms(self) -> list[SynsetView]:
+        return self._related("part_holonym")
+
     def derived_synsets(self) -> list[SynsetView]:
         """Not NLTK's: :meth:`Lexicon.derived_synsets`, the synsets of every lemma's derivationally related forms."""
         return [SynsetView(self._lexicon, n) for n in self._lexicon.derived_synsets(self._name)]

@@ -70,3 +70,14 @@ def test_a_drive_towards_something_not_eaten_or_drunk_states_no_need() -> None:
         remark = analyze(text)
         assert states_bodily(remark, 0, lambda p, at: drives_towards_another_thing(remark, p, at)) is need, text
         assert bool(remark_kinds(remark)) is need or "cold" in text, text
+
+
+def test_a_part_of_the_digestive_system_is_read_from_part_holonyms() -> None:
+    """The throat, the tongue and the stomach are parts of WordNet's digestive system, a knee and a toe are not."""
+    from htask.agent.bodily import names_digestive_part
+    from htask.ontology.analysis import analyze
+
+    for text, digestive in (("My throat is sore.", True), ("My tummy is rumbling.", True),
+                            ("I burnt my tongue.", True), ("My knee aches.", False), ("I stubbed my toe.", False),
+                            ("The bus is late.", False)):
+        assert names_digestive_part(analyze(text)) is digestive, text

@@ -60,6 +60,7 @@ def test_senses_derivations_and_hypernyms_equal_the_reader(pair) -> None:  # noq
                 assert sorted(s.name() for s in view.similar_tos()) == sorted(s.name() for s in synset.similar_tos())
                 assert view.definition() == synset.definition()
                 assert view.lexname() == synset.lexname()
+                assert sorted(s.name() for s in view.part_holonyms()) == sorted(s.name() for s in synset.part_holonyms())
                 assert sorted(s.name() for s in view.hyponyms()) == sorted(s.name() for s in synset.hyponyms())
                 assert sorted(lexicon.derived_synsets(sense.synset)) == sorted({
                     d.synset().name() for l in synset.lemmas() for d in l.derivationally_related_forms()})
