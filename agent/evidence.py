@@ -292,6 +292,21 @@ def wants_another_action(analysis: Analysis, listed: set[str]) -> bool:
     return bool(senses) and senses[0].lexname() not in OWN_CHANGE_FILES
 
 
+TRADE_FILE = "verb.possession"
+"""WordNet's verbs of buying, selling, owning and giving: "We need to buy bread" wants a shop, not a skill."""
+
+
+def wants_to_trade(analysis: Analysis) -> bool:
+    """Whether a desire wants an action of buying or owning (the wanted verb's first sense is in WordNet's
+    :data:`TRADE_FILE`): what is bought may be food, but the action is no skill's.  A verb that a recipe
+    lists (*get*, *give*) is no other action (:func:`wants_another_action`)."""
+    from htask.ontology.lexicon import wordnet
+
+    verb = desired_action(analysis)
+    senses = wordnet().synsets(verb, pos="v") if verb is not None else []
+    return bool(senses) and senses[0].lexname() == TRADE_FILE
+
+
 def asks_for_another_thing(understanding: Understanding) -> bool:
     """Whether the remark's nouns are all things no skill makes: "Fetch my slippers", "Can you fix my bike?".
 
@@ -359,8 +374,8 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     other_action = form.kind == "request" and form.verb is not None and (
         form.verb not in listed and not remark_kinds(understanding.analysis)
         or form.verb in shared_verbs(recipes) and not form.denied and asks_for_another_thing(understanding)
-    ) or form.kind == "desire" and not remark_kinds(understanding.analysis) and wants_another_action(
-        understanding.analysis, listed)
+    ) or form.kind == "desire" and (not remark_kinds(understanding.analysis) or wants_to_trade(understanding.analysis)) \
+        and wants_another_action(understanding.analysis, listed)
     names_proposed = proposed is not None and proposed in named
     asks = proposed in asked_skills(understanding, recipes) and not form.denied and not form.past and (
         form.kind in ASKING_FORMS or form.conditional or appraises(understanding.analysis)

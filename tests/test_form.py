@@ -242,3 +242,15 @@ def test_the_action_a_desire_wants(text: str, verb: str | None) -> None:
     from htask.agent.form import desired_action
 
     assert desired_action(analyze(text)) == verb
+
+
+@pytest.mark.parametrize("text,trade", [
+    ("We need to buy more milk at the shop.", True),  # buy.v.01 is in WordNet's verb.possession
+    ("I'd like to sell my bike.", True),
+    ("I'd like to paint the fence.", False),  # an action, but no trade
+    ("I want a biscuit.", False),  # no action wanted at all
+])
+def test_a_desire_to_buy_or_sell_wants_a_trade(text: str, trade: bool) -> None:
+    from htask.agent.evidence import wants_to_trade
+
+    assert wants_to_trade(analyze(text)) is trade
