@@ -482,6 +482,11 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
       after *be* stays the progressive verb: "we are moving"), unless it is a
       linking verb's own participle with an adjective after it ("is gone
       dry");
+    * a past participle that opens a sentence, with no object after it (the
+      end, punctuation, a preposition, *to*, an adverb or a conjunction), is
+      the adjective WordNet has, when it has it ("Parched.", "Soaked to the
+      skin"): the subject and *be* are left out ("Spent all day ..." keeps
+      its verb, and an object);
     * a participle or noun right after *something*, *anything* ... is the
       adjective WordNet has, when it has it ("something warming");
     * after a form of *have* (adverbs between), an inflected verb form that
@@ -536,6 +541,10 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
                 and morph.has(lower, "v"):
             out[i] = Token(token.text, "VB")
             continue
+        if sentence_start and token.tag == "VBN" and morph.is_adjective(lower) and \
+                (nxt is None or nxt.tag in STATE_FOLLOWERS):
+            out[i] = Token(token.text, "JJ")  # "Parched.", "Soaked to the skin": "I am" left out, a state
+            continue
         if i > 1 and out[i - 1].tag == "TO" and not token.tag.startswith(("VB", "MD")) and morph.has(lower, "v") and \
                 (nxt is None or nxt.tag in ("DT", "PRP", "PRP$", ".", ",")) and \
                 (out[i - 2].text.lower() in OBJECT_PRONOUNS or not morph.has(lower, "n")):
@@ -575,6 +584,10 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
             out[i] = Token(token.text, "NN")  # "the dark", "the remote": the phrase needs its head noun
     return out
 
+
+STATE_FOLLOWERS = frozenset({".", ",", ":", "!", "?", "IN", "TO", "RB", "CC"})
+"""The tags after a sentence-initial participle that leave it no object: the end of the clause, a preposition,
+*to*, an adverb or a conjunction."""
 
 MIN_CLOSED_PART = 3
 """Each part of a closed compound typed as two words is at least this long ("tea pot": teapot; "a b" is no "ab")."""

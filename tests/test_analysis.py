@@ -176,6 +176,12 @@ def test_a_word_known_only_as_an_adjective_is_not_a_noun() -> None:
     assert pos_of("the croissant is fresh")["croissant"] == "n"
 
 
+def test_a_sentence_opening_participle_with_no_object_is_a_state() -> None:
+    assert pos_of("Soaked to the skin.")["soaked"] == "a"  # "(I am) soaked": the subject and *be* left out
+    assert pos_of("Exhausted, as usual.")["exhausted"] == "a"
+    assert pos_of("Finished the report.")["finished"] == "v"  # an object after it: an action
+
+
 def test_chat_shorthand_is_read_as_the_words_meant() -> None:
     assert [t.text for t in analyze("wud luv a nap rn").tokens] == ["would", "love", "a", "nap", "right", "now"]
     assert [t.text for t in analyze("R u ok").tokens][:2] == ["Are", "you"]  # a capital kept
