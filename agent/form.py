@@ -253,7 +253,7 @@ def speaks_of_a_gone_time(analysis: Analysis) -> bool:
         start = i
         if word == "last" and i + 1 < len(words) and is_kind_of(words[i + 1], "n", 1, TIME_PERIOD):
             gone = True
-        elif word == "ago" and i > 0 and is_kind_of(analysis_singular(words[i - 1]), "n", 1, TIME_PERIOD):
+        elif word == "ago" and i > 0 and is_kind_of(_singular(words[i - 1]), "n", 1, TIME_PERIOD):
             gone, start = True, i - 1
         elif word in GONE_DAYS:
             gone = True
@@ -267,7 +267,7 @@ def speaks_of_a_gone_time(analysis: Analysis) -> bool:
     return False
 
 
-def analysis_singular(word: str) -> str:
+def _singular(word: str) -> str:
     """The singular of a plural noun ("years" -> year), as the front end reads it."""
     from htask.ontology.analysis import Morphology
 
