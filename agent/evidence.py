@@ -313,11 +313,9 @@ def asks_for_another_thing(understanding: Understanding) -> bool:
     True when it has a noun, every noun is one WordNet knows, and none is about eating or drinking, a
     container, a measure or a portion in any sense (a cup, a pot, a plate), or a drive or sensation
     ("something for the chills").  A noun WordNet does not know ("Can you make me a sarnie?") may be
-    anything, so it is no evidence that the thing is none a skill makes; a name ("Gromit") is no thing.  The caller has already found that
-    no noun names a skill or one of its objects.
+    anything, so it is no evidence that the thing is none a skill makes; a name ("Gromit") is no thing.
+    The caller has already found that no noun names a skill or one of its objects.
     """
-    from htask.agent.senses import first_senses
-
     words = [w for w in understanding.analysis.words if w.pos == "n"]
     if not words or remark_kinds(understanding.analysis) or not all(
             first_senses(w.lemma, "n", 1) or w.tag.startswith("NNP") for w in words):
