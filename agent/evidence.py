@@ -54,7 +54,7 @@ from htask.agent.consumption import (consumed, describes_a_consumable, drives_to
                                      skill_kind, word_kinds)
 from htask.agent.lack import fills_a_lack
 from htask.agent.remedy import remedies
-from htask.agent.senses import first_senses, hypernym_closure, is_kind_of
+from htask.agent.senses import first_sense_file, first_senses, hypernym_closure, is_kind_of
 from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, desired_action,
                               question_asks_for, remark_form)
 
@@ -282,14 +282,13 @@ def wants_another_action(analysis: Analysis, listed: set[str]) -> bool:
     """
     from htask.agent.consumption import is_consuming_verb
     from htask.ontology.analysis import LINKING_VERBS
-    from htask.ontology.lexicon import wordnet
 
     verb = desired_action(analysis)
     if verb is None or verb in listed or verb in LINKING_VERBS or is_consuming_verb(verb) or word_kinds(verb, "v") \
             or is_bodily(verb, "v"):
         return False
-    senses = wordnet().synsets(verb, pos="v")
-    return bool(senses) and senses[0].lexname() not in OWN_CHANGE_FILES
+    file = first_sense_file(verb, "v")
+    return file is not None and file not in OWN_CHANGE_FILES
 
 
 TRADE_FILE = "verb.possession"
@@ -300,11 +299,8 @@ def wants_to_trade(analysis: Analysis) -> bool:
     """Whether a desire wants an action of buying or owning (the wanted verb's first sense is in WordNet's
     :data:`TRADE_FILE`): what is bought may be food, but the action is no skill's.  A verb that a recipe
     lists (*get*, *give*) is no other action (:func:`wants_another_action`)."""
-    from htask.ontology.lexicon import wordnet
-
     verb = desired_action(analysis)
-    senses = wordnet().synsets(verb, pos="v") if verb is not None else []
-    return bool(senses) and senses[0].lexname() == TRADE_FILE
+    return verb is not None and first_sense_file(verb, "v") == TRADE_FILE
 
 
 def asks_for_another_thing(understanding: Understanding) -> bool:

@@ -10,8 +10,8 @@ adjective's gloss says is lacking would fill that lack.
 The glosses are read with the few phrases English definitions use to say
 that something is absent (:data:`LACK_MARKERS`); the noun after one (past
 its modifiers: "lacking natural or normal moisture") is read by its first
-sense.  Only an adjective's first sense, and the heads it is similar to, are
-read; an adjective right before a food or a drink describes that ("dry
+sense.  Only an adjective's first sense, and the senses WordNet calls similar
+to it (a satellite's head, a head's satellites), are read; an adjective right before a food or a drink describes that ("dry
 bread") and is not read.  Nothing here names a need, a drink or a food.
 """
 
@@ -22,7 +22,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from htask.agent.consumption import describes_a_consumable
-from htask.agent.senses import first_senses, hypernym_closure
+from htask.agent.senses import first_senses, hypernym_closure, similar_senses
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis
@@ -64,17 +64,15 @@ def gloss_lacks(synset_name: str) -> frozenset[str]:
 
 @lru_cache(maxsize=4096)
 def adjective_lacks(lemma: str) -> frozenset[str]:
-    """What the word's first adjective sense, and the heads it is similar to, say is lacking."""
-    from htask.ontology.lexicon import wordnet
-
+    """What the word's first adjective sense, and the senses WordNet calls similar to it (a satellite's head, a
+    head's satellites), say is lacking."""
     senses = first_senses(lemma, "a", 1)
     if not senses:
         return frozenset()
-    synset = wordnet().synset(senses[0])
-    names = [senses[0], *(s.name() for s in synset.similar_tos())]
-    return frozenset(n for name in names for n in gloss_lacks(name))
+    return frozenset(n for name in (senses[0], *similar_senses(senses[0])) for n in gloss_lacks(name))
 
 
+@lru_cache(maxsize=64)  # the evidence and the proposal's swap both ask, once per remark and skill
 def lacks(analysis: Analysis) -> frozenset[str]:
     """The synsets the remark's adjectives say are lacking (see the module docstring)."""
     return frozenset(n for word, at in zip(analysis.words, analysis.word_positions())

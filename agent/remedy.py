@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING
 
 from htask.agent.bodily import is_bodily, is_drive
 from htask.agent.consumption import describes_a_consumable
-from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, is_kind_of
+from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, is_kind_of, similar_senses
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis
@@ -39,14 +39,11 @@ if TYPE_CHECKING:  # pragma: no cover
 @lru_cache(maxsize=16384)
 def adjective_heads(word: str) -> frozenset[str]:
     """The head synset of the word's first adjective sense (itself, or a satellite's head); empty if it is none."""
-    from htask.ontology.lexicon import wordnet
-
     senses = first_senses(word, "a", 1)
     if not senses:
         return frozenset()
-    synset = wordnet().synset(senses[0])
     if senses[0].rsplit(".", 2)[1] == "s":
-        return frozenset(s.name() for s in synset.similar_tos())
+        return frozenset(similar_senses(senses[0]))
     return frozenset(senses)
 
 

@@ -31,6 +31,26 @@ def first_senses(lemma: str, pos: str, depth: int) -> tuple[str, ...]:
     return tuple(s.name() for s in wordnet().synsets(lemma, pos=pos)[:depth])
 
 
+@lru_cache(maxsize=16384)
+def similar_senses(name: str) -> tuple[str, ...]:
+    """The synsets WordNet calls similar to the adjective synset ``name``: a satellite's head, a head's satellites."""
+    from htask.ontology.lexicon import wordnet
+
+    return tuple(s.name() for s in wordnet().synset(name).similar_tos())
+
+
+@lru_cache(maxsize=4096)
+def first_sense_file(lemma: str, pos: str) -> str | None:
+    """The lexicographer file of the word's first sense in part of speech ``pos`` ("verb.possession" for *buy*),
+    or None when WordNet has no such sense."""
+    senses = first_senses(lemma, pos, 1)
+    if not senses:
+        return None
+    from htask.ontology.lexicon import wordnet
+
+    return wordnet().synset(senses[0]).lexname()
+
+
 def is_kind_of(lemma: str, pos: str, depth: int, root: str) -> bool:
     """Whether one of the word's first ``depth`` senses is ``root`` or a kind of it."""
     return any(root in hypernym_closure(s) for s in first_senses(lemma, pos, depth))
