@@ -204,7 +204,7 @@ def load_background(memory: SemanticMemory, graph: WalkGraph,
         with progress.stage("chance background (once per store)"):
             return compute_background(graph, seeds_of)
 
-    return load_derived(memory, cache_file(memory), _read, build, _write, memo=_MEMO,
+    return load_derived(memory, lambda: cache_file(memory), _read, build, _write, memo=_MEMO,
                         usable=lambda found: found.object_field.shape[0] == graph.size)
 
 

@@ -138,18 +138,22 @@ class Memo(Generic[T]):
         self._held.clear()
 
 
-def load_derived(memory: SemanticMemory, path: Path, read: Callable[[Path], T | None], build: Callable[[], T],
-                 write: Callable[[T, Path], None], *, name: str | None = None, memo: Memo[T] | None = None,
-                 usable: Callable[[T], bool] = lambda _: True) -> T:
+def load_derived(memory: SemanticMemory, locate: Callable[[], Path], read: Callable[[Path], T | None],
+                 build: Callable[[], T], write: Callable[[T, Path], None], *, name: str | None = None,
+                 memo: Memo[T] | None = None, usable: Callable[[T], bool] = lambda _: True) -> T:
     """A derived cache of ``memory``: from the open store (under ``name``), this process (``memo``),
-    the file at ``path`` (when ``usable``), or built and written.
+    the file at ``locate()`` (when ``usable``), or built and written.
 
+    ``locate`` is only called when the open store does not hold the cache
+    already: a file's name hashes the store's key and joins the cache folder,
+    about 40 microseconds, and a remark asks for the walk graph once per word.
     ``read`` returns None for a missing or unreadable file; ``build`` may take
     seconds (callers wrap it in a progress stage).
     """
     found = memory.cache.get(name) if name is not None else None
     if found is not None:
         return found
+    path = locate()
     found = memo.get(path) if memo is not None else None
     if found is None:
         found = read(path)

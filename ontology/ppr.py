@@ -331,7 +331,7 @@ def load_graph(memory: SemanticMemory, pairs: PairSource | None = None, made: Wa
         with progress.stage(GRAPH_STAGE):
             return build_graph(memory, pairs)
 
-    return load_derived(memory, cache_file(memory), _read, build, _write, name="ppr.graph", memo=_MEMO)
+    return load_derived(memory, lambda: cache_file(memory), _read, build, _write, name="ppr.graph", memo=_MEMO)
 
 
 _ARRAYS = ("data", "indices", "indptr", "shape", "names_blob", "names_offsets", "names_order",

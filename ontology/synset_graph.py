@@ -112,6 +112,6 @@ def _read(path: Path) -> SynsetGraph | None:
 def load(memory: "SemanticMemory", synset_predicates: frozenset[str],
          sense_predicates: frozenset[str]) -> SynsetGraph:
     """The graph of ``memory``: from the open store, the disk cache, or built from the store."""
-    return load_derived(memory, cache_file(memory), _read,
+    return load_derived(memory, lambda: cache_file(memory), _read,
                         lambda: build(memory, synset_predicates, sense_predicates), _write, name="synset.graph",
                         usable=lambda graph: set(graph.predicates) == synset_predicates | sense_predicates)
