@@ -45,7 +45,7 @@ Policies (``--policy``):
 from __future__ import annotations
 
 import json
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from importlib import resources
@@ -55,7 +55,7 @@ from typing import TYPE_CHECKING, Any
 from htask.agent.consumption import remark_kinds, serving_skill
 from htask.agent.denial import DENIABLE
 from htask.agent.evidence import FEATURES, Evidence, gather, named_skills
-from htask.agent.model import Logistic, crossing
+from htask.agent.model import BOOSTED_TREES, KINDS, LOGISTIC, BoostedTrees, Logistic, crossing
 from htask.agent.lack import filling_skill
 from htask.agent.remedy import remedying_skill
 from htask.core.errors import InvalidInput, check_choice
@@ -73,24 +73,31 @@ PAPER = "paper"
 LIFT = "lift"
 POLICIES = (CALIBRATED, PAPER, LIFT)
 DEFAULT_POLICY = CALIBRATED
-MODEL_FORMAT = 1
+MODEL_FORMAT = 2  # 2: an entry has a kind, and boosted trees; 1: logistic weights only
 
 
 @dataclass(frozen=True)
 class DecisionModel:
-    """The fitted model and its two thresholds, for one store kind and measure."""
+    """The fitted model (either family of :mod:`htask.agent.model`) and its two thresholds, for one store kind
+    and measure."""
 
-    logistic: Logistic
+    estimator: Logistic | BoostedTrees
     act_at: float
     offer_at: float
     store: str
     measure: str
     provenance: dict[str, Any] = field(default_factory=dict)
 
+    def probability(self, x: Sequence[float]) -> float:
+        """P(the proposed skill is wanted) for the evidence's base vector ``x``."""
+        return self.estimator.probability(x)
+
     def to_json(self) -> dict[str, Any]:
-        return {"store": self.store, "measure": self.measure, "features": list(self.logistic.features),
-                "weights": self.logistic.to_json(), "act_at": round(self.act_at, 6),
-                "offer_at": round(self.offer_at, 6), **self.provenance}
+        fitted = self.estimator.to_json()
+        return {"store": self.store, "measure": self.measure, "kind": self.estimator.kind,
+                "features": list(self.estimator.features),
+                **({"weights": fitted} if self.estimator.kind == LOGISTIC else {"trees": fitted}),
+                "act_at": round(self.act_at, 6), "offer_at": round(self.offer_at, 6), **self.provenance}
 
 
 def model_path() -> Path:
@@ -109,18 +116,30 @@ def _read(path: str) -> dict[str, Any]:
 
 
 def model_of(entry: Mapping[str, Any]) -> DecisionModel:
+    """The model of one entry of the decision file; InvalidInput when it is not one this htask can use."""
+    rerun = "rerun python -m bench.calibrate_decision --write"
+    kind = entry.get("kind", LOGISTIC)
+    if kind not in KINDS:
+        raise InvalidInput(f"the decision model's kind {kind!r} is none of {', '.join(KINDS)}: {rerun}")
     features = tuple(entry["features"])
     try:
         base, _ = crossing(features)
     except ValueError as exc:
-        raise InvalidInput(f"the decision model's features are malformed ({exc}): "
-                           "rerun python -m bench.calibrate_decision --write") from None
-    if features[:base] != FEATURES:
+        raise InvalidInput(f"the decision model's features are malformed ({exc}): {rerun}") from None
+    if features[:base] != FEATURES or kind == BOOSTED_TREES and base != len(features):
         raise InvalidInput(f"the decision model was fitted on features {features[:base]}, this htask computes "
-                           f"{FEATURES}: rerun python -m bench.calibrate_decision --write")
-    weights = tuple(float(entry["weights"][f]) for f in features)
-    extra = {k: v for k, v in entry.items() if k not in ("store", "measure", "features", "weights", "act_at", "offer_at")}
-    return DecisionModel(Logistic(features, weights), float(entry["act_at"]), float(entry["offer_at"]),
+                           f"{FEATURES}: {rerun}")
+    estimator: Logistic | BoostedTrees
+    try:
+        if kind == BOOSTED_TREES:
+            estimator = BoostedTrees.from_json(features, entry["trees"])
+        else:
+            estimator = Logistic(features, tuple(float(entry["weights"][f]) for f in features))
+    except (KeyError, TypeError, ValueError) as exc:
+        raise InvalidInput(f"the decision model's {kind} parameters are malformed ({exc}): {rerun}") from None
+    extra = {k: v for k, v in entry.items()
+             if k not in ("store", "measure", "kind", "features", "weights", "trees", "act_at", "offer_at")}
+    return DecisionModel(estimator, float(entry["act_at"]), float(entry["offer_at"]),
                          str(entry["store"]), str(entry["measure"]), extra)
 
 
@@ -167,7 +186,7 @@ def decide(
     if model is None:
         return replace(base, notes=base.notes + ("no calibrated decision model for this store: the lift policy decided",),
                        evidence=info, policy=LIFT)
-    p = model.logistic.probability(evidence.vector())
+    p = model.probability(evidence.vector())
     ranked = [s for s in sorted(possible, key=lambda s: (-base.skill_scores.get(s, 0.0), s))]
     if p >= model.act_at or p >= model.offer_at:
         missing = missing_instances(recipes[proposed], scene)

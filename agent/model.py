@@ -1,17 +1,25 @@
-"""A small logistic regression: the probability that the skill Algorithm 1 proposes is what the person wants.
+"""The decision's models: the probability that the skill Algorithm 1 proposes is what the person wants.
 
-Fitted by Newton's method (iteratively reweighted least squares) with an L2
-penalty on every weight but the bias; numpy is all it needs.  The fit, the
-cross-validation that picks the penalty and the act/offer thresholds, and the
-file it is kept in are :mod:`bench.calibrate_decision`'s; this module only
-fits and predicts.
+Two families, one interface (``features``, ``probability(x)``, ``to_json()``):
 
-Evidence often counts only together: a bodily sensation is a need when the
-speaker feels it now, not when it is narrated of last week.  So a model may
-also weigh *crossed* features, named ``a*b``: the product of the base
-features ``a`` and ``b``.  A model is given the base vector (the evidence's
-:data:`htask.agent.evidence.FEATURES` values) and crosses it itself, so the
-crossings are part of the fitted model, not of the evidence.
+* :class:`Logistic`, a small logistic regression fitted here by Newton's
+  method (iteratively reweighted least squares) with an L2 penalty on every
+  weight but the bias; numpy is all it needs.  Evidence often counts only
+  together - a bodily sensation is a need when the speaker feels it now, not
+  when it is narrated of last week - so it may also weigh *crossed*
+  features, named ``a*b``: the product of the base features ``a`` and ``b``.
+  It is given the base vector (the evidence's
+  :data:`htask.agent.evidence.FEATURES` values) and crosses it itself, so
+  the crossings are part of the fitted model, not of the evidence.
+* :class:`BoostedTrees`, gradient-boosted regression trees over the base
+  features, which find such interactions (and thresholds on lift and lead)
+  without being told which pairs to cross.  They are fitted by
+  scikit-learn at calibration time (:mod:`bench.boosting`) and kept as
+  plain arrays, so htask evaluates them with no dependency beyond Python.
+
+Which family decides, and with which penalty or tree sizes, is
+:mod:`bench.calibrate_decision`'s choice (the lowest cross-validated log
+loss); this module only fits the logistic model and predicts.
 """
 
 from __future__ import annotations
@@ -19,8 +27,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import numpy as np
+
+LOGISTIC = "logistic"
+BOOSTED_TREES = "boosted_trees"
+KINDS = (LOGISTIC, BOOSTED_TREES)
+"""The model families a decision file may hold (its entries' ``kind``; an entry without one is logistic)."""
 
 MAX_NEWTON_STEPS = 50
 TOLERANCE = 1e-8
@@ -69,6 +83,7 @@ class Logistic:
 
     features: tuple[str, ...]
     weights: tuple[float, ...]
+    kind = LOGISTIC
 
     @cached_property
     def _crossing(self) -> tuple[int, tuple[tuple[int, int], ...]]:
@@ -81,6 +96,128 @@ class Logistic:
 
     def to_json(self) -> dict[str, float]:
         return {name: round(w, 6) for name, w in zip(self.features, self.weights)}
+
+
+LEAF = -1
+"""A tree node's feature index when the node is a leaf."""
+
+
+def single(value: float) -> float:
+    """``value`` rounded to single precision, the precision trees compare in."""
+    return float(np.float32(value))
+
+
+@dataclass(frozen=True)
+class Tree:
+    """One regression tree as parallel arrays, node 0 the root: a node sends ``x`` left when
+    ``x[feature] <= threshold``, right otherwise, and a leaf (``feature == LEAF``) outputs ``value``.
+
+    Thresholds are single-precision values (:func:`single`), and so are the inputs compared with them."""
+
+    feature: tuple[int, ...]
+    threshold: tuple[float, ...]
+    left: tuple[int, ...]
+    right: tuple[int, ...]
+    value: tuple[float, ...]
+
+    def __post_init__(self) -> None:
+        n = len(self.feature)
+        if not n or any(len(a) != n for a in (self.threshold, self.left, self.right, self.value)):
+            raise ValueError("a tree's arrays must be non-empty and of one length")
+        for node, f in enumerate(self.feature):
+            if f != LEAF and not (node < self.left[node] < n and node < self.right[node] < n):
+                raise ValueError(f"node {node} of a tree points outside it, or back up it")
+
+    def output(self, x: Sequence[float]) -> float:
+        node = 0
+        feature, threshold = self.feature, self.threshold
+        while feature[node] != LEAF:
+            node = self.left[node] if x[feature[node]] <= threshold[node] else self.right[node]
+        return self.value[node]
+
+    def to_json(self) -> dict[str, list[Any]]:
+        """The arrays, a threshold in the fewest digits that name its single-precision value, a leaf's value in
+        six significant digits (a tree's output is one of many small steps)."""
+        return {"feature": list(self.feature), "threshold": [float(str(np.float32(t))) for t in self.threshold],
+                "left": list(self.left), "right": list(self.right), "value": [float(f"{v:.6g}") for v in self.value]}
+
+    @classmethod
+    def from_json(cls, doc: dict[str, Any]) -> Tree:
+        return cls(tuple(int(f) for f in doc["feature"]), tuple(single(float(t)) for t in doc["threshold"]),
+                   tuple(int(i) for i in doc["left"]), tuple(int(i) for i in doc["right"]),
+                   tuple(float(v) for v in doc["value"]))
+
+
+@dataclass(frozen=True)
+class BoostedTrees:
+    """Gradient-boosted trees over the base features: P = sigmoid(base_score + rate * sum of the trees' outputs).
+
+    The trees compare single-precision values, as scikit-learn's do when it
+    fits them: a threshold lies between two float32 values of the training
+    rows, and a float64 input could fall on the other side of it.
+    """
+
+    features: tuple[str, ...]
+    base_score: float
+    rate: float
+    trees: tuple[Tree, ...]
+    kind = BOOSTED_TREES
+
+    def __post_init__(self) -> None:
+        width = len(self.features)
+        if any(f >= width for tree in self.trees for f in tree.feature):
+            raise ValueError("a tree splits on a feature the model does not have")
+
+    @cached_property
+    def _packed(self) -> tuple[np.ndarray, ...]:
+        """The trees as (tree, node) arrays, so one probability walks every tree at once, a level per step
+        (about 20 microseconds for 300 trees, where a tree at a time in Python takes 200)."""
+        width = max(len(t.feature) for t in self.trees)
+
+        def pad(name: str, fill: float, dtype: type) -> np.ndarray:
+            return np.array([list(getattr(t, name)) + [fill] * (width - len(t.feature)) for t in self.trees],
+                            dtype=dtype)
+
+        feature = pad("feature", LEAF, np.int64)
+        return (feature, pad("threshold", 0.0, np.float64), pad("left", 0, np.int64), pad("right", 0, np.int64),
+                pad("value", 0.0, np.float64), np.arange(len(self.trees)), np.int64(_depth(self.trees)))
+
+    def probability(self, x: Sequence[float]) -> float:
+        """P(right) for the base vector ``x``."""
+        if not self.trees:
+            z = self.base_score
+        else:
+            feature, threshold, left, right, value, rows, depth = self._packed
+            x32 = np.asarray(x, dtype=np.float32).astype(np.float64)
+            node = np.zeros(len(rows), dtype=np.int64)
+            for _ in range(int(depth)):
+                at = feature[rows, node]
+                inner = at != LEAF
+                goes_left = x32[np.where(inner, at, 0)] <= threshold[rows, node]
+                node = np.where(inner, np.where(goes_left, left[rows, node], right[rows, node]), node)
+            z = self.base_score + self.rate * float(value[rows, node].sum())
+        return float(1.0 / (1.0 + np.exp(-np.clip(z, -40.0, 40.0))))
+
+    def to_json(self) -> dict[str, Any]:
+        return {"base_score": round(self.base_score, 9), "rate": self.rate,
+                "trees": [tree.to_json() for tree in self.trees]}
+
+    @classmethod
+    def from_json(cls, features: Sequence[str], doc: dict[str, Any]) -> BoostedTrees:
+        return cls(tuple(features), float(doc["base_score"]), float(doc["rate"]),
+                   tuple(Tree.from_json(t) for t in doc["trees"]))
+
+
+def _depth(trees: Sequence[Tree]) -> int:
+    """The most splits from a root to a leaf in any of ``trees``."""
+    deepest = 0
+    for tree in trees:
+        level = {0: 0}
+        for node, f in enumerate(tree.feature):  # children follow their parent (Tree checks it)
+            if f != LEAF:
+                level[tree.left[node]] = level[tree.right[node]] = level[node] + 1
+        deepest = max(deepest, max(level.values()))
+    return deepest
 
 
 def fit(features: Sequence[str], X: Sequence[Sequence[float]], y: Sequence[int], penalty: float) -> Logistic:

@@ -9,13 +9,15 @@ The procedure (docs/decision.md), rerunnable and seeded:
    policy's steps before the model (:func:`htask.agent.decision.prepare`);
    a remark that reaches the model is one training row: its evidence
    (:mod:`htask.agent.evidence`) and whether the proposed skill is its label;
-   the model also crosses every two base features (the bias aside) that are
-   each non-zero on at least :data:`CROSS_SHARE` of the rows
-   (:func:`crossed_features`; :mod:`htask.agent.model`);
-2. the L2 penalty is the one of :data:`PENALTIES` with the lowest
+2. the candidates (:func:`candidates`) are logistic regressions, one per L2
+   penalty of :data:`PENALTIES`, over the base features and every two of
+   them (the bias aside) that are each non-zero on at least
+   :data:`CROSS_SHARE` of the rows (:func:`crossed_features`), and boosted
+   trees over the base features, one per size of
+   :data:`bench.boosting.TREE_CONFIGS`; the one with the lowest
    :data:`FOLDS`-fold cross-validated log loss, averaged over the fold
-   assignments of :data:`SEEDS`;
-3. with that penalty, each row's out-of-fold probability is computed under
+   assignments of :data:`SEEDS`, is chosen;
+3. with it, each row's out-of-fold probability is computed under
    every seed's folds, and the two thresholds (act from ``act_at``, offer
    from ``offer_at``) are the pair on a grid that minimises the total of
    :data:`COSTS` over all of them (one seed's folds alone moved ``act_at`` by
@@ -24,8 +26,12 @@ The procedure (docs/decision.md), rerunnable and seeded:
    the calibration null (:func:`bench.null.calibration_null`: WordNet example
    sentences, none of them in the evaluation's null) within
    :data:`NULL_BUDGET`;
-4. the weights are refitted on all rows and written with the thresholds,
-   the costs, the sample sizes, the null's starts and the store's key.
+4. the chosen model is refitted on all rows and written with the
+   thresholds, every candidate's log loss, the costs, the sample sizes, the
+   null's starts and the store's key.
+
+Boosted trees need scikit-learn (``pip install -e '.[calibrate]'``; the
+test extra has it); htask itself only reads the written trees.
 
 The held-out third is never read here.
 """
@@ -40,6 +46,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from bench.boosting import TREE_CONFIGS, TreeConfig, fit_boosted
 from bench.remarks import NONE, Remark, development
 
 REPO = Path(__file__).resolve().parents[1]
@@ -149,17 +156,55 @@ def crossed_features(rows: Sequence[Row]) -> tuple[str, ...]:
     return FEATURES + tuple(crossed(a, b) for a, b in combinations(common, 2))
 
 
-def out_of_fold(rows: Sequence[Row], penalty: float, seed: int = SEEDS[0],
-                features: Sequence[str] | None = None) -> list[float]:
-    from htask.agent.evidence import FEATURES
-    from htask.agent.model import fit
+@dataclass(frozen=True)
+class Candidate:
+    """One model the calibration may choose: logistic with an L2 ``penalty`` over crossed ``features``, or
+    boosted ``trees`` of one size over the base features."""
 
-    features = FEATURES if features is None else features
+    name: str
+    features: tuple[str, ...]
+    penalty: float | None = None
+    trees: TreeConfig | None = None
+
+    @property
+    def kind(self) -> str:
+        from htask.agent.model import BOOSTED_TREES, LOGISTIC
+
+        return LOGISTIC if self.trees is None else BOOSTED_TREES
+
+    def fit(self, rows: Sequence[Row]) -> Any:
+        from htask.agent.model import fit
+
+        X, y = [r.x for r in rows], [int(r.truth == "right") for r in rows]
+        if self.trees is not None:
+            return fit_boosted(self.features, X, y, self.trees)
+        assert self.penalty is not None
+        return fit(self.features, X, y, self.penalty)
+
+    def settings(self) -> dict[str, Any]:
+        if self.trees is not None:
+            t = self.trees
+            return {"trees": t.trees, "depth": t.depth, "rate": t.rate, "min_leaf": t.min_leaf,
+                    "subsample": t.subsample, "seed": t.seed}
+        return {"penalty": self.penalty, "cross_share": CROSS_SHARE}
+
+
+def candidates(rows: Sequence[Row]) -> list[Candidate]:
+    """Every model the calibration tries: each penalty of :data:`PENALTIES` on the crossed features, then
+    each size of :data:`bench.boosting.TREE_CONFIGS` on the base features."""
+    from htask.agent.evidence import FEATURES
+
+    crossed = crossed_features(rows)
+    return [Candidate(f"logistic-penalty{pen}", crossed, penalty=pen) for pen in PENALTIES] + [
+        Candidate(f"boosted-{config.name}", FEATURES, trees=config) for config in TREE_CONFIGS]
+
+
+def out_of_fold(rows: Sequence[Row], candidate: Candidate, seed: int = SEEDS[0]) -> list[float]:
+    """Each row's probability from ``candidate`` fitted on the other :data:`FOLDS` - 1 folds."""
     fold = folds_of(rows, seed)
     probs = [0.0] * len(rows)
     for k in range(FOLDS):
-        train = [r for r, f in zip(rows, fold) if f != k]
-        model = fit(features, [r.x for r in train], [int(r.truth == "right") for r in train], penalty)
+        model = candidate.fit([r for r, f in zip(rows, fold) if f != k])
         for i, (r, f) in enumerate(zip(rows, fold)):
             if f == k:
                 probs[i] = model.probability(r.x)
@@ -174,10 +219,9 @@ def log_loss_of(rows: Sequence[Row], probs: Sequence[float]) -> float:
                 for r, p in zip(rows, probs)) / max(len(rows), 1)
 
 
-def cv_log_loss(rows: Sequence[Row], penalty: float, seeds: Sequence[int] = SEEDS,
-                features: Sequence[str] | None = None) -> float:
+def cv_log_loss(rows: Sequence[Row], candidate: Candidate, seeds: Sequence[int] = SEEDS) -> float:
     """The cross-validated log loss, averaged over the fold assignments of ``seeds``."""
-    return sum(log_loss_of(rows, out_of_fold(rows, penalty, seed, features)) for seed in seeds) / len(seeds)
+    return sum(log_loss_of(rows, out_of_fold(rows, candidate, seed)) for seed in seeds) / len(seeds)
 
 
 def outcome(p: float, act_at: float, offer_at: float) -> str:
@@ -201,28 +245,27 @@ def best_thresholds(rows: Sequence[Row], probs: Sequence[float], lowest_act_at: 
 
 
 def calibrate(memory: Any) -> dict[str, Any]:
-    from htask.agent.model import fit
     from htask.agent.policy import store_key
 
     bench = Bench(memory)
     remarks = development()
     rows = training_rows(bench, remarks)
-    features = crossed_features(rows)
-    losses = {pen: round(cv_log_loss(rows, pen, features=features), 5) for pen in PENALTIES}
-    penalty = min(PENALTIES, key=lambda pen: (losses[pen], -pen))
+    tried = candidates(rows)
+    losses = {c.name: round(cv_log_loss(rows, c), 5) for c in tried}
+    chosen = min(tried, key=lambda c: losses[c.name])  # ties: the first tried, the simpler family
     pooled_rows = [r for _ in SEEDS for r in rows]
-    pooled = [p for seed in SEEDS for p in out_of_fold(rows, penalty, seed, features)]
-    model = fit(features, [r.x for r in rows], [int(r.truth == "right") for r in rows], penalty)
+    pooled = [p for seed in SEEDS for p in out_of_fold(rows, chosen, seed)]
+    model = chosen.fit(rows)
     null = null_probabilities(bench, model)
     floor = lowest_act_at(null, NULL_BUDGET)
     act_at, offer_at, total = best_thresholds(pooled_rows, pooled, floor)
     cost = total / len(SEEDS)
     return {
-        "store": store_key(memory.manifest), "measure": "ppr", "features": list(features),
-        "cross_share": CROSS_SHARE,
-        "weights": model.to_json(), "act_at": act_at, "offer_at": offer_at,
+        "store": store_key(memory.manifest), "measure": "ppr", "kind": model.kind, "features": list(chosen.features),
+        **({"trees": model.to_json()} if chosen.trees is not None else {"weights": model.to_json()}),
+        "act_at": act_at, "offer_at": offer_at,
         "procedure": "python -m bench.calibrate_decision (docs/decision.md)",
-        "penalty": penalty, "cv_log_loss": {str(k): v for k, v in losses.items()},
+        "chosen": chosen.name, "settings": chosen.settings(), "cv_log_loss": losses,
         "cv_cost": round(cost, 3), "costs": COSTS, "folds": FOLDS, "seeds": list(SEEDS),
         "sample": {"development_remarks": len(remarks), "rows_reaching_the_model": len(rows),
                    "right": sum(r.truth == "right" for r in rows), "wrong": sum(r.truth == "wrong" for r in rows),
@@ -261,17 +304,31 @@ def lowest_act_at(null: NullScores, budget: float) -> float:
     return next((a for a in GRID if null.started(a) <= budget), 1.01)
 
 
+def dumps(doc: Any, indent: int = 0) -> str:
+    """JSON indented by two spaces a level, with each list of numbers or strings on one line: a model's trees
+    are thousands of numbers, one line each under ``json.dumps(indent=2)``."""
+    pad, inner = " " * indent, " " * (indent + 2)
+    if isinstance(doc, dict) and doc:
+        items = [f"{inner}{json.dumps(str(k))}: {dumps(v, indent + 2)}" for k, v in doc.items()]
+        return "{\n" + ",\n".join(items) + f"\n{pad}}}"
+    if isinstance(doc, list) and doc and any(isinstance(v, (dict, list)) for v in doc):
+        return "[\n" + ",\n".join(f"{inner}{dumps(v, indent + 2)}" for v in doc) + f"\n{pad}]"
+    return json.dumps(doc)
+
+
 def write(entry: dict[str, Any]) -> Path:
     from htask.agent.decision import MODEL_FORMAT, model_path
 
     path = REPO / "agent" / "data" / "decision.json"
-    doc = {"format": MODEL_FORMAT, "models": []}
+    doc: dict[str, Any] = {"format": MODEL_FORMAT, "models": []}
     if path.exists():
         doc = json.loads(path.read_text(encoding="utf-8"))
+    if doc.get("format") != MODEL_FORMAT:  # another format's entries cannot stay beside this one
+        doc = {"format": MODEL_FORMAT, "models": []}
     doc["models"] = [m for m in doc["models"] if (m["store"], m["measure"]) != (entry["store"], entry["measure"])]
     doc["models"].append(entry)
     doc["models"].sort(key=lambda m: (m["measure"], m["store"]))
-    path.write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
+    path.write_text(dumps(doc) + "\n", encoding="utf-8")
     assert model_path().name == path.name
     return path
 
@@ -284,7 +341,7 @@ def main(argv: list[str]) -> None:
     parser.add_argument("--write", action="store_true", help="write agent/data/decision.json")
     args = parser.parse_args(argv)
     entry = calibrate(open_memory(args.store, build_if_missing=False))
-    print(json.dumps(entry, indent=2))
+    print(dumps(entry))
     if args.write:
         print(f"wrote {write(entry)}", file=sys.stderr)
 

@@ -10,7 +10,7 @@ from bench import calibrate_decision as cal
 from bench.remarks import Remark, is_held_out, read_remarks
 from htask.agent.decision import DecisionModel, model_of, model_path
 from htask.agent.evidence import FEATURES
-from htask.agent.model import Logistic, crossing, fit, inputs, log_loss
+from htask.agent.model import LEAF, BoostedTrees, Logistic, Tree, crossing, fit, inputs, log_loss
 
 
 def test_logistic_regression_recovers_a_separating_direction() -> None:
@@ -75,8 +75,10 @@ def test_the_committed_model_matches_the_features() -> None:
     assert {"wordnet", "wordnet+conceptnet"} <= stores
     for entry in doc["models"]:
         model = model_of(entry)
-        assert isinstance(model, DecisionModel) and model.logistic.features[:len(FEATURES)] == FEATURES
+        assert isinstance(model, DecisionModel) and model.estimator.features[:len(FEATURES)] == FEATURES
         assert crossing(entry["features"])[0] == len(FEATURES)  # its crossings are of this htask's base features
+        assert model.estimator.kind == entry.get("kind", "logistic") and entry["chosen"] in entry["cv_log_loss"]
+        assert entry["cv_log_loss"][entry["chosen"]] == min(entry["cv_log_loss"].values())
         assert 0 < model.offer_at <= model.act_at
         assert entry["sample"]["rows_reaching_the_model"] > 100
 
@@ -149,3 +151,89 @@ def test_the_choice_and_the_lift_policy_live_in_agent() -> None:
     assert importlib.util.find_spec("htask.agent.choice") and importlib.util.find_spec("htask.agent.policy")
     assert importlib.util.find_spec("htask.ontology.choice") is None
     assert importlib.util.find_spec("htask.ontology.policy") is None
+
+
+def _boosted_data(seed: int, n: int = 500) -> tuple[list[list[float]], list[int]]:
+    # P(y) rises only inside a band of a and when b is on: no single weight on a or b, or on their product, fits it.
+    rng = random.Random(seed)
+    X = [[1.0, rng.uniform(-3, 3), float(rng.random() < 0.5)] for _ in range(n)]
+    y = [int(rng.random() < (0.9 if -1 < x[1] < 1 and x[2] else 0.1)) for x in X]
+    return X, y
+
+
+def test_boosted_trees_are_evaluated_as_scikit_learn_evaluates_them() -> None:
+    np = pytest.importorskip("numpy")
+    ensemble = pytest.importorskip("sklearn.ensemble")
+    from bench.boosting import TreeConfig, fit_boosted
+
+    X, y = _boosted_data(7)
+    config = TreeConfig(trees=40, depth=3, rate=0.1)
+    model = fit_boosted(("bias", "a", "b"), X, y, config)
+    reference = ensemble.GradientBoostingClassifier(
+        n_estimators=40, max_depth=3, learning_rate=0.1, min_samples_leaf=config.min_leaf,
+        subsample=config.subsample, random_state=config.seed).fit(np.array(X), y)
+    expected = reference.predict_proba(np.array(X))[:, 1]
+    assert max(abs(model.probability(x) - p) for x, p in zip(X, expected)) < 1e-9
+    assert model.probability([1.0, 0.0, 1.0]) > 0.7 and model.probability([1.0, 2.5, 1.0]) < 0.3
+    assert log_loss(model, X, y) < log_loss(fit(("bias", "a", "b", "a*b"), X, y, 0.01), X, y) - 0.05
+
+
+def test_boosted_trees_survive_their_json() -> None:
+    tree = Tree(feature=(1, LEAF, 2, LEAF, LEAF), threshold=(0.5, 0.0, 0.25, 0.0, 0.0), left=(1, -1, 3, -1, -1),
+                right=(2, -1, 4, -1, -1), value=(0.0, -1.0, 0.0, 0.5, 2.0))
+    model = BoostedTrees(("bias", "a", "b"), base_score=-0.2, rate=0.5, trees=(tree, tree))
+    again = BoostedTrees.from_json(model.features, model.to_json())
+    for x in ([1.0, 0.0, 0.0], [1.0, 0.9, 0.1], [1.0, 0.9, 0.9], [1.0, 0.5, 0.25]):
+        assert again.probability(x) == model.probability(x)
+    # a = 0.9 > 0.5 goes right; b = 0.9 > 0.25 goes right again, to 2.0: z = -0.2 + 0.5 * (2.0 + 2.0)
+    assert model.probability([1.0, 0.9, 0.9]) == pytest.approx(1 / (1 + 2.718281828459045 ** -1.8))
+    assert tree.output([1.0, 0.5, 0.0]) == -1.0  # a threshold itself goes left
+
+
+def test_a_tree_that_points_outside_itself_or_back_up_is_refused() -> None:
+    with pytest.raises(ValueError):
+        Tree(feature=(0, LEAF), threshold=(0.0, 0.0), left=(1, -1), right=(2, -1), value=(0.0, 1.0))
+    with pytest.raises(ValueError):
+        Tree(feature=(0, 0, LEAF), threshold=(0.0,) * 3, left=(1, 0, -1), right=(2, 2, -1), value=(0.0,) * 3)
+    with pytest.raises(ValueError):
+        BoostedTrees(("bias",), 0.0, 0.1, (Tree((3, LEAF, LEAF), (0.0,) * 3, (1, -1, -1), (2, -1, -1), (0.0,) * 3),))
+
+
+def test_a_boosted_entry_is_read_and_a_broken_one_refused() -> None:
+    from htask.core.errors import InvalidInput
+
+    leaf = {"feature": [LEAF], "threshold": [0.0], "left": [-1], "right": [-1], "value": [1.0]}
+    entry = {"store": "wordnet", "measure": "ppr", "kind": "boosted_trees", "features": list(FEATURES),
+             "trees": {"base_score": 0.0, "rate": 0.5, "trees": [leaf]}, "act_at": 0.9, "offer_at": 0.5}
+    model = model_of(entry)
+    assert model.probability([0.0] * len(FEATURES)) == pytest.approx(1 / (1 + 2.718281828459045 ** -0.5))
+    with pytest.raises(InvalidInput, match="calibrate_decision"):
+        model_of({**entry, "trees": {"base_score": 0.0, "rate": 0.5, "trees": [{**leaf, "left": []}]}})
+    with pytest.raises(InvalidInput, match="calibrate_decision"):
+        model_of({**entry, "kind": "forest"})
+    with pytest.raises(InvalidInput, match="calibrate_decision"):
+        model_of({**entry, "features": list(FEATURES) + ["lift*lead"]})  # trees weigh no crossing
+
+
+def test_the_candidates_are_both_families() -> None:
+    from bench.boosting import TREE_CONFIGS
+
+    rows = [cal.Row(Remark("table-1", "tea", "need", str(i)), "tea", (1.0,) + (float(i % 2),) * (len(FEATURES) - 1),
+                    "right" if i % 3 else "none") for i in range(30)]
+    tried = cal.candidates(rows)
+    assert [c.penalty for c in tried if c.kind == "logistic"] == list(cal.PENALTIES)
+    assert [c.trees for c in tried if c.kind == "boosted_trees"] == list(TREE_CONFIGS)
+    assert all(c.features == FEATURES for c in tried if c.kind == "boosted_trees")
+    assert len({c.name for c in tried}) == len(tried)
+
+
+def test_out_of_fold_probabilities_come_from_models_that_never_saw_the_row() -> None:
+    class Memorise:
+        """A candidate whose model knows its training rows by heart: P 1 for them, 0 for any other."""
+
+        def fit(self, rows: list[cal.Row]) -> object:
+            seen = {r.x for r in rows}
+            return type("M", (), {"probability": staticmethod(lambda x: float(x in seen))})()
+
+    rows = [cal.Row(Remark("table-1", "tea", "need", str(i)), "tea", (float(i),), "right") for i in range(40)]
+    assert cal.out_of_fold(rows, Memorise()) == [0.0] * 40  # type: ignore[arg-type]
