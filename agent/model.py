@@ -170,32 +170,33 @@ class BoostedTrees:
 
     @cached_property
     def _packed(self) -> tuple[np.ndarray, ...]:
-        """The trees as (tree, node) arrays, so one probability walks every tree at once, a level per step
-        (about 20 microseconds for 300 trees, where a tree at a time in Python takes 200)."""
+        """All trees' nodes in flat arrays (tree ``t``'s node ``n`` at ``t * width + n``), each leaf a node whose
+        children are itself: one probability then walks every tree at once, a level per step, with no test
+        for leaves (about 40 microseconds for 300 trees, where a tree at a time in Python takes 200)."""
         width = max(len(t.feature) for t in self.trees)
-
-        def pad(name: str, fill: float, dtype: type) -> np.ndarray:
-            return np.array([list(getattr(t, name)) + [fill] * (width - len(t.feature)) for t in self.trees],
-                            dtype=dtype)
-
-        feature = pad("feature", LEAF, np.int64)
-        return (feature, pad("threshold", 0.0, np.float64), pad("left", 0, np.int64), pad("right", 0, np.int64),
-                pad("value", 0.0, np.float64), np.arange(len(self.trees)), np.int64(_depth(self.trees)))
+        feature, threshold, left, right, value = (np.zeros(len(self.trees) * width, dtype=d)
+                                                  for d in (np.int64, np.float64, np.int64, np.int64, np.float64))
+        for t, tree in enumerate(self.trees):
+            at = t * width
+            for node, f in enumerate(tree.feature):
+                here = at + node
+                threshold[here], value[here] = tree.threshold[node], tree.value[node]
+                if f == LEAF:
+                    left[here] = right[here] = here  # whichever way the input goes, a leaf stays put
+                else:
+                    feature[here], left[here], right[here] = f, at + tree.left[node], at + tree.right[node]
+        roots = np.arange(len(self.trees), dtype=np.int64) * width
+        return feature, threshold, left, right, value, roots, np.int64(_depth(self.trees))
 
     def probability(self, x: Sequence[float]) -> float:
         """P(right) for the base vector ``x``."""
-        if not self.trees:
-            z = self.base_score
-        else:
-            feature, threshold, left, right, value, rows, depth = self._packed
+        z = self.base_score
+        if self.trees:
+            feature, threshold, left, right, value, node, depth = self._packed
             x32 = np.asarray(x, dtype=np.float32).astype(np.float64)
-            node = np.zeros(len(rows), dtype=np.int64)
             for _ in range(int(depth)):
-                at = feature[rows, node]
-                inner = at != LEAF
-                goes_left = x32[np.where(inner, at, 0)] <= threshold[rows, node]
-                node = np.where(inner, np.where(goes_left, left[rows, node], right[rows, node]), node)
-            z = self.base_score + self.rate * float(value[rows, node].sum())
+                node = np.where(x32[feature[node]] <= threshold[node], left[node], right[node])
+            z += self.rate * float(value[node].sum())
         return float(1.0 / (1.0 + np.exp(-np.clip(z, -40.0, 40.0))))
 
     def to_json(self) -> dict[str, Any]:
