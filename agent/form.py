@@ -114,22 +114,33 @@ def _serves(words: Sequence[str]) -> bool:
 
 
 CONTRASTIVE = frozenset({"but", "yet"})
+EXCEPTIVE = frozenset({"nothing", "anything", "everything", "all", "none", "nobody", "anyone", "everyone"})
+"""Words before which *but* means "except" ("nothing but crisps"), opening no contrast."""
+SUBJECT_TAGS = ("PRP", "NN", "EX")
+"""Tags of words that can be a clause's subject (a pronoun, a noun, existential *there*)."""
 
 
 def contrast_start(analysis: Analysis) -> int:
     """The token index where the remark's point begins: after its last *but* (or *yet*) when the part after
-    it states a state - an adjective - and 0 otherwise.
+    it states a state - an adjective - or is a clause of its own, a subject and then a verb; 0 otherwise.
 
     "It's freezing outside but I'm warm in this coat" sets the cold up to
-    deny it: what follows the *but* is what the speaker means.  A *but*
-    followed by no adjective ("I'm freezing, but whatever") leaves the remark
-    whole.
+    deny it, and so do "I was starving this morning, but then I had a fry-up"
+    and "My toddler's hungry, but I've got his snack right here": what follows
+    the *but* is what the speaker means.  A *but* followed by neither ("I'm
+    freezing, but whatever", "..., but never mind") leaves the remark whole,
+    and so does the *but* of "nothing but crisps", which means "except".
     """
     tokens = analysis.tokens
-    at = max((i for i, t in enumerate(tokens) if t.text.lower() in CONTRASTIVE), default=None)
-    if at is None or not any(t.tag.startswith("JJ") for t in tokens[at + 1:]):
+    at = max((i for i, t in enumerate(tokens) if t.text.lower() in CONTRASTIVE
+              and not (i > 0 and tokens[i - 1].text.lower() in EXCEPTIVE)), default=None)
+    if at is None:
         return 0
-    return at + 1
+    rest = tokens[at + 1:]
+    states = any(t.tag.startswith("JJ") for t in rest)
+    clause = any(t.tag.startswith(SUBJECT_TAGS) and any(u.tag.startswith(("VB", "MD")) for u in rest[k + 1:])
+                 for k, t in enumerate(rest))
+    return at + 1 if states or clause else 0
 
 
 def thanks_for(words: Sequence[str]) -> bool:
@@ -156,14 +167,16 @@ def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
 
     *past*: the first finite verb (or modal, or an imperative's base form) is
     tagged ``VBD`` ("I ate", "the cup was chipped"; "I haven't had" is present
-    perfect).  *first_person*: a first-person pronoun or possessive.
+    perfect); in a contrast, the first from its point on (:func:`contrast_start`:
+    "I had lunch already, but I'm dying for a cuppa" speaks of now).  *first_person*: a first-person pronoun or possessive.
     *conditional*: *would*, *could* or *might* after the first word of a
     declarative - the mood of wishing ("a cup of tea would be nice").
     """
     words = _words(analysis)
     past = False
+    point = contrast_start(analysis)
     for i, token in enumerate(analysis.tokens):
-        if token.tag in FINITE_TAGS:
+        if i >= point and token.tag in FINITE_TAGS:
             past = token.tag == "VBD" and not _elliptical_got(analysis.tokens, i)
             break
     first_person = any(w in FIRST_PERSON for w in words)

@@ -231,6 +231,26 @@ def test_the_point_of_a_contrast_is_after_its_but() -> None:
     assert contrast_start(analyze("I'm freezing, but never mind.")) == 0
 
 
+def test_a_clause_after_but_is_the_point_and_nothing_but_is_no_contrast() -> None:
+    """"I was starving, but then I had a fry-up": a subject and a verb after *but* are the point; "nothing but
+    crisps" means "except" and leaves the remark whole."""
+    from htask.agent.bodily import states_bodily
+    from htask.agent.form import contrast_start
+
+    fed = analyze("I was starving this morning, but then I had a massive fry-up.")
+    start = contrast_start(fed)
+    assert start > 0 and fed.tokens[start - 1].text == "but"
+    assert states_bodily(fed) and not states_bodily(fed, start)
+    assert contrast_start(analyze("I've been revising for hours on nothing but crisps and I'm starving.")) == 0
+    assert contrast_start(analyze("I'm starving, but please, whenever.")) == 0  # no subject, no state
+
+
+def test_a_contrast_takes_its_tense_from_its_point() -> None:
+    assert not remark_form(analyze("I had lunch already, but I'm dying for a cuppa.")).past
+    assert remark_form(analyze("I was cold this morning, but then I had a hot bath.")).past
+    assert remark_form(analyze("I had lunch already.")).past
+
+
 @pytest.mark.parametrize("text,verb", [
     ("We need to buy more milk", "buy"),
     ("I'd like to learn Spanish", "learn"),
