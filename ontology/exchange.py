@@ -71,6 +71,43 @@ def oxigraph_binary() -> str:
     return found
 
 
+class Stopped(Exception):
+    """This process was asked to stop (SIGTERM) while it ran the server."""
+
+
+def run_server(command: list[str], stop_wait_s: float = 10.0) -> int:
+    """Run the server ``command`` until it exits (its status is returned) or this process is interrupted or
+    terminated; then stop it, and re-raise as KeyboardInterrupt.
+
+    Why not ``subprocess.call``: it kills the child only when Python raises in
+    its wait, and a process started in the background ignores Ctrl-C, while
+    SIGTERM (``kill PID``, a supervisor) ends Python without any cleanup.
+    Either way the server was orphaned and kept its port.  Here SIGTERM
+    raises too, and the server is always stopped before this returns.
+    """
+    import signal
+    import subprocess
+
+    def terminated(signum: int, frame: object) -> None:
+        raise Stopped(signum)
+
+    server = subprocess.Popen(command)
+    previous = signal.signal(signal.SIGTERM, terminated)
+    try:
+        return server.wait()
+    except (KeyboardInterrupt, Stopped):
+        raise KeyboardInterrupt from None
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        if server.poll() is None:
+            server.terminate()
+            try:
+                server.wait(timeout=stop_wait_s)
+            except subprocess.TimeoutExpired:
+                server.kill()
+                server.wait()
+
+
 def serve_command(build_dir: Path, bind: str = DEFAULT_BIND) -> list[str]:
     """The command line of a read-only SPARQL server on a built store; its query URL is ``http://BIND/query``."""
     host, _, port = bind.rpartition(":")

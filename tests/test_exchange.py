@@ -97,13 +97,19 @@ def _serve(location: Path) -> tuple[subprocess.Popen[bytes], str]:
             time.sleep(0.1)
 
 
-def _stop(server: subprocess.Popen[bytes]) -> None:
-    server.send_signal(signal.SIGINT)
+def _stop(server: subprocess.Popen[bytes], url: str) -> None:
+    """SIGTERM, which a process in the background does not ignore (it ignores Ctrl-C); htask must stop the
+    oxigraph server it started, so the port refuses connections afterwards."""
+    server.send_signal(signal.SIGTERM)
     try:
-        server.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        server.kill()
-        server.wait()
+        assert server.wait(timeout=20) == 130  # "interrupted"
+    finally:
+        if server.poll() is None:
+            server.kill()
+            server.wait()
+    port = int(url.split(":")[2].split("/")[0])
+    with pytest.raises(OSError):
+        socket.create_connection(("127.0.0.1", port), timeout=2).close()
 
 
 def test_serve_answers_sparql_read_only(tmp_path: Path) -> None:
@@ -122,7 +128,7 @@ def test_serve_answers_sparql_read_only(tmp_path: Path) -> None:
             urllib.request.urlopen(update, timeout=10)
         assert int(list(remote.query("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }"))[0][0]) == len(TRIPLES)
     finally:
-        _stop(server)
+        _stop(server, url)
 
 
 @pytest.mark.slow
@@ -134,4 +140,4 @@ def test_served_store_gives_the_local_neighbourhoods(wordnet_store: Path) -> Non
         for word in ("thirst", "teapot"):
             assert neighbourhood(remote, word).nodes == neighbourhood(local, word).nodes
     finally:
-        _stop(server)
+        _stop(server, url)

@@ -344,13 +344,12 @@ def serve_command(
 
     Other commands then read it with ``--store http://HOST:PORT/query``.
     """
-    import subprocess
-
+    from htask.ontology.exchange import run_server
     from htask.ontology.exchange import serve_command as command_line
 
     argv = command_line(_local_build(store), bind)
-    note(f"serving {_local_store(store)} read-only at http://{bind}/query (Ctrl-C stops)")
-    code = subprocess.call(argv)
+    note(f"serving {_local_store(store)} read-only at http://{bind}/query (Ctrl-C or SIGTERM stops)")
+    code = run_server(argv)
     if code != 0:
         raise InvalidInput(f"the oxigraph server exited with status {code} (is {bind} already in use?)")
 
