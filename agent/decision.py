@@ -27,7 +27,8 @@ Policies (``--policy``):
     5. a skill to act on whose objects are not all on the table is
        **missing**, as before.
 
-    ``act_at``, ``offer_at`` and the weights come from
+    ``act_at``, ``offer_at`` and the model (boosted trees or a logistic
+    regression, whichever cross-validates better) come from
     ``agent/data/decision.json``, written by ``python -m bench.calibrate_decision``
     (docs/decision.md): cross-validated on the development remarks, the
     thresholds minimise the documented per-outcome costs.
