@@ -41,7 +41,7 @@ class ExitCode(IntEnum):
     OK = 0
     FAILED = 1  # invalid input, or a task that ran and failed
     USAGE = 2  # the command line itself is wrong
-    INTERRUPTED = 130  # Ctrl-C
+    INTERRUPTED = 130  # Ctrl-C, or SIGTERM while a server runs
 
 
 class HtaskError(Exception):
@@ -72,6 +72,12 @@ def check_choice(option: str, value: str, choices: Sequence[str]) -> None:
     """One line for a value outside ``choices``: ``unknown measure 'x'; choose one of ...``."""
     if value not in choices:
         raise UsageError(f"unknown {option} '{value}'; choose one of {', '.join(choices)}")
+
+
+class Terminated(HtaskError):
+    """The process was told to stop (SIGTERM) while it ran something it must not leave running (a server)."""
+
+    exit_code = ExitCode.INTERRUPTED
 
 
 class StoreError(HtaskError):

@@ -14,7 +14,7 @@ from enum import Enum
 from pathlib import Path
 from typing import IO
 
-from htask.core.errors import StoreError, UsageError
+from htask.core.errors import StoreError, Terminated, UsageError
 from htask.ontology import vocab
 
 PREFIXES = {
@@ -71,13 +71,9 @@ def oxigraph_binary() -> str:
     return found
 
 
-class Stopped(Exception):
-    """This process was asked to stop (SIGTERM) while it ran the server."""
-
-
 def run_server(command: list[str], stop_wait_s: float = 10.0) -> int:
-    """Run the server ``command`` until it exits (its status is returned) or this process is interrupted or
-    terminated; then stop it, and re-raise as KeyboardInterrupt.
+    """Run the server ``command`` until it exits (its status is returned) or this process is interrupted
+    (KeyboardInterrupt) or terminated (:class:`~htask.core.errors.Terminated`); then stop it first.
 
     Why not ``subprocess.call``: it kills the child only when Python raises in
     its wait, and a process started in the background ignores Ctrl-C, while
@@ -89,14 +85,12 @@ def run_server(command: list[str], stop_wait_s: float = 10.0) -> int:
     import subprocess
 
     def terminated(signum: int, frame: object) -> None:
-        raise Stopped(signum)
+        raise Terminated("terminated (SIGTERM); the SPARQL server was stopped")
 
     server = subprocess.Popen(command)
     previous = signal.signal(signal.SIGTERM, terminated)
     try:
         return server.wait()
-    except (KeyboardInterrupt, Stopped):
-        raise KeyboardInterrupt from None
     finally:
         signal.signal(signal.SIGTERM, previous)
         if server.poll() is None:

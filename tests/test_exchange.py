@@ -102,7 +102,8 @@ def _stop(server: subprocess.Popen[bytes], url: str) -> None:
     oxigraph server it started, so the port refuses connections afterwards."""
     server.send_signal(signal.SIGTERM)
     try:
-        assert server.wait(timeout=20) == 130  # "interrupted"
+        assert server.wait(timeout=20) == 130
+        assert server.stderr is not None and "terminated (SIGTERM)" in server.stderr.read().decode()
     finally:
         if server.poll() is None:
             server.kill()
