@@ -56,9 +56,9 @@ def test_shared_options_are_defined_once():
     import typer
 
     from htask.cli import options
-    from htask.cli.app import app
+    from htask.cli.app import load_commands
 
-    root = typer.main.get_command(app)
+    root = typer.main.get_command(load_commands())  # the commands register themselves: alone, app has none
 
     def params(*path: str) -> dict:
         command = root
