@@ -125,6 +125,8 @@ class Tree:
         if not n or any(len(a) != n for a in (self.threshold, self.left, self.right, self.value)):
             raise ValueError("a tree's arrays must be non-empty and of one length")
         for node, f in enumerate(self.feature):
+            if f < LEAF:
+                raise ValueError(f"node {node} of a tree splits on feature {f}, which no vector has")
             if f != LEAF and not (node < self.left[node] < n and node < self.right[node] < n):
                 raise ValueError(f"node {node} of a tree points outside it, or back up it")
 

@@ -197,6 +197,8 @@ def test_a_tree_that_points_outside_itself_or_back_up_is_refused() -> None:
         Tree(feature=(0, 0, LEAF), threshold=(0.0,) * 3, left=(1, 0, -1), right=(2, 2, -1), value=(0.0,) * 3)
     with pytest.raises(ValueError):
         BoostedTrees(("bias",), 0.0, 0.1, (Tree((3, LEAF, LEAF), (0.0,) * 3, (1, -1, -1), (2, -1, -1), (0.0,) * 3),))
+    with pytest.raises(ValueError):  # -2 would read the vector from its end
+        Tree(feature=(-2, LEAF, LEAF), threshold=(0.0,) * 3, left=(1, -1, -1), right=(2, -1, -1), value=(0.0,) * 3)
 
 
 def test_a_boosted_entry_is_read_and_a_broken_one_refused() -> None:
