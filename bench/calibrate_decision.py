@@ -219,9 +219,9 @@ def log_loss_of(rows: Sequence[Row], probs: Sequence[float]) -> float:
                 for r, p in zip(rows, probs)) / max(len(rows), 1)
 
 
-def cv_log_loss(rows: Sequence[Row], candidate: Candidate, seeds: Sequence[int] = SEEDS) -> float:
-    """The cross-validated log loss, averaged over the fold assignments of ``seeds``."""
-    return sum(log_loss_of(rows, out_of_fold(rows, candidate, seed)) for seed in seeds) / len(seeds)
+def cv_log_loss(rows: Sequence[Row], per_seed: Sequence[Sequence[float]]) -> float:
+    """The cross-validated log loss of out-of-fold probabilities, one list per seed's folds, averaged."""
+    return sum(log_loss_of(rows, probs) for probs in per_seed) / len(per_seed)
 
 
 def outcome(p: float, act_at: float, offer_at: float) -> str:
@@ -251,10 +251,13 @@ def calibrate(memory: Any) -> dict[str, Any]:
     remarks = development()
     rows = training_rows(bench, remarks)
     tried = candidates(rows)
-    losses = {c.name: round(cv_log_loss(rows, c), 5) for c in tried}
+    # Each candidate's out-of-fold probabilities under every seed's folds, computed once: the log loss that
+    # chooses the model and the thresholds that the chosen model's costs pick both read them.
+    out_of_folds = {c.name: [out_of_fold(rows, c, seed) for seed in SEEDS] for c in tried}
+    losses = {name: round(cv_log_loss(rows, per_seed), 5) for name, per_seed in out_of_folds.items()}
     chosen = min(tried, key=lambda c: losses[c.name])  # ties: the first tried, the simpler family
     pooled_rows = [r for _ in SEEDS for r in rows]
-    pooled = [p for seed in SEEDS for p in out_of_fold(rows, chosen, seed)]
+    pooled = [p for probs in out_of_folds[chosen.name] for p in probs]
     model = chosen.fit(rows)
     null = null_probabilities(bench, model)
     floor = lowest_act_at(null, NULL_BUDGET)
