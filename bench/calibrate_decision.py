@@ -245,6 +245,7 @@ def best_thresholds(rows: Sequence[Row], probs: Sequence[float], lowest_act_at: 
 
 
 def calibrate(memory: Any) -> dict[str, Any]:
+    from htask.agent.decision import DecisionModel
     from htask.agent.policy import store_key
 
     bench = Bench(memory)
@@ -263,10 +264,7 @@ def calibrate(memory: Any) -> dict[str, Any]:
     floor = lowest_act_at(null, NULL_BUDGET)
     act_at, offer_at, total = best_thresholds(pooled_rows, pooled, floor)
     cost = total / len(SEEDS)
-    return {
-        "store": store_key(memory.manifest), "measure": "ppr", "kind": model.kind, "features": list(chosen.features),
-        **({"trees": model.to_json()} if chosen.trees is not None else {"weights": model.to_json()}),
-        "act_at": act_at, "offer_at": offer_at,
+    provenance = {
         "procedure": "python -m bench.calibrate_decision (docs/decision.md)",
         "chosen": chosen.name, "settings": chosen.settings(), "cv_log_loss": losses,
         "cv_cost": round(cost, 3), "costs": COSTS, "folds": FOLDS, "seeds": list(SEEDS),
@@ -277,6 +275,9 @@ def calibrate(memory: Any) -> dict[str, Any]:
                              "budget": NULL_BUDGET, "lowest_act_at": floor,
                              "started_at_act_at": null.started(act_at)},
     }
+    # The entry as the decision layer writes one (store, measure, kind, features, weights or trees, thresholds),
+    # so the file's layout has a single definition, DecisionModel.to_json.
+    return DecisionModel(model, act_at, offer_at, store_key(memory.manifest), "ppr", provenance).to_json()
 
 
 @dataclass(frozen=True)

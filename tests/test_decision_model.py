@@ -79,6 +79,7 @@ def test_the_committed_model_matches_the_features() -> None:
         assert crossing(entry["features"])[0] == len(FEATURES)  # its crossings are of this htask's base features
         assert model.estimator.kind == entry.get("kind", "logistic") and entry["chosen"] in entry["cv_log_loss"]
         assert entry["cv_log_loss"][entry["chosen"]] == min(entry["cv_log_loss"].values())
+        assert model.to_json() == entry  # the file's layout is DecisionModel.to_json's, which the calibration writes
         assert 0 < model.offer_at <= model.act_at
         assert entry["sample"]["rows_reaching_the_model"] > 100
 
