@@ -168,7 +168,8 @@ def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
     *past*: the first finite verb (or modal, or an imperative's base form) is
     tagged ``VBD`` ("I ate", "the cup was chipped"; "I haven't had" is present
     perfect); in a contrast, the first from its point on (:func:`contrast_start`:
-    "I had lunch already, but I'm dying for a cuppa" speaks of now).  *first_person*: a first-person pronoun or possessive.
+    "I had lunch already, but I'm dying for a cuppa" speaks of now).
+    *first_person*: a first-person pronoun or possessive.
     *conditional*: *would*, *could* or *might* after the first word of a
     declarative - the mood of wishing ("a cup of tea would be nice").
     """
