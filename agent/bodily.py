@@ -180,5 +180,19 @@ def states_bodily(analysis: Analysis, since: int = 0, describes: Callable[[str, 
 
     ``describes(pos, at)``: whether the word at token ``at`` only describes a thing ("*cold* drinks"), and so
     states nothing of the speaker."""
-    return any(is_bodily(word.lemma, word.pos) for word, at in zip(analysis.words, analysis.word_positions())
+    return any((is_bodily(word.lemma, word.pos) or word.pos == "a" and participle_is_bodily(word.text.lower()))
+               for word, at in zip(analysis.words, analysis.word_positions())
                if (at is None or at >= since) and not (describes is not None and describes(word.pos, at)))
+
+
+@lru_cache(maxsize=4096)
+def participle_is_bodily(word: str) -> bool:
+    """Whether an adjective that is a verb's participle names a bodily state through its verb.  WordNet's
+    *dehydrated* ("suffering from excessive loss of water from the body") is a satellite with no derivation,
+    so nothing links it to a drive or a sensation; its verb *dehydrate* has *dehydration* (dehydration.n.02,
+    a state below :data:`BODILY_ROOTS`) among its derivations.  A word that is no inflected verb form is only
+    itself."""
+    from htask.ontology.analysis import Morphology
+
+    verb = Morphology().lemma(word, "v")
+    return verb != word and is_bodily(verb, "v")

@@ -15,6 +15,8 @@ from htask.ontology.wordnet_source import open_wordnet
     ("The lawn is soggy", False),  # a condition of things
     ("He felt gloomy", False),  # an emotion
     ("The invoice is overdue", False),
+    ("The runners were dehydrated", True),  # a participle with no bodily sense of its own: its verb's
+    ("The figs were dried", False),  # ... only when the verb's senses are bodily
 ])
 def test_remarks(text: str, expected: bool) -> None:
     assert states_bodily(analyze(text)) is expected
