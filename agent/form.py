@@ -171,7 +171,9 @@ def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
     "I had lunch already, but I'm dying for a cuppa" speaks of now).
     *first_person*: a first-person pronoun or possessive.
     *conditional*: *would*, *could* or *might* after the first word of a
-    declarative - the mood of wishing ("a cup of tea would be nice").
+    declarative - the mood of wishing ("a cup of tea would be nice") - and
+    not inverted before its subject ("Bread's gone up, would you believe"
+    asks nothing).
     """
     words = _words(analysis)
     past = False
@@ -181,8 +183,9 @@ def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
             past = token.tag == "VBD" and not _elliptical_got(analysis.tokens, i)
             break
     first_person = any(w in FIRST_PERSON for w in words)
-    conditional = bool(words) and (words[0] not in INVERTING and any(w in CONDITIONAL_MODALS for w in words[1:])
-                                   or words[0] in CONDITIONAL_MODALS and drops_its_subject(analysis))
+    conditional = bool(words) and (words[0] not in INVERTING and any(
+        w in CONDITIONAL_MODALS and (k + 1 == len(words) or words[k + 1] not in INVERTED_SUBJECTS)
+        for k, w in enumerate(words) if k > 0) or words[0] in CONDITIONAL_MODALS and drops_its_subject(analysis))
     return past, first_person, conditional
 
 

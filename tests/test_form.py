@@ -90,6 +90,8 @@ def test_verbs_of_wanting_come_from_wordnet() -> None:
     ("I got soaked on the way in?", True, True, False),  # *got* after its subject is a past
     ("Could murder a plate of chips.", False, False, True),  # the subject left out: a wish, not a question
     ("Could you pass the salt", False, False, False),  # the subject kept: an inverted modal
+    ("The rent went up again, would you believe", True, False, False),  # inverted after a clause: asks nothing
+    ("I thought a pot of coffee would help", True, True, True),  # *would* before its verb: the mood
 ])
 def test_tense_person_and_mood(text: str, past: bool, first: bool, conditional: bool) -> None:
     form = remark_form(analyze(text))
