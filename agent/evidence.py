@@ -24,7 +24,8 @@ One :class:`Evidence` per understood remark on one table:
   something, or a wish in the conditional, neither denied nor past, that names
   the proposed skill ("I'd like a cheese sandwich", "Can we have tea?", "A
   sandwich would be great") - naming an object in a narration ("the bread went
-  stale") or asking about it ("Is this cheese cheddar?") is no request;
+  stale") or asking about it ("Is this cheese cheddar?") is no request, and a
+  request for another action ("Remind me to buy lettuce") asks for that action;
 * ``other_action``: a request whose verb no recipe lists, about nothing eaten or drunk
   (:func:`htask.agent.consumption.remark_kinds`): "Could you whip up a quick
   lunch?" asks for what a skill makes, in words no recipe lists, while "Please
@@ -371,7 +372,7 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     ) or form.kind == "desire" and (not remark_kinds(understanding.analysis) or wants_to_trade(understanding.analysis)) \
         and wants_another_action(understanding.analysis, listed)
     names_proposed = proposed is not None and proposed in named
-    asks = proposed in asked_skills(understanding, recipes) and not form.denied and not form.past and (
+    asks = proposed in asked_skills(understanding, recipes) and not (other_action or form.denied or form.past) and (
         form.kind in ASKING_FORMS or form.conditional or appraises(understanding.analysis)
         or form.kind == "question" and question_asks_for(understanding.analysis, listed)
         or form.kind != "greeting" and proposed in purposed_skills(understanding, recipes))

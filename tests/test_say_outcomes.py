@@ -100,6 +100,7 @@ def test_an_unknown_policy_is_a_usage_error(cli) -> None:
     ("Is it too early for a pot of tea?", 1.0),  # ... or on an adjective
     ("The recipe for this bread is my gran's.", 0.0),  # on a noun it says what that thing is for
     ("I have a real hankering for some bread.", 1.0),  # ... unless the noun is a feeling (WordNet's first sense)
+    ("Remind me to buy lettuce tomorrow", 0.0),  # a request for another action asks for that action
 ])
 def test_asking_for_a_named_skill_is_read_from_the_form(cli, request, text: str, asks: float) -> None:
     doc = say(cli, request, text)
