@@ -39,7 +39,11 @@ One :class:`Evidence` per understood remark on one table:
 * ``consumed``: the speaker narrates having just eaten or drunk what the
   proposed skill serves ("I just had a huge lunch"), the opposite of a need;
 * ``body_part``: a noun names a part of the body ("my throat is dry"), where
-  sensations are felt.
+  sensations are felt;
+* ``subject_other``, ``subject_thing``: the first clause's subject (from a
+  contrast's point) is someone else or a thing (:mod:`htask.agent.subject`:
+  "Gran is freezing", "The cold store is freezing"), where the speaker, a
+  part of the speaker's body, a dummy *it* or a left-out subject is neither.
 """
 
 from __future__ import annotations
@@ -56,6 +60,7 @@ from htask.agent.consumption import (consumed, describes_a_consumable, drives_to
 from htask.agent.lack import fills_a_lack
 from htask.agent.remedy import remedies
 from htask.agent.senses import first_sense_file, first_senses, hypernym_closure, is_kind_of
+from htask.agent.subject import OTHER, THING, subject_of
 from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, desired_action,
                               question_asks_for, remark_form)
 
@@ -69,7 +74,7 @@ FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named",
     f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift",
                                                              "bodily_state", "serves_kind", "consumed", "body_part", "future", "remedies",
                                                              "names_animal", "gone", "fills_lack",
-                                                             "digestive_part")
+                                                             "digestive_part", "subject_other", "subject_thing")
 """The model's inputs, in order (narration is the form the others are measured against)."""
 ASKING_FORMS = frozenset({"request", "desire"})
 """Forms that ask for what they name ("Tea, please", "I'd like a sandwich"), with the conditional mood of wishing
@@ -391,4 +396,6 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
                float(names_an_animal(understanding.analysis)), float(form.gone),
                float(fills_a_lack(understanding.analysis, proposed)),
                float(names_digestive_part(understanding.analysis))]
+    subject = subject_of(understanding.analysis, point)
+    values += [float(subject == OTHER), float(subject == THING)]
     return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))
