@@ -10,8 +10,9 @@ gone up to two pounds a loaf", "The quarry canteen stopped serving lunch"), thou
 need.  How much each says is fitted on the development remarks (:mod:`htask.agent.evidence`), not set
 here.
 
-The subject is the last noun or pronoun before the clause's first finite verb or modal (from
-``since``, the point of a contrast: :func:`htask.agent.form.contrast_start`).  A clause with no verb, or
+The subject is the head of the noun phrase before the clause's first finite verb or modal - its last
+noun or pronoun, prepositional phrases after it skipped - from ``since``, the point of a contrast
+(:func:`htask.agent.form.contrast_start`).  A clause with no verb, or
 whose verb comes first (an imperative, a question, "Just came in from the snow"), leaves its subject
 out; the speaker is meant, and it counts as the speaker's.  Dummy subjects (*it*, *there*, *this*,
 *that*) count as none: "It's freezing in here" is the speaker's surroundings.
@@ -31,7 +32,6 @@ SPEAKER = "speaker"
 OTHER = "other"
 THING = "thing"
 NONE = "none"
-SUBJECTS = (SPEAKER, OTHER, THING, NONE)
 
 FINITE_TAGS = frozenset({"VBD", "VBP", "VBZ", "MD"})
 """Tags that mark a clause's finite verb; a base form (``VB``) is an imperative's or an infinitive's."""
