@@ -7,7 +7,8 @@ Policies (``--policy``):
 
     1. **missing** - the remark names a skill, or an object of a skill, that
        this table cannot serve, and names no skill it can ("a latte, please"
-       with no coffee here): the robot says what it lacks and what it can do;
+       with no coffee here) or only skills it refuses ("proper coffee, not
+       tea"): the robot says what it lacks and what it can do;
     2. **decline** - the remark is a request whose verb no recipe lists
        ("water the plants"), names no skill's object and speaks of nothing
        eaten or drunk: it says so, and what it can do;
@@ -55,7 +56,7 @@ from typing import TYPE_CHECKING, Any
 
 from htask.agent.consumption import remark_kinds, serving_skill
 from htask.agent.denial import DENIABLE
-from htask.agent.evidence import FEATURES, Evidence, gather, named_skills
+from htask.agent.evidence import FEATURES, Evidence, gather, named_skills, refused_skills
 from htask.agent.model import BOOSTED_TREES, KINDS, LOGISTIC, BoostedTrees, Logistic, crossing
 from htask.agent.lack import filling_skill
 from htask.agent.remedy import remedying_skill
@@ -227,14 +228,15 @@ def prepare(understanding: Understanding, scene: Scene, recipes: Mapping[str, Sk
     possible = _possible(recipes, scene)
     named = named_skills(understanding, recipes)
     serve = [s for s in named if s in possible]
+    unserved = [s for s in named if s not in possible]
     evidence = gather(understanding, recipes, thresholds)
     base = lift_policy.decide(understanding, scene, recipes, thresholds)
-    if named and not serve:
-        early = Decision(MISSING, None, named[0], tuple(possible), {}, None,
-                         tuple((s, s) for s in named if s not in possible)[:1],
-                         reason=f"the remark names the {named[0]} skill, which this table cannot serve",
+    if unserved and (not serve or set(serve) <= refused_skills(understanding, recipes)):
+        # "Proper coffee, not tea" at a table with no coffee: what it names and can be served, it refuses.
+        early = Decision(MISSING, None, unserved[0], tuple(possible), {}, None, ((unserved[0], unserved[0]),),
+                         reason=f"the remark names the {unserved[0]} skill, which this table cannot serve",
                          evidence=evidence.to_json())
-        return Prepared(early, named[0], evidence, base, possible)
+        return Prepared(early, unserved[0], evidence, base, possible)
     if evidence.other_action and not named:
         early = Decision(DECLINE, None, understanding.choice.skill, tuple(possible), {}, None,
                          reason=f"the request's verb '{evidence.form.verb}' is none that a skill lists",

@@ -153,6 +153,22 @@ def named_skills(understanding: Understanding, recipes: Mapping[str, SkillTree])
     return tuple(dict.fromkeys(skill for _, skill in _namings(understanding, recipes)))
 
 
+def refused_skills(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> frozenset[str]:
+    """The named skills whose every naming noun stands after a negator in its clause: "proper coffee, not tea"
+    refuses tea (:func:`htask.agent.denial.in_negation_scope`).  Alone, a negated name is as often a lack ("I've
+    had no tea all day"); the decision reads it only beside a skill the table cannot serve."""
+    from htask.agent.denial import clauses, in_negation_scope
+
+    tokens = understanding.analysis.tokens
+    clause_of = clauses(tokens)
+    negated: dict[str, bool] = {}
+    for text, skill in _namings(understanding, recipes):
+        at = [i for i, t in enumerate(tokens) if t.text.lower() == text]
+        refused = bool(at) and all(in_negation_scope(tokens, i, clause_of) for i in at)
+        negated[skill] = negated.get(skill, True) and refused
+    return frozenset(skill for skill, refused in negated.items() if refused)
+
+
 QUANTITY_ROOTS = ("container.n.01", "containerful.n.01", "measure.n.02", "portion.n.01")
 """What a noun before *of* must be for the noun after it to be what is meant: a cup, a cupful, a slice."""
 QUANTITY_SENSES = 100

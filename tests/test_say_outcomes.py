@@ -61,6 +61,18 @@ def test_naming_a_skill_this_table_cannot_serve_says_what_is_missing(cli, reques
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("text,kind", [
+    ("A latte, not tea", "missing_objects"),  # what the table serves is refused: coffee is what is meant
+    ("No tea for me, an espresso instead", "missing_objects"),
+])
+def test_naming_a_missing_skill_and_refusing_a_served_one_says_what_is_missing(cli, request, text: str,
+                                                                             kind: str) -> None:
+    doc = say(cli, request, text)
+    assert doc["decision"]["kind"] == kind and doc["skill"] is None, doc["decision"]
+    assert doc["reply"].startswith("I have no coffee here."), doc["reply"]
+
+
+@pytest.mark.slow
 def test_a_negated_feeling_or_want_is_asked_about_never_started(cli, request) -> None:
     # The last has no verb at all: an adjective on its own is a feeling, so its negation is seen too.
     for text in ("My cousin is not hungry", "We do not want any biscuits", "Not peckish at all, thanks"):
