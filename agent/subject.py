@@ -53,8 +53,9 @@ def subject_of(analysis: Analysis, since: int = 0) -> str:
     head = None if verb is None else _subject_head(tokens, verb, since)
     if head is None:
         return SPEAKER
-    lemmas = {at: word.lemma for word, at in zip(analysis.words, analysis.word_positions()) if at is not None}
-    return _kind_of_head(tokens, head, lemmas.get(head, tokens[head].text.lower()), since)
+    lemma = next((word.lemma for word, at in zip(analysis.words, analysis.word_positions()) if at == head),
+                 tokens[head].text.lower())
+    return _kind_of_head(tokens, head, lemma, since)
 
 
 def _is_finite(tokens: Sequence[Token], i: int) -> bool:

@@ -42,7 +42,7 @@ import argparse
 import json
 import sys
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -183,9 +183,7 @@ class Candidate:
 
     def settings(self) -> dict[str, Any]:
         if self.trees is not None:
-            t = self.trees
-            return {"trees": t.trees, "depth": t.depth, "rate": t.rate, "min_leaf": t.min_leaf,
-                    "subsample": t.subsample, "seed": t.seed}
+            return asdict(self.trees)  # every field of the size, in its order
         return {"penalty": self.penalty, "cross_share": CROSS_SHARE}
 
 
