@@ -256,7 +256,40 @@ def consumed(analysis: Analysis) -> frozenset[str]:
             for j in following:
                 if tokens[j].tag.startswith("NN"):
                     kinds |= _first_kinds(tokens[j].text.lower(), "n", NOUN_DEPTH)
+    if _states_satiety(tokens, clause_of):
+        kinds |= {EAT, DRINK}  # full.s.03: "filled to satisfaction with food or drink"
     return frozenset(kinds | _back_from_a_meal(tokens, clause_of))
+
+
+NOURISHED = "nourished.a.01"
+"""WordNet's "being provided with adequate nourishment", the opposite of *starved*; *full* and *replete* in their
+sense "filled to satisfaction with food or drink" are its satellites."""
+SPEAKERS = frozenset({"i", "we"})
+
+
+@lru_cache(maxsize=1024)
+def is_satiety_adjective(word: str) -> bool:
+    """Whether one of the adjective's senses is :data:`NOURISHED` or a satellite of it (*full*, *replete*,
+    *well-fed*)."""
+    from htask.ontology.lexicon import wordnet
+
+    return any(s.name() == NOURISHED or any(h.name() == NOURISHED for h in s.similar_tos())
+               for s in wordnet().synsets(word, pos="a"))
+
+
+def _states_satiety(tokens: Sequence[Token], clause_of: Sequence[int]) -> bool:
+    """Whether the speaker says they are full: "I'm full", "We're full up, thanks" - as much a meal just had
+    as "I just ate".  The adjective (:func:`is_satiety_adjective`) has *I* or *we* before it in its clause, no
+    negation over it, and no *of* after it ("I'm full of energy", "my throat is full of dust" are full of
+    other things)."""
+    for i, token in enumerate(tokens):
+        if not token.tag.startswith("JJ") or not is_satiety_adjective(token.text.lower()):
+            continue
+        if i + 1 < len(tokens) and tokens[i + 1].text.lower() == "of" or in_negation_scope(tokens, i, clause_of):
+            continue
+        if any(tokens[j].text.lower() in SPEAKERS and clause_of[j] == clause_of[i] for j in range(i)):
+            return True
+    return False
 
 
 RESTRICTING = frozenset({"only", "all"})

@@ -10,8 +10,10 @@ Policies (``--policy``):
        with no coffee here) or only skills it refuses ("proper coffee, not
        tea"): the robot says what it lacks and what it can do;
     2. **decline** - the remark is a request whose verb no recipe lists
-       ("water the plants"), names no skill's object and speaks of nothing
-       eaten or drunk: it says so, and what it can do;
+       ("water the plants"), names no skill's object, speaks of nothing
+       eaten or drunk, does not change or feed the speaker ("warm me up") and
+       handles no vessel for liquids ("put the kettle on"): it says so, and
+       what it can do;
     3. **ask (denied)** - a feeling, desire or request whose head is negated
        ("I'm not hungry", "I don't want tea", "Don't make tea"), or a refusal
        ("No, thanks"), denies the need (:mod:`htask.agent.denial`; "I'm so

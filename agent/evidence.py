@@ -29,7 +29,10 @@ One :class:`Evidence` per understood remark on one table:
 * ``other_action``: a request whose verb no recipe lists, about nothing eaten or drunk
   (:func:`htask.agent.consumption.remark_kinds`): "Could you whip up a quick
   lunch?" asks for what a skill makes, in words no recipe lists, while "Please
-  water the plants" asks for another action;
+  water the plants" asks for another action; so do neither a request that
+  changes or feeds the speaker ("Warm me up", "Feed me":
+  :func:`changes_the_speaker`) nor one that handles a vessel for liquids ("Put
+  the kettle on": :func:`handles_a_vessel`);
 * ``bodily_state``: a content word names a physiological drive or a bodily
   sensation (:mod:`htask.agent.bodily`: "famished", "chilly"), the need that
   a feeling of hunger or cold states and one of sadness does not;
@@ -37,7 +40,8 @@ One :class:`Evidence` per understood remark on one table:
   proposed skill's product is eaten or drunk accordingly
   (:mod:`htask.agent.consumption`: "I need a bite" and a sandwich);
 * ``consumed``: the speaker narrates having just eaten or drunk what the
-  proposed skill serves ("I just had a huge lunch"), the opposite of a need;
+  proposed skill serves ("I just had a huge lunch"), or says they are full
+  ("I'm full": WordNet's *nourished* and its satellites), the opposite of a need;
 * ``body_part``: a noun names a part of the body ("my throat is dry"), where
   sensations are felt;
 * ``subject_other``, ``subject_thing``: the first clause's subject (from a
@@ -293,6 +297,44 @@ def names_an_animal(analysis: Analysis) -> bool:
 OWN_CHANGE_FILES = frozenset({"verb.body", "verb.change"})
 """WordNet's verbs of the body (relax, wake) and of change (warm, thaw, cool)."""
 
+OWN_STATE_FILES = OWN_CHANGE_FILES | {"verb.consumption"}
+"""What a request may do to the speaker and still ask for the need itself: change their body or state, or feed
+them (WordNet's verbs of consumption: *feed*, *nourish*)."""
+
+SPEAKER_OBJECTS = frozenset({"me", "us"})
+
+
+VESSEL = "vessel.n.03"
+"""WordNet's "an object used as a container (especially for liquids)": kettles, pots, jugs, flasks."""
+
+
+def handles_a_vessel(analysis: Analysis) -> bool:
+    """Whether one of the remark's nouns is, by its first sense, a vessel for liquids (:data:`VESSEL`).
+
+    "Put the kettle on", "Pop the kettle on": no recipe lists *put*, and the kettle is no object of a skill,
+    but a request to handle a vessel may be the first step of a drink, which the model weighs; "Can you
+    hold the ladder steady?" stays another action.
+    """
+    return any(w.pos == "n" and is_kind_of(w.lemma, "n", 1, VESSEL) for w in analysis.words)
+
+
+def changes_the_speaker(analysis: Analysis, verb: str | None) -> bool:
+    """Whether a request's verb acts on the speaker's own body or state: "Warm me up, please", "Feed me".
+
+    The verb's first sense is in :data:`OWN_STATE_FILES` and its object, right after it, is the speaker.  No
+    recipe lists *warm* or *feed*, but what such a request asks for is the remedy of a need, which the model
+    weighs, not an action that no skill does; "Feed the cat" and "Wash me a shirt" (*wash* is a verb of
+    contact first) stay other actions.
+    """
+    from htask.ontology.analysis import Morphology
+
+    if verb is None or first_sense_file(verb, "v") not in OWN_STATE_FILES:
+        return False
+    tokens = analysis.tokens
+    morph = Morphology()
+    return any(t.tag.startswith("VB") and morph.lemma(t.text.lower(), "v") == verb
+               and tokens[i + 1].text.lower() in SPEAKER_OBJECTS for i, t in enumerate(tokens[:-1]))
+
 
 def wants_another_action(analysis: Analysis, listed: set[str]) -> bool:
     """Whether a desire wants an action that no skill does: "We need to buy bread", "I'd like to learn French".
@@ -389,6 +431,8 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     listed = listed_verbs(recipes)
     other_action = form.kind == "request" and form.verb is not None and (
         form.verb not in listed and not remark_kinds(understanding.analysis)
+        and not changes_the_speaker(understanding.analysis, form.verb)
+        and not handles_a_vessel(understanding.analysis)
         or form.verb in shared_verbs(recipes) and not form.denied and asks_for_another_thing(understanding)
     ) or form.kind == "desire" and (not remark_kinds(understanding.analysis) or wants_to_trade(understanding.analysis)) \
         and wants_another_action(understanding.analysis, listed)

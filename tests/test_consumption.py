@@ -86,6 +86,11 @@ def test_the_serving_skill_replaces_only_a_proposal_of_the_other_kind() -> None:
     ("Back from the shops and starving", set()),  # back from somewhere else
     ("All we've had today is a biscuit", set()),  # *all* and *only* restrict it to too little
     ("I've only drunk one lemonade since noon", set()),
+    ("I'm full, thanks", {EAT, DRINK}),  # full.s.03, "filled to satisfaction with food or drink"
+    ("We're replete", {EAT, DRINK}),
+    ("I'm full of energy today", set()),  # full of something else
+    ("The bus is full", set()),  # not the speaker
+    ("I'm not full yet", set()),
 ])
 def test_consumed(text: str, kinds: set[str]) -> None:
     assert consumed(analyze(text)) == kinds

@@ -7,6 +7,7 @@ import json
 import pytest
 
 from _store_access import store_location
+from htask.agent.evidence import changes_the_speaker, handles_a_vessel
 
 
 def say(cli, request, *args: str) -> dict:
@@ -127,6 +128,45 @@ def test_a_request_about_eating_or_drinking_in_unlisted_verbs_is_not_declined(cl
     # No recipe lists *knock* or *sort*, but supper is eaten and a drink drunk: what a skill makes.
     doc = say(cli, request, text)
     assert doc["decision"]["kind"] != "decline", doc["decision"]
+
+
+@pytest.mark.parametrize("text,changes", [
+    ("Warm me up, please", True),  # warm.v.01 is a verb of change, done to the speaker
+    ("Feed me, robot", True),  # feed.v.01 is a verb of consumption
+    ("Feed the cat", False),  # done to someone else
+    ("Wash me a shirt", False),  # wash.v.01 is a verb of contact
+])
+def test_a_request_to_change_the_speakers_own_state(text: str, changes: bool) -> None:
+    from htask.agent.form import remark_form
+    from htask.ontology.analysis import analyze
+
+    analysis = analyze(text)
+    assert changes_the_speaker(analysis, remark_form(analysis).verb) is changes
+
+
+@pytest.mark.parametrize("text,vessel", [
+    ("Put the kettle on, would you?", True),  # kettle.n.01 is a vessel for liquids
+    ("Pop the teapot on", True),
+    ("Can you hold the ladder steady?", False),
+    ("Could you carry these sacks to the trailer?", False),  # a sack is a container, but no vessel
+])
+def test_a_vessel_is_read_from_a_nouns_first_sense(text: str, vessel: bool) -> None:
+    from htask.ontology.analysis import analyze
+
+    assert handles_a_vessel(analyze(text)) is vessel
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("text,declined", [
+    ("Pop the kettle on, would you?", False),  # a vessel: maybe a drink's first step
+    ("Warm me up, please", False),  # the remedy of a need, asked of the robot
+    ("Could you hold the ladder steady?", True),
+    ("Feed the cat", True),
+])
+def test_an_unlisted_verb_is_declined_unless_it_serves_the_speaker_or_handles_a_vessel(
+        cli, request, text: str, declined: bool) -> None:
+    doc = say(cli, request, text)
+    assert (doc["decision"]["kind"] == "decline") is declined, doc["decision"]
 
 
 @pytest.mark.slow
