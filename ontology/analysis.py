@@ -452,6 +452,14 @@ def _skip_modifiers(tokens: list[Token], j: int, step: int) -> int:
     return j
 
 
+def _is_main_do(tokens: list[Token], j: int) -> bool:
+    """Whether the *do* at ``j`` is the clause's own verb: a subject pronoun after an inverted auxiliary or modal
+    stands before it ("Do you do sandwiches?", "Can you do me a sandwich?"), so the support came first and
+    what follows is its object."""
+    return j >= 2 and tokens[j - 1].text.lower() in SUBJECT_PRONOUNS and \
+        (tokens[j - 2].text.lower() in DO_SUPPORT or tokens[j - 2].tag == "MD")
+
+
 def _opens_with_adjectives(tokens: list[Token], i: int) -> bool:
     """Whether adjectives right before ``tokens[i]`` follow a determiner or a possessive ("the polar ...")."""
     j = i - 1
@@ -465,7 +473,9 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
 
     * after a subject pronoun, a modal or do-support (adverbs and *not*
       between), a word WordNet knows as a verb is the clause's verb ("I like
-      cats", "I need ...", "I could use ...", "I don't like ..."); right after a
+      cats", "I need ...", "I could use ...", "I don't like ..."; a *do* after
+      an inverted auxiliary and its subject is the main verb, not support:
+      "Do you do sandwiches?" keeps its noun); right after a
       subject pronoun, a participle (or an *-ed* form tagged otherwise) is the
       simple past, since no auxiliary came before it ("they used ...", "we
       baked ...");
@@ -530,8 +540,8 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
                                        and morph.lemma(lower, "v") != lower)):
             out[i] = Token(token.text, "VBD")  # "they used ...", "we baked ...": no auxiliary, so the simple past
             continue
-        if (before in SUBJECT_PRONOUNS or before in MODALS or before in DO_SUPPORT or (j >= 0 and out[j].tag == "MD")) \
-                and not token.tag.startswith(("VB", "MD")) and morph.has(lower, "v"):
+        if (before in SUBJECT_PRONOUNS or before in MODALS or before in DO_SUPPORT and not _is_main_do(out, j)
+                or (j >= 0 and out[j].tag == "MD")) and not token.tag.startswith(("VB", "MD")) and morph.has(lower, "v"):
             out[i] = Token(token.text, "VBP" if before not in MODALS else "VB")
             continue
         sentence_start = j < 0 or out[j].tag in (".", ":") or before == "please"

@@ -249,3 +249,10 @@ def test_a_closed_compound_typed_as_two_words_is_one_word() -> None:
     """"the tea pot" is WordNet's *teapot*; "a cup of tea" stays two words."""
     assert [w.lemma for w in analyze("Where is the tea pot?").words] == ["teapot"]
     assert [w.lemma for w in analyze("a cup of tea").words] == ["cup", "tea"]
+
+
+def test_a_do_after_an_inverted_auxiliary_and_its_subject_is_the_main_verb() -> None:
+    """"Do you do sandwiches?" asks for sandwiches: the second *do* is no support, so its object stays a noun."""
+    assert pos_of("Do you do sandwiches?")["sandwiches"] == "n"  # the rule for do-support had made it a verb
+    assert pos_of("Can you do me a sandwich?")["sandwich"] == "n"
+    assert pos_of("I do like tea")["like"] == "v"  # emphatic support, as before
