@@ -255,7 +255,7 @@ def consumed(analysis: Analysis) -> frozenset[str]:
         if lemma in _consuming_verbs():
             for j in following:
                 if tokens[j].tag.startswith("NN"):
-                    kinds |= _first_kinds(tokens[j].text.lower(), "n", NOUN_DEPTH)
+                    kinds |= _had_kinds(tokens[j].text.lower())
     if _states_satiety(tokens, clause_of):
         kinds |= {EAT, DRINK}  # full.s.03: "filled to satisfaction with food or drink"
     return frozenset(kinds | _back_from_a_meal(tokens, clause_of))
@@ -290,6 +290,23 @@ def _states_satiety(tokens: Sequence[Token], clause_of: Sequence[int]) -> bool:
         if any(tokens[j].text.lower() in SPEAKERS and clause_of[j] == clause_of[i] for j in range(i)):
             return True
     return False
+
+
+SOLID_FOOD = "food.n.02"
+"""WordNet's "any solid substance (as opposed to liquid) that is used as a source of nourishment": the only food
+root of a pie, an apple, a roast or a granola bar, which are no kind of food.n.01 (a nutrient)."""
+
+
+def _had_kinds(noun: str) -> set[str]:
+    """The kinds of what a verb of consuming took: a food or drink by :func:`word_kinds`, or a solid food.
+
+    Solid food counts only here, once a verb of consuming has said the thing was had ("I had a pie"): as a
+    remark's subject it is as often grown, sold or cooked ("water the tomatoes", "a recipe for apple pie"),
+    which no skill serves, so :func:`remark_kinds` does not read it."""
+    kinds = _first_kinds(noun, "n", NOUN_DEPTH)
+    if not kinds and any(SOLID_FOOD in hypernym_closure(s) for s in first_senses(noun, "n", NOUN_DEPTH)):
+        kinds = {EAT}
+    return kinds
 
 
 RESTRICTING = frozenset({"only", "all"})

@@ -183,6 +183,11 @@ class Morphology:
             return min(forms, key=lambda f: (f != word, len(f)))
         return word
 
+    def is_participle(self, word: str) -> bool:
+        """Whether ``word`` may be a verb's past participle: an inflected verb form that is no present participle
+        or third person ("had", "eaten", "gone"; WordNet's morphology does not tell a participle from a past)."""
+        return word.isalpha() and not word.endswith(("ing", "s")) and self.lemma(word, "v") != word
+
     def singular(self, word: str) -> str:
         """The noun a plural ``word`` is the plural of, when WordNet has one; else its noun lemma.
 
@@ -310,9 +315,17 @@ yes yeah no ok okay oh ah hey well
 closed classes that a tagger may mis-tag as nouns, verbs or adjectives ("something/NN", "please/VB")."""
 
 
-def expand_contractions(words: list[str]) -> list[str]:
+D_ADVERBS = frozenset({"already", "just", "never", "ever", "only", "not", "n't", "all", "both", "also", "barely",
+                       "hardly", "nearly", "almost", "really", "since"})
+"""Adverbs that may stand between a clitic *'d* and its verb ("I'd already had lunch")."""
+
+
+def expand_contractions(words: list[str], is_participle: Callable[[str], bool] | None = None) -> list[str]:
     """Clitics to full words, by the word before them (``'s`` after *it* is *is*, after *let* it is *us*), and
-    the informal contractions of :data:`SPLIT_CONTRACTIONS` ("gimme" is *give me*)."""
+    the informal contractions of :data:`SPLIT_CONTRACTIONS` ("gimme" is *give me*).
+
+    ``'d`` is *would*, unless the verb after it (:data:`D_ADVERBS` between) is a participle by
+    ``is_participle``: "I'd already had lunch", "we'd eaten" are the past perfect, *had*."""
     out: list[str] = []
     for i, word in enumerate(words):
         lower = word.lower()
@@ -330,7 +343,14 @@ def expand_contractions(words: list[str]) -> list[str]:
             out.append("us" if before == "let" else "is" if before in S_AS_IS else word)
         elif lower.replace("’", "'") in CONTRACTIONS and (lower not in ("ca", "wo", "sha") or
                                                                 (i + 1 < len(words) and words[i + 1].lower() == "n't")):
-            out.append(CONTRACTIONS[lower.replace("’", "'")])
+            full = CONTRACTIONS[lower.replace("’", "'")]
+            if full == "would" and is_participle is not None:
+                j = i + 1
+                while j < len(words) and words[j].lower() in D_ADVERBS:
+                    j += 1
+                if j < len(words) and is_participle(words[j].lower()):
+                    full = "had"
+            out.append(full)
         else:
             out.append(word)
     return out
@@ -651,7 +671,7 @@ def analyze(utterance: str, morphology: Morphology | None = None, *, grammar: bo
     words_in = tokenize(text)
     if grammar:
         words_in = expand_contractions(expand_unmarked_contractions(expand_shorthands(
-            restore_dropped_g(unstretch(words_in, morph.knows), morph.knows))))
+            restore_dropped_g(unstretch(words_in, morph.knows), morph.knows))), morph.is_participle)
     tokens_list = [Token(t, p) for t, p in tag(words_in)]
     if grammar:
         tokens_list = repair_tags(retag_sentence_starts(resolve_clitic_s(tokens_list, tag), tag, morph.knows), morph)

@@ -256,3 +256,11 @@ def test_a_do_after_an_inverted_auxiliary_and_its_subject_is_the_main_verb() -> 
     assert pos_of("Do you do sandwiches?")["sandwiches"] == "n"  # the rule for do-support had made it a verb
     assert pos_of("Can you do me a sandwich?")["sandwich"] == "n"
     assert pos_of("I do like tea")["like"] == "v"  # emphatic support, as before
+
+
+def test_clitic_d_before_a_participle_is_had() -> None:
+    words = lambda text: [t.text for t in analyze(text).tokens]  # noqa: E731
+    assert words("I'd already had lunch")[:2] == ["I", "had"]  # the past perfect: "would already had" is no English
+    assert words("we'd eaten")[:2] == ["we", "had"]
+    assert words("I'd love a tea")[:2] == ["I", "would"]  # a base verb after it: the conditional
+    assert words("I'd put the kettle on")[:2] == ["I", "would"]  # put is base and participle alike: would

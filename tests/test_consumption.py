@@ -86,6 +86,8 @@ def test_the_serving_skill_replaces_only_a_proposal_of_the_other_kind() -> None:
     ("Back from the shops and starving", set()),  # back from somewhere else
     ("All we've had today is a biscuit", set()),  # *all* and *only* restrict it to too little
     ("I've only drunk one lemonade since noon", set()),
+    ("I had a pie on the ferry", {EAT}),  # a pie is solid food only (food.n.02), no nutrient
+    ("We grew apples", set()),  # solid food, but no verb of consuming took it
     ("I'm full, thanks", {EAT, DRINK}),  # full.s.03, "filled to satisfaction with food or drink"
     ("We're replete", {EAT, DRINK}),
     ("I'm full of energy today", set()),  # full of something else
