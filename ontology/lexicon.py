@@ -478,9 +478,15 @@ _shared: Lexicon | None = None
 
 
 def share(memory: SemanticMemory) -> None:
-    """Let WordNet questions in this process be answered from ``memory`` (a local store)."""
+    """Let WordNet questions in this process be answered from ``memory`` (a local store), when it holds WordNet.
+
+    A store built without WordNet (its manifest lists no WordNet source) knows no sense of any word; had it
+    become the process's WordNet, every question after it would be answered "no such word", and the answers
+    that the agent's modules memoise would stay wrong for any store opened later in the process."""
     global _shared
-    if memory.db is not None and (_shared is None or _shared._memory is not memory):
+    sources = memory.manifest.get("sources", []) if isinstance(memory.manifest, dict) else []
+    has_wordnet = any(isinstance(s, dict) and s.get("kind") == "wordnet" for s in sources)
+    if memory.db is not None and has_wordnet and (_shared is None or _shared._memory is not memory):
         _shared = Lexicon(memory)
 
 

@@ -216,3 +216,14 @@ def test_a_read_only_file_system_fails_cleanly(cli, tiny_builds):
     result = cli("ontology", "build", "--store", location)
     assert result.code == ExitCode.FAILED and "Traceback" not in result.stderr
     assert f"htask: error: cannot build the store at {location}: " in result.stderr
+
+
+def test_a_store_without_wordnet_does_not_become_the_processs_wordnet(tmp_path: Path) -> None:
+    """Opening a store makes it answer the process's WordNet questions (``lexicon.share``) only when it holds
+    WordNet: a store of 300 unrelated triples would have answered "no such word" to every later question."""
+    from htask.ontology import lexicon
+
+    before = lexicon._shared
+    memory = store.open_local(tiny_store(tmp_path / "tiny"))
+    assert memory.db is not None
+    assert lexicon._shared is before
