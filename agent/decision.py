@@ -58,7 +58,7 @@ from typing import TYPE_CHECKING, Any
 
 from htask.agent.consumption import remark_kinds, serving_skill
 from htask.agent.denial import DENIABLE
-from htask.agent.evidence import FEATURES, Evidence, gather, named_skills, refused_skills
+from htask.agent.evidence import FEATURES, Evidence, gather, named_skills, product_skills, refused_skills
 from htask.agent.model import BOOSTED_TREES, KINDS, LOGISTIC, BoostedTrees, Logistic, crossing
 from htask.agent.lack import filling_skill
 from htask.agent.remedy import remedying_skill
@@ -233,7 +233,9 @@ def prepare(understanding: Understanding, scene: Scene, recipes: Mapping[str, Sk
     unserved = [s for s in named if s not in possible]
     evidence = gather(understanding, recipes, thresholds)
     base = lift_policy.decide(understanding, scene, recipes, thresholds)
-    if unserved and (not serve or set(serve) <= refused_skills(understanding, recipes)):
+    products = product_skills(understanding, recipes) if unserved and serve else frozenset()
+    if unserved and (not serve or set(serve) <= refused_skills(understanding, recipes)
+                     or products & set(unserved) and not products & set(serve)):
         # "Proper coffee, not tea" at a table with no coffee: what it names and can be served, it refuses.
         early = Decision(MISSING, None, unserved[0], tuple(possible), {}, None, ((unserved[0], unserved[0]),),
                          reason=f"the remark names the {unserved[0]} skill, which this table cannot serve",

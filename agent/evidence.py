@@ -65,7 +65,7 @@ from htask.agent.lack import fills_a_lack
 from htask.agent.remedy import remedies
 from htask.agent.senses import first_sense_file, first_senses, hypernym_closure, is_kind_of
 from htask.agent.subject import OTHER, THING, subject_of
-from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, desired_action,
+from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, opens_with_a_fragment, contrast_start, desired_action,
                               question_asks_for, remark_form)
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -155,6 +155,24 @@ def named_skills(understanding: Understanding, recipes: Mapping[str, SkillTree])
     cup of joe" asks for no tea because a cup is one of tea's objects.
     """
     return tuple(dict.fromkeys(skill for _, skill in _namings(understanding, recipes)))
+
+
+def product_skills(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> frozenset[str]:
+    """The named skills that a noun names by their product - the skill's id or a kind of its first noun sense
+    ("coffee", "an espresso", "a sandwich") - rather than by one of their objects (a cup, sugar, bread).
+
+    "Black coffee, two sugars" names coffee by its product and tea only by sugar, one of tea's objects: what is
+    wanted is coffee, with sugar in it."""
+    from htask.ontology.lexicon import wordnet
+
+    nouns = {w.text.lower(): w.lemma for w in understanding.analysis.words if w.pos == "n"}
+    out: set[str] = set()
+    for text, skill in _namings(understanding, recipes):
+        lemma = nouns.get(text, text)
+        own = wordnet().synsets(skill, pos="n")[:1]
+        if lemma == skill or (own and own[0].name() in _noun_senses_closure(lemma)):
+            out.add(skill)
+    return frozenset(out)
 
 
 def refused_skills(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> frozenset[str]:
@@ -439,6 +457,7 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
     names_proposed = proposed is not None and proposed in named
     asks = proposed in asked_skills(understanding, recipes) and not (other_action or form.denied or form.past) and (
         form.kind in ASKING_FORMS or form.conditional or appraises(understanding.analysis)
+        or opens_with_a_fragment(understanding.analysis)
         or form.kind == "question" and question_asks_for(understanding.analysis, listed)
         or form.kind != "greeting" and proposed in purposed_skills(understanding, recipes))
     point = contrast_start(understanding.analysis)  # "freezing outside but I'm warm": the point is after *but*

@@ -218,6 +218,27 @@ APPRAISING = frozenset({"sound", "sounds"})
 """The linking verb of a present appraisal ("Tea sounds good"): said of a thing, it welcomes it."""
 
 
+FRAGMENT_OPENERS = frozenset({"a", "an", "one", "some", "another", "more"})
+"""Words that may open a verbless noun phrase of what is wanted ("One tea, strong", "A chunky sandwich, ...");
+*the* and a possessive point at a thing already there ("The tea, it's gone cold")."""
+FRAGMENT_ENDS = frozenset({",", ".", "!", "please", "pls", "plz"})
+
+
+def opens_with_a_fragment(analysis: Analysis) -> bool:
+    """Whether the remark opens with a verbless, indefinite noun phrase that ends at a comma, the end of the
+    sentence or *please*: "One tea, strong, as it comes", "A chunky sandwich, that's the dream".  Said so, a
+    noun phrase offers what it names as what is wanted, as "Tea, please" does; the caller asks whether it
+    names the proposed skill."""
+    tokens = analysis.tokens
+    i = 1 if tokens and tokens[0].text.lower() in FRAGMENT_OPENERS else 0
+    while i < len(tokens) and tokens[i].tag.startswith(("JJ", "RB")):
+        i += 1
+    nouns = 0
+    while i < len(tokens) and tokens[i].tag.startswith("NN"):
+        i, nouns = i + 1, nouns + 1
+    return nouns > 0 and (i == len(tokens) or tokens[i].text.lower() in FRAGMENT_ENDS)
+
+
 def appraises(analysis: Analysis) -> bool:
     """Whether the remark's first finite verb is an appraising *sound* with an adjective after it ("A hot drink
     sounds perfect right now"): it welcomes what it names, as "A sandwich would be great" wishes for it."""

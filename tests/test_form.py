@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from htask.agent.form import appraises, is_desire_verb, remark_form
+from htask.agent.form import appraises, is_desire_verb, opens_with_a_fragment, remark_form
 from htask.ontology.analysis import analyze
 
 
@@ -276,3 +276,15 @@ def test_a_desire_to_buy_or_sell_wants_a_trade(text: str, trade: bool) -> None:
     from htask.agent.evidence import wants_to_trade
 
     assert wants_to_trade(analyze(text)) is trade
+
+
+@pytest.mark.parametrize("text,fragment", [
+    ("One tea, strong, as it comes", True),  # an indefinite noun phrase, then a comma
+    ("A chunky sandwich, that's the dream", True),
+    ("Cheese sandwich please", True),
+    ("The tea, it's gone cold", False),  # *the* points at a thing already there
+    ("Sandwiches are great", False),  # a verb follows: a sentence, not a fragment
+    ("Cold feet before the big day", False),  # a preposition follows
+])
+def test_a_verbless_indefinite_noun_phrase_opening_the_remark_is_a_fragment(text: str, fragment: bool) -> None:
+    assert opens_with_a_fragment(analyze(text)) is fragment

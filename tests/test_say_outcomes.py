@@ -74,6 +74,18 @@ def test_naming_a_missing_skill_and_refusing_a_served_one_says_what_is_missing(c
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("text,missing", [
+    ("Black coffee, two sugars, ta.", True),  # coffee by its product, tea only by sugar, one of its objects
+    ("An espresso with two sugars", True),  # a kind of coffee
+    ("Coffee or tea, whatever", False),  # tea by its product too: the table can serve it
+])
+def test_a_missing_product_named_beside_a_served_skills_object_says_what_is_missing(cli, request, text: str,
+                                                                                   missing: bool) -> None:
+    doc = say(cli, request, text)
+    assert (doc["decision"]["kind"] == "missing_objects") is missing, doc["decision"]
+
+
+@pytest.mark.slow
 def test_a_negated_feeling_or_want_is_asked_about_never_started(cli, request) -> None:
     # The last has no verb at all: an adjective on its own is a feeling, so its negation is seen too.
     for text in ("My cousin is not hungry", "We do not want any biscuits", "Not peckish at all, thanks"):
