@@ -65,8 +65,8 @@ from htask.agent.lack import fills_a_lack
 from htask.agent.remedy import remedies
 from htask.agent.senses import first_sense_file, first_senses, hypernym_closure, is_kind_of
 from htask.agent.subject import OTHER, THING, subject_of
-from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, opens_with_a_fragment, contrast_start, desired_action,
-                              question_asks_for, remark_form)
+from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, desired_action,
+                              opens_with_a_fragment, question_asks_for, remark_form)
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding

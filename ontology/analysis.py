@@ -560,8 +560,9 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
                                        and morph.lemma(lower, "v") != lower)):
             out[i] = Token(token.text, "VBD")  # "they used ...", "we baked ...": no auxiliary, so the simple past
             continue
-        if (before in SUBJECT_PRONOUNS or before in MODALS or before in DO_SUPPORT and not _is_main_do(out, j)
-                or (j >= 0 and out[j].tag == "MD")) and not token.tag.startswith(("VB", "MD")) and morph.has(lower, "v"):
+        supported = before in SUBJECT_PRONOUNS or before in MODALS or (j >= 0 and out[j].tag == "MD") \
+            or before in DO_SUPPORT and not _is_main_do(out, j)
+        if supported and not token.tag.startswith(("VB", "MD")) and morph.has(lower, "v"):
             out[i] = Token(token.text, "VBP" if before not in MODALS else "VB")
             continue
         sentence_start = j < 0 or out[j].tag in (".", ":") or before == "please"
