@@ -264,17 +264,26 @@ def consumed(analysis: Analysis) -> frozenset[str]:
 NOURISHED = "nourished.a.01"
 """WordNet's "being provided with adequate nourishment", the opposite of *starved*; *full* and *replete* in their
 sense "filled to satisfaction with food or drink" are its satellites."""
+FULL = "full.a.01"
+"""WordNet's "containing as much or as many as is possible or normal", whose satellite *stuffed* is "crammed with
+food"."""
 SPEAKERS = frozenset({"i", "we"})
 
 
 @lru_cache(maxsize=1024)
 def is_satiety_adjective(word: str) -> bool:
     """Whether one of the adjective's senses is :data:`NOURISHED` or a satellite of it (*full*, *replete*,
-    *well-fed*)."""
+    *well-fed*), or a satellite of :data:`FULL` whose gloss names something eaten or drunk by its first sense
+    (*stuffed*: "crammed with food", and *egg-filled*; the others are full of gas, money, water ...)."""
     from htask.ontology.lexicon import wordnet
 
-    return any(s.name() == NOURISHED or any(h.name() == NOURISHED for h in s.similar_tos())
-               for s in wordnet().synsets(word, pos="a"))
+    for sense in wordnet().synsets(word, pos="a"):
+        heads = {h.name() for h in sense.similar_tos()}
+        if sense.name() == NOURISHED or NOURISHED in heads:
+            return True
+        if FULL in heads and any(_first_kinds(w, "n", 1) for w in gloss_words(sense.name())):
+            return True
+    return False
 
 
 def _states_satiety(tokens: Sequence[Token], clause_of: Sequence[int]) -> bool:

@@ -90,6 +90,8 @@ def test_the_serving_skill_replaces_only_a_proposal_of_the_other_kind() -> None:
     ("We grew apples", set()),  # solid food, but no verb of consuming took it
     ("I'm full, thanks", {EAT, DRINK}),  # full.s.03, "filled to satisfaction with food or drink"
     ("We're replete", {EAT, DRINK}),
+    ("No more food, I'm stuffed", {EAT, DRINK}),  # stuffed.s.02, "crammed with food": a way of being full.a.01
+    ("The turkey is stuffed", set()),  # not the speaker
     ("I'm full of energy today", set()),  # full of something else
     ("The bus is full", set()),  # not the speaker
     ("I'm not full yet", set()),
