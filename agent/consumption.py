@@ -44,7 +44,7 @@ from typing import TYPE_CHECKING
 
 from htask.agent.bodily import bodily_synsets, is_drive, state_synsets
 from htask.agent.denial import NEGATORS, clauses, in_negation_scope
-from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, hypernym_closure
+from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, hypernym_closure, is_kind_of
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis, Token
@@ -302,8 +302,9 @@ def _states_satiety(tokens: Sequence[Token], clause_of: Sequence[int]) -> bool:
 
 
 SOLID_FOOD = "food.n.02"
-"""WordNet's "any solid substance (as opposed to liquid) that is used as a source of nourishment": the only food
-root of a pie, an apple, a roast or a granola bar, which are no kind of food.n.01 (a nutrient)."""
+"""WordNet's "any solid substance (as opposed to liquid) that is used as a source of nourishment", where the meat
+of fish and lamb is filed: the only food root of a pie, an apple, a roast or a granola bar, which are no kind of
+food.n.01 (a nutrient)."""
 
 
 def _had_kinds(noun: str) -> set[str]:
@@ -313,7 +314,7 @@ def _had_kinds(noun: str) -> set[str]:
     remark's subject it is as often grown, sold or cooked ("water the tomatoes", "a recipe for apple pie"),
     which no skill serves, so :func:`remark_kinds` does not read it."""
     kinds = _first_kinds(noun, "n", NOUN_DEPTH)
-    if not kinds and any(SOLID_FOOD in hypernym_closure(s) for s in first_senses(noun, "n", NOUN_DEPTH)):
+    if not kinds and is_kind_of(noun, "n", NOUN_DEPTH, SOLID_FOOD):
         kinds = {EAT}
     return kinds
 

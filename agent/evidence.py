@@ -59,8 +59,8 @@ from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
 from htask.agent.bodily import is_bodily, names_body_part, names_digestive_part, states_bodily
-from htask.agent.consumption import (consumed, describes_a_consumable, drives_towards_another_thing, remark_kinds,
-                                     skill_kind, word_kinds)
+from htask.agent.consumption import (SOLID_FOOD, consumed, describes_a_consumable, drives_towards_another_thing,
+                                     remark_kinds, skill_kind, word_kinds)
 from htask.agent.lack import fills_a_lack
 from htask.agent.remedy import remedies
 from htask.agent.senses import first_sense_file, first_senses, hypernym_closure, is_kind_of
@@ -299,8 +299,6 @@ ANIMAL = "animal.n.01"
 but no animals in WordNet's hierarchy)."""
 
 
-SOLID_FOOD = "food.n.02"
-"""WordNet's "any solid substance ... used as a source of nourishment", where the meat of fish and lamb is filed."""
 ANIMAL_FOOD_DEPTH = 2
 
 
