@@ -132,19 +132,25 @@ def skill_names(recipes: Mapping[str, SkillTree]) -> dict[str, tuple[frozenset[s
 @lru_cache(maxsize=16)
 def _skill_names(skills: tuple[tuple[str, tuple[str, ...]], ...]) -> dict[str, tuple[frozenset[str], frozenset[str]]]:
     from htask.ontology.objects import load_object_concepts
-    from htask.ontology.lexicon import wordnet
 
     concepts = load_object_concepts()
-    wn = wordnet()
     out: dict[str, tuple[frozenset[str], frozenset[str]]] = {}
     for skill, categories in skills:
         words = {skill} | set(categories)
         synsets = {concepts[c].synset for c in categories if c in concepts and concepts[c].synset}
-        own = wn.synsets(skill, pos="n")
+        own = product_synset(skill)
         if own:
-            synsets.add(own[0].name())
+            synsets.add(own)
         out[skill] = (frozenset(words), frozenset(s for s in synsets if s))
     return out
+
+
+@lru_cache(maxsize=64)
+def product_synset(skill: str) -> str | None:
+    """The first noun sense of the skill's id, what the skill makes (tea.n.01, sandwich.n.01); None when WordNet
+    lacks the id."""
+    senses = first_senses(skill, "n", 1)
+    return senses[0] if senses else None
 
 
 def named_skills(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> tuple[str, ...]:
@@ -163,14 +169,12 @@ def product_skills(understanding: Understanding, recipes: Mapping[str, SkillTree
 
     "Black coffee, two sugars" names coffee by its product and tea only by sugar, one of tea's objects: what is
     wanted is coffee, with sugar in it."""
-    from htask.ontology.lexicon import wordnet
-
     nouns = {w.text.lower(): w.lemma for w in understanding.analysis.words if w.pos == "n"}
     out: set[str] = set()
     for text, skill in _namings(understanding, recipes):
         lemma = nouns.get(text, text)
-        own = wordnet().synsets(skill, pos="n")[:1]
-        if lemma == skill or (own and own[0].name() in _noun_senses_closure(lemma)):
+        own = product_synset(skill)
+        if lemma == skill or own is not None and own in _noun_senses_closure(lemma):
             out.add(skill)
     return frozenset(out)
 
