@@ -45,6 +45,7 @@ from typing import TYPE_CHECKING
 from htask.agent.bodily import bodily_synsets, is_drive, state_synsets
 from htask.agent.denial import NEGATORS, clauses, in_negation_scope
 from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, hypernym_closure, is_kind_of
+from htask.agent.subject import SPEAKER_SUBJECTS
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis, Token
@@ -267,7 +268,6 @@ sense "filled to satisfaction with food or drink" are its satellites."""
 FULL = "full.a.01"
 """WordNet's "containing as much or as many as is possible or normal", whose satellite *stuffed* is "crammed with
 food"."""
-SPEAKERS = frozenset({"i", "we"})
 
 
 @lru_cache(maxsize=1024)
@@ -296,7 +296,7 @@ def _states_satiety(tokens: Sequence[Token], clause_of: Sequence[int]) -> bool:
             continue
         if i + 1 < len(tokens) and tokens[i + 1].text.lower() == "of" or in_negation_scope(tokens, i, clause_of):
             continue
-        if any(tokens[j].text.lower() in SPEAKERS and clause_of[j] == clause_of[i] for j in range(i)):
+        if any(tokens[j].text.lower() in SPEAKER_SUBJECTS and clause_of[j] == clause_of[i] for j in range(i)):
             return True
     return False
 

@@ -64,7 +64,7 @@ from htask.agent.consumption import (SOLID_FOOD, consumed, describes_a_consumabl
 from htask.agent.lack import fills_a_lack
 from htask.agent.remedy import remedies
 from htask.agent.senses import first_sense_file, first_senses, hypernym_closure, is_kind_of
-from htask.agent.subject import OTHER, THING, subject_of
+from htask.agent.subject import OTHER, SPEAKER_OBJECTS, THING, subject_of
 from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, desired_action,
                               opens_with_a_fragment, question_asks_for, remark_form)
 
@@ -320,8 +320,6 @@ OWN_CHANGE_FILES = frozenset({"verb.body", "verb.change"})
 OWN_STATE_FILES = OWN_CHANGE_FILES | {"verb.consumption"}
 """What a request may do to the speaker and still ask for the need itself: change their body or state, or feed
 them (WordNet's verbs of consumption: *feed*, *nourish*)."""
-
-SPEAKER_OBJECTS = frozenset({"me", "us"})
 
 
 VESSEL = "vessel.n.03"

@@ -23,6 +23,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
+from htask.agent.bodily import BODY_PART
 from htask.agent.senses import is_kind_of
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -35,13 +36,14 @@ NONE = "none"
 
 FINITE_TAGS = frozenset({"VBD", "VBP", "VBZ", "MD"})
 """Tags that mark a clause's finite verb; a base form (``VB``) is an imperative's or an infinitive's."""
-SPEAKER_PRONOUNS = frozenset({"i", "we", "me", "us"})
+SPEAKER_SUBJECTS = frozenset({"i", "we"})
+SPEAKER_OBJECTS = frozenset({"me", "us"})
+SPEAKER_PRONOUNS = SPEAKER_SUBJECTS | SPEAKER_OBJECTS
 OTHER_PRONOUNS = frozenset({"he", "she", "they", "him", "her", "them", "you", "everyone", "everybody", "someone",
                             "somebody", "nobody", "anyone", "anybody"})
 FIRST_POSSESSIVES = frozenset({"my", "our"})
 LIVING_ROOTS = ("person.n.01", "animal.n.01")
 """WordNet's people and animals: a subject that is one is someone else (a nurse, a toddler, the dog)."""
-BODY_PART = "body_part.n.01"
 SENSE_DEPTH = 1
 """A subject is read by its first sense: "hand" is a body part before it is a hired hand."""
 
