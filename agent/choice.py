@@ -23,6 +23,7 @@ from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 from htask.core.errors import UsageError
+from htask.agent.form import contrast_start
 from htask.ontology.pipeline import CONTEXT_WORD, ScoredPair, Understanding, perceive, shares
 from htask.ontology.properties import properties_of
 from htask.ontology.similarity import DEFAULT_MEASURE
@@ -105,7 +106,7 @@ def understand(
     """
     if uses is None:
         raise UsageError("understand() needs uses: skill_uses(recipes) of the recipes the robot knows")
-    perceived = perceive(utterance, scene, memory, measure=measure, scorer=scorer)
+    perceived = perceive(utterance, scene, memory, measure=measure, scorer=scorer, focus=contrast_start)
     pairs = [p for p in perceived.pairs if p.word == CONTEXT_WORD] or list(perceived.pairs)
     words = [w.lemma for w in perceived.analysis.words] + sorted(uses)
     return replace(perceived, choice=choose(pairs, uses), properties=properties_of(memory, words))

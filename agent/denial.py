@@ -16,7 +16,9 @@ negation denies only when its *scope* covers the remark's *head*:
   too strong", "... if it's no bother"), except an *and* / *or* between two
   words of one kind ("not to eat or drink");
 * the remark is denied when every head lies in a negation's scope ("I'm not
-  hungry, just tired" states tiredness) - a feeling only when a negated head
+  hungry, just tired" states tiredness); in a contrast, only the heads from its
+  point on count ("I don't want anything to eat, but I'm freezing": the
+  caller's ``since``, :func:`htask.agent.form.contrast_start`) - a feeling only when a negated head
   is a state of need, a drive or a bodily sensation ("I can't get warm" states
   the cold; "I'm not fussy" says nothing of a need);
 * a refusal is denied whatever its head: an opening *no* / *nope* / *nah* on
@@ -145,7 +147,7 @@ def in_negation_scope(tokens: Sequence[Token], index: int, clause_of: Sequence[i
 
 def denies(analysis: Analysis, kind: str, is_linking: Callable[[str], bool],
            is_desire: Callable[[str], bool], request_verb: int | None = None,
-           is_need_state: Callable[[str], bool] = lambda _: True) -> bool:
+           is_need_state: Callable[[str], bool] = lambda _: True, since: int = 0) -> bool:
     """Whether the remark, of form ``kind``, denies its own need (see the module docstring).
 
     A feeling is denied only when one of its negated heads is a state of need
@@ -158,7 +160,7 @@ def denies(analysis: Analysis, kind: str, is_linking: Callable[[str], bool],
         return True
     if kind not in DENIABLE:
         return False
-    found = heads(tokens, kind, is_linking, is_desire, request_verb)
+    found = [i for i in heads(tokens, kind, is_linking, is_desire, request_verb) if i >= since]
     if not found:
         return False
     clause_of = clauses(tokens)

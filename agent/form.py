@@ -20,7 +20,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
 from htask.agent.consumption import declines_to_consume
-from htask.agent.denial import NEGATORS, clauses, denies
+from htask.agent.denial import CLAUSE_PUNCTUATION, NEGATORS, clauses, denies
 from htask.ontology.analysis import MODALS
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -114,6 +114,9 @@ def _serves(words: Sequence[str]) -> bool:
 
 
 CONTRASTIVE = frozenset({"but", "yet"})
+RESTRICTIVE = frozenset({"just", "only"})
+"""Adverbs that, after a negation and then a comma, open what the speaker does mean: "I'm not peckish, just
+chilled", "Don't want anything to eat, just something hot to drink"."""
 EXCEPTIVE = frozenset({"nothing", "anything", "everything", "all", "none", "nobody", "anyone", "everyone"})
 """Words before which *but* means "except" ("nothing but crisps"), opening no contrast."""
 SUBJECT_TAGS = ("PRP", "NN", "EX")
@@ -121,8 +124,9 @@ SUBJECT_TAGS = ("PRP", "NN", "EX")
 
 
 def contrast_start(analysis: Analysis) -> int:
-    """The token index where the remark's point begins: after its last *but* (or *yet*) when the part after
-    it states a state - an adjective - or is a clause of its own, a subject and then a verb; 0 otherwise.
+    """The token index where the remark's point begins: after its last *but* (or *yet*, or a *just* / *only*
+    that follows a negation and a comma: :func:`_contrast_markers`) when the part after it states a state - an
+    adjective or a participle - or is a clause of its own, a subject and then a verb; 0 otherwise.
 
     "It's freezing outside but I'm warm in this coat" sets the cold up to
     deny it, and so do "I was starving this morning, but then I had a fry-up"
@@ -132,15 +136,29 @@ def contrast_start(analysis: Analysis) -> int:
     and so does the *but* of "nothing but crisps", which means "except".
     """
     tokens = analysis.tokens
-    at = max((i for i, t in enumerate(tokens) if t.text.lower() in CONTRASTIVE
-              and not (i > 0 and tokens[i - 1].text.lower() in EXCEPTIVE)), default=None)
+    at = max(_contrast_markers(tokens), default=None)
     if at is None:
         return 0
     rest = tokens[at + 1:]
-    states = any(t.tag.startswith("JJ") for t in rest)
+    states = any(t.tag.startswith("JJ") or t.tag == "VBN" for t in rest)  # "..., just famished": a state
     clause = any(t.tag.startswith(SUBJECT_TAGS) and any(u.tag.startswith(("VB", "MD")) for u in rest[k + 1:])
                  for k, t in enumerate(rest))
     return at + 1 if states or clause else 0
+
+
+def _contrast_markers(tokens: Sequence[Token]) -> list[int]:
+    """The indices of the words that may open a contrast: *but* or *yet* (not the *but* of "nothing but"), and
+    *just* or *only* right after a comma in a remark that has negated something before it.  A word that ends its
+    clause is an adverb ("Is it tea time yet?")."""
+    out = []
+    negated = False
+    for i, token in enumerate(tokens):
+        lower = token.text.lower()
+        if i + 1 < len(tokens) and tokens[i + 1].text not in CLAUSE_PUNCTUATION and lower in CONTRASTIVE and not (i > 0 and tokens[i - 1].text.lower() in EXCEPTIVE) or \
+                lower in RESTRICTIVE and negated and i > 0 and tokens[i - 1].text in CLAUSE_PUNCTUATION:
+            out.append(i)
+        negated = negated or lower in NEGATORS
+    return out
 
 
 def thanks_for(words: Sequence[str]) -> bool:
@@ -348,7 +366,7 @@ def remark_form(analysis: Analysis) -> Form:
     form, request_verb = _kind_of(analysis)
     past, first_person, conditional = grammar_of(analysis)
     denied = denies(analysis, form.kind, LINKING_FORMS.__contains__, _desire_test(analysis), request_verb,
-                    _is_need_state) or declines_to_consume(analysis)
+                    _is_need_state, since=contrast_start(analysis)) or declines_to_consume(analysis)
     return Form(form.kind, form.negated, form.verb, past, first_person, conditional, denied, speaks_of_future(analysis),
                 speaks_of_a_gone_time(analysis))
 

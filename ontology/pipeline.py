@@ -7,7 +7,7 @@ The skill choice (the paper's Algorithm 1) is the agent's:
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
@@ -99,6 +99,7 @@ def perceive(
     *,
     measure: str = DEFAULT_MEASURE,
     scorer: Scorer | None = None,
+    focus: Callable[[Analysis], int] | None = None,
 ) -> Understanding:
     """Analyse ``utterance`` and score its content words against ``scene``'s items (``choice`` is None).
 
@@ -107,6 +108,10 @@ def perceive(
     score is reported in ``terms``.  With ``ppr`` one more walk is seeded by
     all content words together (reported as the word ``(utterance)``), with
     its lifts, and each word's own walk gives its lifts (``word_lifts``).
+    ``focus(analysis)``, when given, is the token index where the remark's point
+    begins: only the content words from there on seed that walk ("I'm not
+    peckish at all, just chilled to the bone" is about the chill).  The grammar
+    of a point is the caller's; every word is still scored on its own.
     The choice is :func:`htask.agent.choice.understand`'s.
     """
     analysis = analyze(utterance)
@@ -152,11 +157,14 @@ def perceive(
     # each content word's terms share one word's mass, so a generic verb ("make")
     # cannot outvote the word that carries the need.  The set measures have no such
     # profile (context_walk gives None) and choose over the per-word pairs.
+    start = focus(analysis) if focus is not None else 0
+    seeding = [w for w, at in zip(analysis.words, analysis.word_positions()) if at is not None and at >= start] \
+        or list(analysis.words)
     seeds: dict[Any, float] = {}
-    for word in analysis.words:
+    for word in seeding:
         for text in word.terms:
             term = word_terms[text]
-            seeds[term] = seeds.get(term, 0.0) + 1.0 / (len(word.terms) * len(analysis.words))
+            seeds[term] = seeds.get(term, 0.0) + 1.0 / (len(word.terms) * len(seeding))
     walk = scorer.context_walk(seeds) if chosen_terms else None
     if walk is not None:
         row = scorer.scores(walk, item_terms)

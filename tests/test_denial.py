@@ -26,6 +26,21 @@ def test_a_negated_head_or_a_refusal_denies(text: str) -> None:
 
 
 @pytest.mark.parametrize("text", [
+    "I'm not chilly, just famished.",  # the point of the contrast is the hunger, which nothing negates
+    "Don't want anything to eat, just something hot to drink.",
+    "I don't want anything to eat, but I'm absolutely freezing.",
+])
+def test_a_negation_before_the_point_of_a_contrast_denies_nothing(text: str) -> None:
+    form = remark_form(analyze(text))
+    assert form.negated and not form.denied, form
+
+
+def test_a_negated_need_at_the_point_of_a_contrast_denies() -> None:
+    """"It's freezing outside but I'm not cold": the cold outside is set up, and the speaker's is denied."""
+    assert remark_form(analyze("It's freezing outside but I'm not cold")).denied
+
+
+@pytest.mark.parametrize("text", [
     "I just can't get warm",  # not warm: the opposite state, which may be the need itself
     "Any snack will do, I'm not fussy",  # a state that says nothing of a need
 ])

@@ -247,6 +247,18 @@ def test_a_clause_after_but_is_the_point_and_nothing_but_is_no_contrast() -> Non
     assert contrast_start(analyze("I'm starving, but please, whenever.")) == 0  # no subject, no state
 
 
+def test_just_after_a_negation_and_a_comma_opens_the_point() -> None:
+    """"I'm not peckish, just chilled to the bone": what the speaker is comes after the *just*; with no negation
+    before it ("I'm tired, just so you know") a *just* opens nothing, and "yet" ending a question is an adverb."""
+    from htask.agent.form import contrast_start
+
+    chilled = analyze("I'm not peckish at all, just chilled to the bone")
+    start = contrast_start(chilled)
+    assert start > 0 and chilled.tokens[start - 1].text == "just"
+    assert contrast_start(analyze("I'm so tired, just so you know, I was up all night.")) == 0
+    assert contrast_start(analyze("Is it tea time yet? I'm gasping.")) == 0
+
+
 def test_a_contrast_takes_its_tense_from_its_point() -> None:
     assert not remark_form(analyze("I had lunch already, but I'm dying for a cuppa.")).past
     assert remark_form(analyze("I was cold this morning, but then I had a hot bath.")).past
