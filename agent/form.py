@@ -154,8 +154,10 @@ def _contrast_markers(tokens: Sequence[Token]) -> list[int]:
     negated = False
     for i, token in enumerate(tokens):
         lower = token.text.lower()
-        if i + 1 < len(tokens) and tokens[i + 1].text not in CLAUSE_PUNCTUATION and lower in CONTRASTIVE and not (i > 0 and tokens[i - 1].text.lower() in EXCEPTIVE) or \
-                lower in RESTRICTIVE and negated and i > 0 and tokens[i - 1].text in CLAUSE_PUNCTUATION:
+        conjunction = lower in CONTRASTIVE and i + 1 < len(tokens) and tokens[i + 1].text not in CLAUSE_PUNCTUATION \
+            and not (i > 0 and tokens[i - 1].text.lower() in EXCEPTIVE)
+        restriction = lower in RESTRICTIVE and negated and i > 0 and tokens[i - 1].text in CLAUSE_PUNCTUATION
+        if conjunction or restriction:
             out.append(i)
         negated = negated or lower in NEGATORS
     return out
