@@ -49,6 +49,10 @@ COURTESY_AUXILIARIES = frozenset({"do", "would", "will"})
 COURTESY_GETS = frozenset({"get", "have", "find"})
 COURTESY_TIMES = frozenset({"chance", "moment", "minute", "sec", "second"})
 """The words of a courtesy clause: "if you don't mind", "when you get a chance", "when you have a moment"."""
+ORDER_VERBS = frozenset({"have", "take"})
+NOT_ORDERED = frozenset({"to", "had", "been", "got", "gone"})
+"""Words after "I'll have" that make it an obligation or a perfect ("I'll have to go", "I'll have had lunch"),
+not an order."""
 MAIN_DO = frozenset({"do", "does", "did"})
 MODAL_DESIRES = frozenset({"like", "love", "prefer", "use"})
 """Verbs that after a modal express a wish ("I'd like ...", "I could use ...")."""
@@ -432,7 +436,7 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     greeting (only formula words) > question (a question mark in any of its
     sentences, a wh-word or an inverted auxiliary first, unless "can/could/would
     you ..." makes it a request) > request (an imperative, *please*, "let us", "can you ...",
-    "can I have/get ...") > elliptical request (nouns with no verb and no
+    "can I have/get ...", an order: "I'll have a tea") > elliptical request (nouns with no verb and no
     adjective: "Robot, tea.") > desire (a verb of wanting) > feeling (an
     adjective after a linking verb, or in a remark with no verb at all) >
     narration.
@@ -460,6 +464,9 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         return Form("request", negated, _action(analysis, verbs, at)), at
     if asks_for_me:
         return Form("request", negated, words[2]), None
+    ordered = _orders(words)
+    if ordered is not None:
+        return Form("request", negated, ordered), None
     negative_imperative = _negative_imperative(analysis, verbs)
     if negative_imperative is not None:
         return Form("request", True, _action(analysis, verbs, negative_imperative)), negative_imperative
@@ -489,6 +496,16 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         # "Not hungry, thanks." and "So cold." leave out "I am": an adjective with no verb at all is a feeling too.
         return Form("feeling", negated), None
     return Form("narration", negated), None
+
+
+def _orders(words: Sequence[str]) -> str | None:
+    """The verb of an order in the future, as a cafe hears one: "I'll have a tea", "We'll take two of those",
+    "Go on then, I'll have one" - the speaker, *will* or *shall*, then *have* or *take* and what is ordered."""
+    for k in range(len(words) - 3):
+        if words[k] in ("i", "we") and words[k + 1] in ("will", "shall") and words[k + 2] in ORDER_VERBS \
+                and words[k + 3] not in NOT_ORDERED:
+            return words[k + 2]
+    return None
 
 
 OPENER_LIMIT = 3

@@ -539,7 +539,8 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
       or as an adjective with no noun after it, is the noun phrase's head
       noun when WordNet knows it as a noun ("a break", "the remote"); so is a
       word tagged as a present verb after a determiner and adjectives, with a
-      verb after it ("the polar bears were starving").
+      verb or a preposition after it ("the polar bears were starving", "the
+      polar bears on that documentary").
     """
     out = list(tokens)
     for i, token in enumerate(out):
@@ -607,7 +608,7 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
             out[i] = Token(token.text, "NN")  # "a break", "the call": a determiner opens a noun phrase
             continue
         if token.tag in ("VBZ", "VBP") and _opens_with_adjectives(out, i) and nxt is not None and \
-                nxt.tag.startswith(("VB", "MD")) and morph.has(lower, "n"):
+                nxt.tag.startswith(("VB", "MD", "IN")) and morph.has(lower, "n"):
             out[i] = Token(token.text, "NNS" if lower.endswith("s") else "NN")  # "the polar bears were": the head
             continue
         if i > 0 and out[i - 1].tag in ("DT", "PRP$") and token.tag.startswith("JJ") and morph.has(lower, "n") and \

@@ -107,6 +107,7 @@ def test_past_participle_after_a_linking_verb_is_the_wordnet_adjective() -> None
 def test_the_head_of_a_noun_phrase_is_a_noun() -> None:
     assert pos_of("I need a break")["break"] == "n"
     assert pos_of("The polar bears were starving")["bears"] == "n"  # after adjectives, before a verb
+    assert pos_of("The polar bears on the ice were starving")["bears"] == "n"  # or before a preposition
     assert pos_of("The old man runs fast")["runs"] == "v"  # the phrase already has its head
 
 

@@ -30,6 +30,21 @@ def test_forms(text: str, kind: str) -> None:
 
 
 @pytest.mark.parametrize("text,verb", [
+    ("I'll have the soup.", "have"),
+    ("Right, we'll take two lemonades", "take"),
+    ("If you're pouring, I'll have one too.", "have"),
+])
+def test_an_order_in_the_future_is_a_request(text: str, verb: str) -> None:
+    form = remark_form(analyze(text))
+    assert (form.kind, form.verb) == ("request", verb)
+
+
+@pytest.mark.parametrize("text", ["I'll have to leave at noon", "We'll have gone by then"])
+def test_an_obligation_or_a_perfect_is_no_order(text: str) -> None:
+    assert remark_form(analyze(text)).kind != "request"
+
+
+@pytest.mark.parametrize("text,verb", [
     ("Waiter, fetch the menu.", "fetch"),  # a verbless address before a comma opens no clause
     ("Just open the window.", "open"),  # an adverb before the verb
     ("Kindly repaint the shed.", "repaint"),
