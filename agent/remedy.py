@@ -9,7 +9,8 @@ adjective's own WordNet gloss (*frozen* is "affected by freezing or by long
 and severe cold"); a skill's are what
 ConceptNet says its id's concept is like.  Each property word is read as its
 first WordNet adjective sense, a satellite by its head (*icy* -> *cold*), and
-the remark's heads are opposed by WordNet's antonymy.  A noun for a time
+the remark's heads are opposed by WordNet's antonymy; a negated adjective is read as its opposites
+(:func:`_lacked`: "I can't get warm" speaks of the cold).  A noun for a time
 (its first sense a kind of ``time.n.05``, ``time_period.n.01`` or
 ``time_unit.n.01``: *today*, *morning*, *week*) dates the remark and is not
 what it is about, so its properties are not read (ConceptNet 4 holds "today
@@ -29,6 +30,7 @@ from typing import TYPE_CHECKING
 
 from htask.agent.bodily import is_bodily, is_drive
 from htask.agent.consumption import describes_a_consumable
+from htask.agent.denial import clauses, in_negation_scope
 from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, is_kind_of, similar_senses
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -103,11 +105,25 @@ def remedies(understanding: Understanding, skill: str | None, since: int = 0) ->
     if not wanted:
         return False
     analysis = understanding.analysis
-    said = {w for word, at in zip(analysis.words, analysis.word_positions())
+    clause_of = clauses(analysis.tokens)
+    read = [(word, at) for word, at in zip(analysis.words, analysis.word_positions())
             if (at is None or at >= since)
-            and not _names_a_time(word.lemma, word.pos) and not describes_a_consumable(analysis, word.pos, at)
+            and not _names_a_time(word.lemma, word.pos) and not describes_a_consumable(analysis, word.pos, at)]
+    negated = [word for word, at in read
+               if word.pos == "a" and at is not None and in_negation_scope(analysis.tokens, at, clause_of)]
+    said = {w for word, _ in read if word not in negated
             for w in (word.lemma, *understanding.properties.get(word.lemma, ()), *_gloss_words(word.lemma, word.pos))}
-    return any(adjective_heads(w) & wanted for w in said & candidates)
+    return any(adjective_heads(w) & wanted for w in said & candidates) or \
+        any(_lacked(h) & wanted for word in negated for h in adjective_heads(word.lemma))
+
+
+@lru_cache(maxsize=1024)
+def _lacked(head: str) -> frozenset[str]:
+    """What a negated adjective says the speaker is instead: its antonyms, and those of the adjectives WordNet
+    sees with it ("I can't get warm": warm.a.01 is opposed to cool, and seen with hot, opposed to cold)."""
+    from htask.ontology.lexicon import wordnet
+
+    return opposites(head) | frozenset(o for also in wordnet().synset(head).also_sees() for o in opposites(also.name()))
 
 
 def feels_a_sensation(analysis: Analysis) -> bool:

@@ -400,6 +400,9 @@ class SynsetView:
     def similar_tos(self) -> list[SynsetView]:
         return self._related("similar_to")
 
+    def also_sees(self) -> list[SynsetView]:
+        return self._related("also_see")
+
     def part_holonyms(self) -> list[SynsetView]:
         return self._related("part_holonym")
 

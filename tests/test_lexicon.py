@@ -58,6 +58,7 @@ def test_senses_derivations_and_hypernyms_equal_the_reader(pair) -> None:  # noq
                 assert lexicon.lemma_names(sense.synset) == sorted(l.name() for l in synset.lemmas())
                 view = WordNetView(lexicon).synset(sense.synset)
                 assert sorted(s.name() for s in view.similar_tos()) == sorted(s.name() for s in synset.similar_tos())
+                assert sorted(s.name() for s in view.also_sees()) == sorted(s.name() for s in synset.also_sees())
                 assert view.definition() == synset.definition()
                 assert view.lexname() == synset.lexname()
                 assert sorted(s.name() for s in view.part_holonyms()) == sorted(s.name() for s in synset.part_holonyms())

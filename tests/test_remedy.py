@@ -64,6 +64,16 @@ def test_tea_remedies_being_frozen_through_the_adjectives_gloss(request) -> None
 
 
 @pytest.mark.slow
+def test_a_negated_state_is_read_as_its_opposite(request) -> None:
+    """"I can't get warm": not warm is cool (warm's antonym) or cold (the antonym of hot, which WordNet sees with
+    warm), and tea is hot; "It's not cold in here" speaks of no cold that tea would remedy."""
+    memory = open_memory(store_location(request, "conceptnet"))
+    uses, scene = skill_uses(load_builtin_recipes()), resolve_scene("table-1")
+    assert remedies(understand("I just can't get warm", scene, memory, uses=uses), "tea")
+    assert not remedies(understand("It's not cold in here", scene, memory, uses=uses), "tea")
+
+
+@pytest.mark.slow
 def test_an_adjective_before_a_food_or_drink_describes_it_not_the_speaker(request) -> None:
     memory = open_memory(store_location(request, "conceptnet"))
     uses, scene = skill_uses(load_builtin_recipes()), resolve_scene("table-1")
