@@ -92,6 +92,19 @@ def is_desire_verb(lemma: str, depth: int | None = DESIRE_SENSE_DEPTH) -> bool:
     return False
 
 
+REQUESTING = "request.v.01"
+"""WordNet's "express the need or desire for; ask for": a verb whose first sense is it or falls under it (order,
+request, beg, demand) asks to be given what follows ("Can I order a sandwich?", "Might I request a tea?")."""
+
+
+@lru_cache(maxsize=4096)
+def is_requesting_verb(lemma: str) -> bool:
+    """Whether the verb's first WordNet sense is, or falls under, :data:`REQUESTING`."""
+    from htask.agent.senses import is_kind_of
+
+    return is_kind_of(lemma, "v", 1, REQUESTING)
+
+
 AVAILABILITY_WORDS = frozenset({"any", "some", "there", "chance", "possible", "about"})
 """Words by which a question asks for a thing rather than about it: "Is there any ...?", "Any chance of ...?",
 "Would it be possible to ...?", "How about ...?"."""
@@ -102,12 +115,14 @@ def question_asks_for(analysis: Analysis, listed: set[str]) -> bool:
     about it ("Is this cheese cheddar?", "How many calories are in a sandwich?").
 
     It asks when it speaks of availability (:data:`AVAILABILITY_WORDS`) or uses a verb that a skill answers
-    to (``listed``: the recipes' verbs - have, get, make ...) or a verb of wanting ("Fancy a cuppa?").
+    to (``listed``: the recipes' verbs - have, get, make ...), a verb of wanting ("Fancy a cuppa?") or one of
+    requesting ("Can I order a sandwich?": :func:`is_requesting_verb`).
     """
     words = _words(analysis)
     if any(w in AVAILABILITY_WORDS or w in listed for w in words) or _serves(words):
         return True
-    return bool(wants_for(analysis)) or any(w.pos == "v" and (w.lemma in listed or is_desire_verb(w.lemma))
+    return bool(wants_for(analysis)) or any(w.pos == "v" and (w.lemma in listed or is_desire_verb(w.lemma)
+                                                              or is_requesting_verb(w.lemma))
                                             for w in analysis.words)
 
 
@@ -240,6 +255,9 @@ INVERTED_SUBJECTS = frozenset({"i", "you", "we", "they", "he", "she", "it"})
 
 APPRAISING = frozenset({"sound", "sounds"})
 """The linking verb of a present appraisal ("Tea sounds good"): said of a thing, it welcomes it."""
+WISHING_INTERJECTIONS = frozenset({"oh", "o"})
+SUFFICING_AFTER = frozenset({"me", "us", "fine", "nicely", "lovely", "just"})
+"""Words that may follow "... will do" when it says a thing suffices: "a tea would do me fine"."""
 
 
 FRAGMENT_OPENERS = frozenset({"a", "an", "one", "some", "another", "more"})
@@ -265,14 +283,33 @@ def opens_with_a_fragment(analysis: Analysis) -> bool:
 
 def appraises(analysis: Analysis) -> bool:
     """Whether the remark's first finite verb is an appraising *sound* with an adjective after it ("A hot drink
-    sounds perfect right now"): it welcomes what it names, as "A sandwich would be great" wishes for it."""
+    sounds perfect right now"): it welcomes what it names, as "A sandwich would be great" wishes for it; or
+    whether it says that a thing will do (:func:`suffices`)."""
     tokens = analysis.tokens
+    if suffices(tokens):
+        return True
     for i, token in enumerate(tokens):
         if token.tag in FINITE_TAGS:
             if token.text.lower() not in APPRAISING:
                 return False
             rest = [t for t in tokens[i + 1:] if not t.tag.startswith("RB")]
             return bool(rest) and rest[0].tag.startswith("JJ")
+    return False
+
+
+def suffices(tokens: Sequence[Token]) -> bool:
+    """Whether a noun phrase *will do* or *would do*, with nothing done after it: "any tea will do", "a tea would
+    do me fine" accept what they name; "We'll do it then" (a pronoun, an object) does something else."""
+    for k in range(1, len(tokens) - 1):
+        if tokens[k].text.lower() not in ("will", "would") or tokens[k + 1].text.lower() != "do":
+            continue
+        after = tokens[k + 2] if k + 2 < len(tokens) else None
+        j = k - 1
+        while j > 0 and tokens[j].tag.startswith(("RB", "JJ")):
+            j -= 1
+        if tokens[j].tag.startswith("NN") and (after is None or after.text in CLAUSE_PUNCTUATION
+                                               or after.text.lower() in SUFFICING_AFTER):
+            return True
     return False
 
 
@@ -436,8 +473,8 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     greeting (only formula words) > question (a question mark in any of its
     sentences, a wh-word or an inverted auxiliary first, unless "can/could/would
     you ..." makes it a request) > request (an imperative, *please*, "let us", "can you ...",
-    "can I have/get ...", an order: "I'll have a tea") > elliptical request (nouns with no verb and no
-    adjective: "Robot, tea.") > desire (a verb of wanting) > feeling (an
+    "can I have/get ...", an order: "I'll have a tea") > a wish ("Oh for a cuppa": desire) > elliptical
+    request (nouns with no verb and no adjective: "Robot, tea.") > desire (a verb of wanting) > feeling (an
     adjective after a linking verb, or in a remark with no verb at all) >
     narration.
     """
@@ -485,6 +522,8 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         # in the drizzle" narrates ("Did the dog eat?" asks).  A question mark counts in any sentence of the
         # remark: "Any tea going? I'm gasping." asks first and explains after.
         return Form("question", negated), None
+    if len(words) > 2 and words[0] in WISHING_INTERJECTIONS and words[1] == "for":
+        return Form("desire", negated), None  # "Oh for a steaming cup of something": a wish for what follows
     verbless = not any(t.tag.startswith(("VB", "MD")) for i, t in enumerate(tokens) if i not in courtesy)
     if verbless and not any(t.tag.startswith("JJ") for t in tokens) and any(t.tag.startswith("NN") for t in tokens):
         # "Robot, tea." and "One tea, two sugars." name what they ask for and leave out the rest: an elliptical request.

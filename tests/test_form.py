@@ -21,6 +21,7 @@ from htask.ontology.analysis import analyze
     ("She wants a puppy", "desire"),
     ("My feet are sore", "feeling"),
     ("Very sleepy today", "feeling"),  # no verb: "I am" left out
+    ("Oh for a slice of melon", "desire"),  # an interjection and *for* wish
     ("The bus left at noon", "narration"),
     ("Waiter, two lemonades.", "request"),  # elliptical: nouns alone, no verb, no adjective
     ("juice plz", "request"),  # a written shorthand of please
@@ -143,6 +144,8 @@ def test_the_verb_a_request_asks_for(text: str, verb: str | None) -> None:
     ("How many calories are in a biscuit?", False),
     ("Do you do porridge?", True),  # a main-verb *do* after "do you": served, as a cafe is asked
     ("Do you remember the porridge?", False),
+    ("Can I order the porridge?", True),  # a verb of requesting (WordNet's request.v.01)
+    ("Might I request a biscuit?", True),
 ])
 def test_a_question_asks_for_a_thing_or_about_it(text: str, asks: bool) -> None:
     from htask.agent.form import question_asks_for
@@ -173,6 +176,10 @@ def test_the_future_is_read_from_closed_class_words(text: str, future: bool) -> 
     ("A walk sounds really nice right now", True),
     ("That sounds like thunder", False),  # no adjective: a comparison
     ("The radio was loud", False),  # no appraising verb
+    ("Any lemonade will do", True),  # a thing that suffices
+    ("A biscuit would do me fine", True),
+    ("We'll do it later", False),  # a pronoun, and something done
+    ("The plumber will do the kitchen", False),
 ])
 def test_an_appraisal_welcomes_what_it_names(text: str, appraises_it: bool) -> None:
     assert appraises(analyze(text)) is appraises_it
