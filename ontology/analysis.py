@@ -499,9 +499,11 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
       subject pronoun, a participle (or an *-ed* form tagged otherwise) is the
       simple past, since no auxiliary came before it ("they used ...", "we
       baked ...");
-    * a sentence-initial word (after *please*) followed by a determiner or a
-      pronoun is an imperative verb when WordNet knows it as one ("Water the
-      plants", "Brew me a cup");
+    * a sentence-initial word (after *please*) followed by a determiner, a
+      pronoun or - unless tagged as a noun, which a participle may follow as
+      its subject ("stomach growling") - a gerund is an imperative verb when
+      WordNet knows it as one ("Water the plants", "Brew me a cup", "Fancy
+      making me a brew?");
     * after an object pronoun and *to*, a word WordNet knows as a verb (or
       after *to*, one it knows only as a verb), followed by a determiner, a
       pronoun or the end of the clause, is an infinitive ("I want you to wash
@@ -538,9 +540,9 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     * a word right after a determiner or possessive that is tagged as a verb,
       or as an adjective with no noun after it, is the noun phrase's head
       noun when WordNet knows it as a noun ("a break", "the remote"); so is a
-      word tagged as a present verb after a determiner and adjectives, with a
-      verb or a preposition after it ("the polar bears were starving", "the
-      polar bears on that documentary").
+      word tagged as a base verb after a determiner and adjectives ("a proper
+      bite"), or as a present verb there with a verb or a preposition after it
+      ("the polar bears were starving", "the polar bears on that documentary").
     """
     out = list(tokens)
     for i, token in enumerate(out):
@@ -569,8 +571,8 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
         sentence_start = j < 0 or out[j].tag in (".", ":") or before == "please"
         nxt = out[i + 1] if i + 1 < len(out) else None
         if sentence_start and nxt is not None and not token.tag.startswith(("VB", "MD")) and \
-                (nxt.tag in ("DT", "PRP", "PRP$") or nxt.text.lower() in ("me", "us", "some", "the", "my", "a")) \
-                and morph.has(lower, "v"):
+                (nxt.tag in ("DT", "PRP", "PRP$") or nxt.text.lower() in ("me", "us", "some", "the", "my", "a")
+                 or nxt.tag == "VBG" and not token.tag.startswith("NN")) and morph.has(lower, "v"):
             out[i] = Token(token.text, "VB")
             continue
         if sentence_start and token.tag == "VBN" and morph.is_adjective(lower) and \
@@ -606,6 +608,9 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
             continue
         if i > 0 and out[i - 1].tag in ("DT", "PRP$") and token.tag.startswith("VB") and morph.has(lower, "n"):
             out[i] = Token(token.text, "NN")  # "a break", "the call": a determiner opens a noun phrase
+            continue
+        if token.tag in ("VB", "VBP") and _opens_with_adjectives(out, i) and morph.has(lower, "n"):
+            out[i] = Token(token.text, "NN")  # "a proper bite", "a nice brew": the phrase's head, not a verb
             continue
         if token.tag in ("VBZ", "VBP") and _opens_with_adjectives(out, i) and nxt is not None and \
                 nxt.tag.startswith(("VB", "MD", "IN")) and morph.has(lower, "n"):

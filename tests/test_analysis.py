@@ -108,6 +108,7 @@ def test_the_head_of_a_noun_phrase_is_a_noun() -> None:
     assert pos_of("I need a break")["break"] == "n"
     assert pos_of("The polar bears were starving")["bears"] == "n"  # after adjectives, before a verb
     assert pos_of("The polar bears on the ice were starving")["bears"] == "n"  # or before a preposition
+    assert pos_of("I need a proper bite before work")["bite"] == "n"  # a base-verb tag after adjectives
     assert pos_of("The old man runs fast")["runs"] == "v"  # the phrase already has its head
 
 
@@ -265,3 +266,10 @@ def test_clitic_d_before_a_participle_is_had() -> None:
     assert words("we'd eaten")[:2] == ["we", "had"]
     assert words("I'd love a tea")[:2] == ["I", "would"]  # a base verb after it: the conditional
     assert words("I'd put the kettle on")[:2] == ["I", "would"]  # put is base and participle alike: would
+
+
+def test_a_sentence_initial_verb_before_a_gerund_is_an_imperative_but_a_noun_is_its_subject() -> None:
+    """"Fancy making me a brew?" opens with the verb of wanting; in "stomach growling like mad" the noun is the
+    participle's subject, as in a clause with *is* left out."""
+    assert pos_of("Fancy making me a brew?")["fancy"] == "v"
+    assert pos_of("stomach growling like mad")["stomach"] == "n"
