@@ -53,7 +53,7 @@ WORD_COORDINATORS = frozenset({"and", "or", "nor"})
 """Conjunctions that may join two words of one clause ("not to eat or drink") instead of two clauses."""
 
 
-def _joins_words(tokens: Sequence[Token], i: int) -> bool:
+def joins_words(tokens: Sequence[Token], i: int) -> bool:
     """Whether the coordinator at ``i`` joins two words of one kind (verb or verb, noun and noun, adjective and
     adjective): "I'm not to eat or drink anything" keeps *drink* under the *not*; "I'm not hungry and I'm
     cold" opens a clause, for a subject follows the *and*."""
@@ -65,12 +65,12 @@ def _joins_words(tokens: Sequence[Token], i: int) -> bool:
 
 def clauses(tokens: Sequence[Token]) -> list[int]:
     """Each token's clause number: a clause ends at punctuation and before a conjunction (unless it joins two
-    words of one kind: :func:`_joins_words`)."""
+    words of one kind: :func:`joins_words`)."""
     out: list[int] = []
     clause = 0
     for i, token in enumerate(tokens):
         lower = token.text.lower()
-        if lower in CLAUSE_CONJUNCTIONS and not _joins_words(tokens, i):
+        if lower in CLAUSE_CONJUNCTIONS and not joins_words(tokens, i):
             clause += 1
         out.append(clause)
         if token.tag in CLAUSE_PUNCTUATION or lower in CLAUSE_PUNCTUATION:

@@ -47,7 +47,13 @@ One :class:`Evidence` per understood remark on one table:
 * ``subject_other``, ``subject_thing``: the first clause's subject (from a
   contrast's point) is someone else or a thing (:mod:`htask.agent.subject`:
   "Gran is freezing", "The cold store is freezing"), where the speaker, a
-  part of the speaker's body, a dummy *it* or a left-out subject is neither.
+  part of the speaker's body, a dummy *it* or a left-out subject is neither;
+* ``span``: the remark speaks of a stretch of time reaching now ("since six",
+  "all morning": :func:`htask.agent.form.speaks_of_a_span`), how a narration
+  says how long the speaker has gone without or been out in the cold;
+* the remark's shape (:mod:`htask.agent.shape`): its clauses, whether *and*
+  joins two of them, its length in words, and whether an indefinite pronoun
+  is described where no noun names the thing ("something hot to drink").
 """
 
 from __future__ import annotations
@@ -63,6 +69,7 @@ from htask.agent.consumption import (SOLID_FOOD, consumed, describes_a_consumabl
                                      remark_kinds, skill_kind, word_kinds)
 from htask.agent.lack import fills_a_lack
 from htask.agent.remedy import remedies
+from htask.agent.shape import SHAPE_FEATURES, shape_values
 from htask.agent.senses import first_sense_file, first_senses, hypernym_closure, is_kind_of
 from htask.agent.subject import OTHER, SPEAKER_OBJECTS, THING, subject_of
 from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, desired_action,
@@ -78,7 +85,8 @@ FEATURES = ("bias", "lift", "lead", "known", "names_proposed", "asks_for_named",
     f"form_{f}" for f in FORMS if f != "narration") + ("past", "first_person", "conditional", "word_lift",
                                                              "bodily_state", "serves_kind", "consumed", "body_part", "future", "remedies",
                                                              "names_animal", "gone", "fills_lack",
-                                                             "digestive_part", "subject_other", "subject_thing")
+                                                             "digestive_part", "subject_other", "subject_thing",
+                                                             "span") + SHAPE_FEATURES
 """The model's inputs, in order (narration is the form the others are measured against)."""
 ASKING_FORMS = frozenset({"request", "desire"})
 """Forms that ask for what they name ("Tea, please", "I'd like a sandwich"), with the conditional mood of wishing
@@ -476,5 +484,6 @@ def gather(understanding: Understanding, recipes: Mapping[str, SkillTree], thres
                float(fills_a_lack(understanding.analysis, proposed)),
                float(names_digestive_part(understanding.analysis))]
     subject = subject_of(understanding.analysis, point)
-    values += [float(subject == OTHER), float(subject == THING)]
+    values += [float(subject == OTHER), float(subject == THING), float(form.span),
+               *shape_values(understanding.analysis)]
     return Evidence(proposed, form, lift, word_lift, lead, known, named, other_action, tuple(values))

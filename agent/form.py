@@ -71,11 +71,12 @@ class Form:
     denied: bool = False  # the negation covers the feeling, the want or the request itself (htask.agent.denial)
     future: bool = False  # the remark speaks of a time to come ("we're going out for dinner tonight")
     gone: bool = False  # the remark dates what it says before today ("last winter", "years ago")
+    span: bool = False  # the remark speaks of a stretch of time reaching now ("since six", "all morning")
 
     def to_json(self) -> dict[str, Any]:
         return {"kind": self.kind, "negated": self.negated, "verb": self.verb, "past": self.past,
                 "first_person": self.first_person, "conditional": self.conditional, "denied": self.denied,
-                "future": self.future, "gone": self.gone}
+                "future": self.future, "gone": self.gone, "span": self.span}
 
 
 @lru_cache(maxsize=4096)
@@ -366,6 +367,36 @@ def speaks_of_a_gone_time(analysis: Analysis) -> bool:
     return False
 
 
+SPAN_OPENERS = frozenset({"all", "whole", "entire", "for", "several", "few", "many"})
+"""Words before a period or a unit of time that make it a stretch: "all morning", "for hours", "the whole day"."""
+TIME_STRETCHES = ("time_period.n.01", "time_unit.n.01")
+
+
+def speaks_of_a_span(analysis: Analysis) -> bool:
+    """Whether the remark speaks of a stretch of time that reaches now: *since* ("nothing since breakfast"), or
+    a period or unit of time (WordNet's :data:`TIME_STRETCHES`) after :data:`SPAN_OPENERS` or a number ("six
+    hours on the deck", "all morning in the rain"; "in ten minutes" is a time to come).
+
+    How long the speaker has gone without, or been out in the cold, is how a narration implies a need
+    ("I've been scraping ice off the windscreen for an hour"); what it says is the model's to weigh.
+    """
+    from htask.agent.senses import is_kind_of
+
+    tokens = analysis.tokens
+    words = [t.text.lower() for t in tokens]
+    if "since" in words:
+        return True
+    for i, word in enumerate(words):
+        if not any(is_kind_of(_singular(word), "n", 1, root) for root in TIME_STRETCHES) or \
+                not tokens[i].tag.startswith("NN"):
+            continue
+        before = words[max(0, i - 2):i]
+        number = next((k for k in range(max(0, i - 2), i) if tokens[k].tag == "CD"), None)
+        if any(w in SPAN_OPENERS for w in before) or number is not None and (number == 0 or words[number - 1] != "in"):
+            return True
+    return False
+
+
 def _singular(word: str) -> str:
     """The singular of a plural noun ("years" -> year), as the front end reads it."""
     from htask.ontology.analysis import Morphology
@@ -411,7 +442,7 @@ def remark_form(analysis: Analysis) -> Form:
     denied = denies(analysis, form.kind, LINKING_FORMS.__contains__, _desire_test(analysis), request_verb,
                     _is_need_state, since=contrast_start(analysis)) or declines_to_consume(analysis)
     return Form(form.kind, form.negated, form.verb, past, first_person, conditional, denied, speaks_of_future(analysis),
-                speaks_of_a_gone_time(analysis))
+                speaks_of_a_gone_time(analysis), speaks_of_a_span(analysis))
 
 
 def _is_need_state(word: str) -> bool:

@@ -322,3 +322,15 @@ def test_a_desire_to_buy_or_sell_wants_a_trade(text: str, trade: bool) -> None:
 ])
 def test_a_verbless_indefinite_noun_phrase_opening_the_remark_is_a_fragment(text: str, fragment: bool) -> None:
     assert opens_with_a_fragment(analyze(text)) is fragment
+
+
+@pytest.mark.parametrize("text,span", [
+    ("Nothing to eat since breakfast", True),
+    ("I've been out in the snow all morning", True),
+    ("Six hours on the deck in the rain", True),
+    ("I waited forty minutes at the bus stop", True),
+    ("I'll be there in ten minutes", False),  # a time to come
+    ("The morning was lovely", False),  # a period, but no stretch of it
+])
+def test_a_stretch_of_time_reaching_now(text: str, span: bool) -> None:
+    assert remark_form(analyze(text)).span is span
