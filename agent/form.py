@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Any
 
 from htask.agent.consumption import declines_to_consume
 from htask.agent.denial import CLAUSE_PUNCTUATION, NEGATORS, clauses, denies
+from htask.agent.subject import SPEAKER_SUBJECTS
 from htask.ontology.analysis import MODALS
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -143,6 +144,7 @@ SUBJECT_TAGS = ("PRP", "NN", "EX")
 """Tags of words that can be a clause's subject (a pronoun, a noun, existential *there*)."""
 
 
+@lru_cache(maxsize=64)  # the walk's focus, the tense, the denial and the evidence each ask, once per remark
 def contrast_start(analysis: Analysis) -> int:
     """The token index where the remark's point begins: after its last *but* (or *yet*, or a *just* / *only*
     that follows a negation and a comma: :func:`_contrast_markers`) when the part after it states a state - an
@@ -572,7 +574,7 @@ def _orders(words: Sequence[str]) -> str | None:
     """The verb of an order in the future, as a cafe hears one: "I'll have a tea", "We'll take two of those",
     "Go on then, I'll have one" - the speaker, *will* or *shall*, then *have* or *take* and what is ordered."""
     for k in range(len(words) - 3):
-        if words[k] in ("i", "we") and words[k + 1] in ("will", "shall") and words[k + 2] in ORDER_VERBS \
+        if words[k] in SPEAKER_SUBJECTS and words[k + 1] in ("will", "shall") and words[k + 2] in ORDER_VERBS \
                 and words[k + 3] not in NOT_ORDERED:
             return words[k + 2]
     return None
