@@ -1,5 +1,5 @@
-"""The remark's shape: how many clauses it has, whether *and* joins them, how long it is, and whether it
-describes a thing it names by no noun.
+"""The remark's shape: how many clauses it has, whether *and* joins them, how long it is, whether it
+describes a thing it names by no noun, and whether it says what came before ("after my run").
 
 People who need something often say how they came to need it before saying what they feel ("I've been out
 on the scaffold since six and my hands have gone numb"); a remark that asks for nothing is more often one
@@ -18,7 +18,7 @@ from htask.ontology.analysis import INDEFINITE_PRONOUNS
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis
 
-SHAPE_FEATURES = ("clauses", "coordinated", "described_thing", "length")
+SHAPE_FEATURES = ("clauses", "coordinated", "described_thing", "length", "after_event")
 """The evidence's names for :func:`shape_values`, in order."""
 MAX_CLAUSES = 4
 """Clauses counted up to this many, scaled to 0..1: past four, one more says little."""
@@ -53,7 +53,15 @@ def word_count(analysis: Analysis) -> int:
     return sum(any(c.isalpha() for c in t.text) for t in analysis.tokens)
 
 
-def shape_values(analysis: Analysis) -> tuple[float, float, float, float]:
+def follows_an_event(analysis: Analysis) -> bool:
+    """Whether *after* opens a phrase of its own: "after my run", "after shouting bids all day"."""
+    tokens = analysis.tokens
+    return any(t.text.lower() == "after" and i + 1 < len(tokens)
+               and tokens[i + 1].tag.startswith(("NN", "VBG", "DT", "PRP$", "CD", "JJ")) for i, t in enumerate(tokens))
+
+
+def shape_values(analysis: Analysis) -> tuple[float, ...]:
     """The values of :data:`SHAPE_FEATURES` for one remark."""
     return (min(clause_count(analysis), MAX_CLAUSES) / MAX_CLAUSES, float(coordinates_clauses(analysis)),
-            float(describes_a_thing(analysis)), min(word_count(analysis), MAX_WORDS) / MAX_WORDS)
+            float(describes_a_thing(analysis)), min(word_count(analysis), MAX_WORDS) / MAX_WORDS,
+            float(follows_an_event(analysis)))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from htask.agent.shape import (MAX_CLAUSES, MAX_WORDS, SHAPE_FEATURES, clause_count, coordinates_clauses,
-                               describes_a_thing, shape_values, word_count)
+                               describes_a_thing, follows_an_event, shape_values, word_count)
 from htask.ontology.analysis import analyze
 
 
@@ -40,6 +40,17 @@ def test_an_indefinite_pronoun_described_after_it(text: str, described: bool) ->
 def test_values_are_scaled_and_capped_in_the_features_order() -> None:
     long = analyze(" and ".join(["I walked for a mile"] * 10))
     assert word_count(long) > MAX_WORDS and clause_count(long) > MAX_CLAUSES
-    assert shape_values(long) == (1.0, 1.0, 0.0, 1.0)
+    assert shape_values(long) == (1.0, 1.0, 0.0, 1.0, 0.0)
     assert len(shape_values(analyze("Tea, please"))) == len(SHAPE_FEATURES)
     assert shape_values(analyze("Tea, please"))[3] == pytest.approx(2 / MAX_WORDS)
+
+
+@pytest.mark.parametrize("text,after", [
+    ("I'm starving after my run", True),
+    ("Parched after shouting bids all day", True),
+    ("After the match we went home", True),
+    ("I'll look after it", False),  # a particle at the end of its phrase
+    ("He came after", False),
+])
+def test_after_opening_a_phrase_tells_what_came_before(text: str, after: bool) -> None:
+    assert follows_an_event(analyze(text)) is after
