@@ -158,7 +158,7 @@ def perceive(
     # cannot outvote the word that carries the need.  The set measures have no such
     # profile (context_walk gives None) and choose over the per-word pairs.
     start = focus(analysis) if focus is not None else 0
-    seeding = [w for w, at in zip(analysis.words, analysis.word_positions()) if at is not None and at >= start] \
+    seeding = [w for w, at in zip(analysis.words, analysis.word_positions()) if at is None or at >= start] \
         or list(analysis.words)
     seeds: dict[Any, float] = {}
     for word in seeding:
