@@ -371,7 +371,7 @@ def speaks_of_a_gone_time(analysis: Analysis) -> bool:
 
 SPAN_OPENERS = frozenset({"all", "whole", "entire", "for", "several", "few", "many"})
 """Words before a period or a unit of time that make it a stretch: "all morning", "for hours", "the whole day"."""
-TIME_STRETCHES = ("time_period.n.01", "time_unit.n.01")
+TIME_STRETCHES = (TIME_PERIOD, "time_unit.n.01")
 
 
 def speaks_of_a_span(analysis: Analysis) -> bool:
@@ -389,8 +389,8 @@ def speaks_of_a_span(analysis: Analysis) -> bool:
     if "since" in words:
         return True
     for i, word in enumerate(words):
-        if not any(is_kind_of(_singular(word), "n", 1, root) for root in TIME_STRETCHES) or \
-                not tokens[i].tag.startswith("NN"):
+        if not tokens[i].tag.startswith("NN") or \
+                not any(is_kind_of(_singular(word), "n", 1, root) for root in TIME_STRETCHES):
             continue
         before = words[max(0, i - 2):i]
         number = next((k for k in range(max(0, i - 2), i) if tokens[k].tag == "CD"), None)
