@@ -23,7 +23,7 @@ from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 from htask.core.errors import UsageError
-from htask.agent.form import contrast_start
+from htask.agent.contrast import contrast_start
 from htask.ontology.pipeline import CONTEXT_WORD, ScoredPair, Understanding, perceive, shares
 from htask.ontology.properties import properties_of
 from htask.ontology.similarity import DEFAULT_MEASURE

@@ -18,7 +18,7 @@ negation denies only when its *scope* covers the remark's *head*:
 * the remark is denied when every head lies in a negation's scope ("I'm not
   hungry, just tired" states tiredness); in a contrast, only the heads from its
   point on count ("I don't want anything to eat, but I'm freezing": the
-  caller's ``since``, :func:`htask.agent.form.contrast_start`) - a feeling only when a negated head
+  caller's ``since``, :func:`htask.agent.contrast.contrast_start`) - a feeling only when a negated head
   is a state of need, a drive or a bodily sensation ("I can't get warm" states
   the cold; "I'm not fussy" says nothing of a need);
 * a refusal is denied whatever its head: an opening *no* / *nope* / *nah* on

@@ -67,13 +67,14 @@ from typing import TYPE_CHECKING, Any
 from htask.agent.bodily import is_bodily, names_body_part, names_digestive_part, states_bodily
 from htask.agent.consumption import (SOLID_FOOD, consumed, describes_a_consumable, drives_towards_another_thing,
                                      remark_kinds, skill_kind, word_kinds)
+from htask.agent.contrast import contrast_start
 from htask.agent.lack import fills_a_lack
 from htask.agent.remedy import remedies
 from htask.agent.shape import SHAPE_FEATURES, shape_values
 from htask.agent.senses import first_sense_file, first_senses, hypernym_closure, is_kind_of
 from htask.agent.subject import OTHER, SPEAKER_OBJECTS, THING, subject_of
-from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, contrast_start, desired_action,
-                              opens_with_a_fragment, question_asks_for, remark_form)
+from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, desired_action, opens_with_a_fragment,
+                              question_asks_for, remark_form)
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.pipeline import Understanding

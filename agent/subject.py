@@ -12,7 +12,7 @@ here.
 
 The subject is the head of the noun phrase before the clause's first finite verb or modal - its last
 noun or pronoun, prepositional phrases after it skipped - from ``since``, the point of a contrast
-(:func:`htask.agent.form.contrast_start`).  A clause with no verb, or
+(:func:`htask.agent.contrast.contrast_start`).  A clause with no verb, or
 whose verb comes first (an imperative, a question, "Just came in from the snow"), leaves its subject
 out; the speaker is meant, and it counts as the speaker's.  Dummy subjects (*it*, *there*, *this*,
 *that*) count as none: "It's freezing in here" is the speaker's surroundings.

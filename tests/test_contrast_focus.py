@@ -6,7 +6,7 @@ import pytest
 
 from _store_access import store_location
 from htask.agent.choice import choose, understand
-from htask.agent.form import contrast_start
+from htask.agent.contrast import contrast_start
 from htask.ontology.objects import skill_uses
 from htask.ontology.pipeline import CONTEXT_WORD, perceive
 from htask.ontology.store import open_memory

@@ -244,7 +244,7 @@ def test_the_point_of_a_contrast_is_after_its_but() -> None:
     """"It's bitter out but I'm warm by the fire": the cold is set up to be denied; a *but* with no state after it
     leaves the remark whole."""
     from htask.agent.bodily import states_bodily
-    from htask.agent.form import contrast_start
+    from htask.agent.contrast import contrast_start
 
     warm = analyze("It's freezing out but I'm warm by the fire.")
     start = contrast_start(warm)
@@ -259,7 +259,7 @@ def test_a_clause_after_but_is_the_point_and_nothing_but_is_no_contrast() -> Non
     """"I was starving, but then I had a fry-up": a subject and a verb after *but* are the point; "nothing but
     crisps" means "except" and leaves the remark whole."""
     from htask.agent.bodily import states_bodily
-    from htask.agent.form import contrast_start
+    from htask.agent.contrast import contrast_start
 
     fed = analyze("I was starving this morning, but then I had a massive fry-up.")
     start = contrast_start(fed)
@@ -272,7 +272,7 @@ def test_a_clause_after_but_is_the_point_and_nothing_but_is_no_contrast() -> Non
 def test_just_after_a_negation_and_a_comma_opens_the_point() -> None:
     """"I'm not peckish, just chilled to the bone": what the speaker is comes after the *just*; with no negation
     before it ("I'm tired, just so you know") a *just* opens nothing, and "yet" ending a question is an adverb."""
-    from htask.agent.form import contrast_start
+    from htask.agent.contrast import contrast_start
 
     chilled = analyze("I'm not peckish at all, just chilled to the bone")
     start = contrast_start(chilled)
