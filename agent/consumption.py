@@ -43,6 +43,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from htask.agent.bodily import bodily_synsets, is_drive, state_synsets
+from htask.agent.contrast import contrast_start
 from htask.agent.denial import NEGATORS, clauses, in_negation_scope
 from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, hypernym_closure, is_kind_of
 from htask.agent.subject import SPEAKER_SUBJECTS
@@ -135,7 +136,9 @@ def word_kinds(lemma: str, pos: str) -> frozenset[str]:
 def remark_kinds(analysis: Analysis) -> frozenset[str]:
     """The kinds of consumption the remark's content words are about, as something wanted.
 
-    The words no negation covers say it ("I'm not thirsty, just really
+    In a contrast only the words of its point are read (:func:`contrast_start`): "I'm not peckish at all,
+    just chilled to the bone" sets the eating aside, and is not about it as a lack either.  The words no
+    negation covers say it ("I'm not thirsty, just really
     hungry"); when all are covered, the covered ones do, for a lack is about
     what is lacking ("I never got lunch"); what a negated *to* forbids ("I'm not
     to eat anything") is neither.  A meal after a temporal
@@ -149,7 +152,10 @@ def remark_kinds(analysis: Analysis) -> frozenset[str]:
     forbidden = _forbidden(analysis.tokens, clause_of)
     free: set[str] = set()
     covered: set[str] = set()
+    start = contrast_start(analysis)
     for word, index in zip(analysis.words, analysis.word_positions()):
+        if index is not None and index < start:
+            continue
         if index is not None and (_names_a_time(analysis.tokens, index) or index in forbidden
                                   or drives_towards_another_thing(analysis, word.pos, index)):
             continue

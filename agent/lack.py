@@ -22,6 +22,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from htask.agent.consumption import describes_a_consumable
+from htask.agent.contrast import contrast_start
 from htask.agent.senses import first_senses, hypernym_closure, similar_senses
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -74,9 +75,12 @@ def adjective_lacks(lemma: str) -> frozenset[str]:
 
 @lru_cache(maxsize=64)  # the evidence and the proposal's swap both ask, once per remark and skill
 def lacks(analysis: Analysis) -> frozenset[str]:
-    """The synsets the remark's adjectives say are lacking (see the module docstring)."""
+    """The synsets the remark's adjectives say are lacking (see the module docstring); in a contrast, only the
+    adjectives of its point (:func:`contrast_start`: "Not peckish at all, just parched." lacks no food)."""
+    start = contrast_start(analysis)
     return frozenset(n for word, at in zip(analysis.words, analysis.word_positions())
-                     if word.pos == "a" and not describes_a_consumable(analysis, word.pos, at)
+                     if word.pos == "a" and (at is None or at >= start)
+                     and not describes_a_consumable(analysis, word.pos, at)
                      for n in adjective_lacks(word.lemma))
 
 

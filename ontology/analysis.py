@@ -514,11 +514,12 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
       after *be* stays the progressive verb: "we are moving"), unless it is a
       linking verb's own participle with an adjective after it ("is gone
       dry");
-    * a past participle that opens a sentence, with no object after it (the
-      end, punctuation, a preposition, *to*, an adverb or a conjunction), is
-      the adjective WordNet has, when it has it ("Parched.", "Soaked to the
-      skin"): the subject and *be* are left out ("Spent all day ..." keeps
-      its verb, and an object);
+    * a past participle that opens a sentence, or a clause after a comma
+      (adverbs between), with no object after it (the end, punctuation, a
+      preposition, *to*, an adverb or a conjunction), is the adjective
+      WordNet has, when it has it ("Parched.", "Soaked to the skin", "Not
+      peckish at all, just parched."): the subject and *be* are left out
+      ("Spent all day ..." keeps its verb, and an object);
     * a participle or noun right after *something*, *anything* ... is the
       adjective WordNet has, when it has it ("something warming");
     * after a form of *have* (adverbs between), an inflected verb form that
@@ -575,9 +576,9 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
                  or nxt.tag == "VBG" and not token.tag.startswith("NN")) and morph.has(lower, "v"):
             out[i] = Token(token.text, "VB")
             continue
-        if sentence_start and token.tag == "VBN" and morph.is_adjective(lower) and \
+        if (sentence_start or out[j].tag == ",") and token.tag == "VBN" and morph.is_adjective(lower) and \
                 (nxt is None or nxt.tag in STATE_FOLLOWERS):
-            out[i] = Token(token.text, "JJ")  # "Parched.", "Soaked to the skin": "I am" left out, a state
+            out[i] = Token(token.text, "JJ")  # "Parched.", "..., just parched.": "I am" left out, a state
             continue
         if i > 1 and out[i - 1].tag == "TO" and not token.tag.startswith(("VB", "MD")) and morph.has(lower, "v") and \
                 (nxt is None or nxt.tag in ("DT", "PRP", "PRP$", ".", ",")) and \

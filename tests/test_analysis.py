@@ -182,6 +182,8 @@ def test_a_sentence_opening_participle_with_no_object_is_a_state() -> None:
     assert pos_of("Soaked to the skin.")["soaked"] == "a"  # "(I am) soaked": the subject and *be* left out
     assert pos_of("Exhausted, as usual.")["exhausted"] == "a"
     assert pos_of("Finished the report.")["finished"] == "v"  # an object after it: an action
+    assert pos_of("Not hungry at all, just parched.")["parched"] == "a"  # a clause after a comma opens the same way
+    assert pos_of("She made the tea, poured it out and left.")["poured"] == "v"
 
 
 def test_chat_shorthand_is_read_as_the_words_meant() -> None:

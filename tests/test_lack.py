@@ -27,6 +27,8 @@ def test_a_satellite_is_read_with_the_heads_it_is_similar_to() -> None:
     ("I am starved.", "sandwich", True),  # starved: "suffering from lack of food"
     ("I love a dry sherry.", "tea", False),  # an adjective before a drink describes it
     ("The sky is blue.", "tea", False),
+    ("She is not starved, only parched.", "sandwich", False),  # what a contrast sets aside lacks nothing
+    ("She is not starved, only parched.", "tea", True),
 ])
 def test_a_product_that_is_a_kind_of_what_is_lacking_fills_it(text: str, skill: str, fills: bool) -> None:
     assert fills_a_lack(analyze(text), skill) is fills
