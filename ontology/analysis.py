@@ -437,14 +437,16 @@ def retag_sentence_starts(tokens: list[Token], tag: Callable[[list[str]], list[t
 
 
 CLITIC_S = frozenset({"'s", "’s"})
-NOT_POSSESSED_TAGS = frozenset({"VBN", "VBD", "VBG", "RB", "RBR", "RBS", "IN", "RP"})
-"""Tags of a word that no possessive governs: after "throat's" a participle, an adverb or a preposition says
-that the clitic is *is* (or *has*): "my throat's parched", "the kettle's on", "my mum's making tea"."""
+NOT_POSSESSED_TAGS = frozenset({"VBN", "VBD", "VBG", "RB", "RBR", "RBS", "IN", "RP", "DT", "PRP$"})
+"""Tags of a word that no possessive governs: after "throat's" a participle, an adverb, a preposition, a
+determiner or a possessive pronoun says that the clitic is *is* (or *has*): "my throat's parched", "the
+kettle's on", "my mum's making tea", "My mate's a tea taster for a living." (a possessed noun phrase opens
+with no determiner of its own)."""
 
 
 def resolve_clitic_s(tokens: list[Token], tag: Callable[[list[str]], list[tuple[str, str]]]) -> list[Token]:
     """A clitic *'s* after a noun, tagged possessive, read as *is* when the word after it cannot be what is
-    possessed: a participle, an adverb or a preposition, or an adjective that no noun follows ("my
+    possessed: a participle, an adverb, a preposition, a determiner, or an adjective that no noun follows ("my
     throat's parched" / "my mum's old car").  :func:`expand_contractions` decides by the word before only
     (*it's*, *that's*); after a noun only the tags after it tell.  The sentence is tagged again with *is*, so
     that the participle after it is read as a state (:func:`repair_tags`)."""
