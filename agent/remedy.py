@@ -128,9 +128,22 @@ def _lacked(head: str) -> frozenset[str]:
 
 def feels_a_sensation(analysis: Analysis) -> bool:
     """Whether the remark states a bodily sensation and no drive: "My body is cold", not "I'm cold and hungry"
-    (:mod:`htask.agent.bodily`)."""
+    (:mod:`htask.agent.bodily`); a negated adjective states the sensation it lacks (:func:`_lacked`): "I can't
+    get warm" feels the cold."""
     words = analysis.words
-    return any(is_bodily(w.lemma, w.pos) for w in words) and not any(is_drive(w.lemma, w.pos) for w in words)
+    if any(is_drive(w.lemma, w.pos) for w in words):
+        return False
+    return any(is_bodily(w.lemma, w.pos) for w in words) or _lacks_a_sensation(analysis)
+
+
+def _lacks_a_sensation(analysis: Analysis) -> bool:
+    from htask.ontology.lexicon import wordnet
+
+    clause_of = clauses(analysis.tokens)
+    return any(is_bodily(wordnet().synset(o).lemmas()[0].name(), "a")
+               for word, at in zip(analysis.words, analysis.word_positions())
+               if word.pos == "a" and at is not None and in_negation_scope(analysis.tokens, at, clause_of)
+               for h in adjective_heads(word.lemma) for o in _lacked(h))
 
 
 def remedying_skill(understanding: Understanding, proposed: str | None, possible: Sequence[str]) -> str | None:

@@ -89,6 +89,8 @@ def test_the_one_skill_that_remedies_a_sensation_is_proposed(request) -> None:
     from htask.ontology.analysis import analyze
 
     assert feels_a_sensation(analyze("My whole body is cold.")) and not feels_a_sensation(analyze("I'm cold and hungry."))
+    # A negated adjective states the sensation it lacks: not warm is cold, not happy is no sensation
+    assert feels_a_sensation(analyze("She just can't get warm.")) and not feels_a_sensation(analyze("He's not happy."))
     memory = open_memory(store_location(request, "conceptnet"))
     uses = skill_uses(load_builtin_recipes())
     scene = resolve_scene("table-1")
@@ -98,3 +100,5 @@ def test_the_one_skill_that_remedies_a_sensation_is_proposed(request) -> None:
     assert remedying_skill(cold, "tea", possible) is None
     hungry = understand("I'm cold and hungry.", scene, memory, uses=uses)
     assert remedying_skill(hungry, "sandwich", possible) is None
+    unwarmed = understand("She just can't get warm.", scene, memory, uses=uses)
+    assert remedying_skill(unwarmed, "sandwich", possible) == "tea"
