@@ -4,9 +4,10 @@
 says snow is cold and tea is hot, and WordNet says hot is the opposite of
 cold: tea would remedy what the remark is about.  A remark's properties are
 its content words themselves, read as adjectives, what ConceptNet says
-they are like (:mod:`htask.ontology.properties`), and the words of an
-adjective's own WordNet gloss (*frozen* is "affected by freezing or by long
-and severe cold"); a skill's are what
+they are like (:mod:`htask.ontology.properties`), and the words of the
+WordNet gloss of each word's first sense in its part of speech (*frozen* is
+"affected by freezing or by long and severe cold", *chill* "coldness due to
+a cold environment"); a skill's are what
 ConceptNet says its id's concept is like.  Each property word is read as its
 first WordNet adjective sense, a satellite by its head (*icy* -> *cold*), and
 the remark's heads are opposed by WordNet's antonymy; a negated adjective is read as its opposites
@@ -64,10 +65,9 @@ def _names_a_time(lemma: str, pos: str) -> bool:
 
 @lru_cache(maxsize=4096)
 def _gloss_words(lemma: str, pos: str) -> tuple[str, ...]:
-    """The words of an adjective's first sense's gloss: *frozen* is "affected by ... long and severe cold"."""
-    if pos != "a":
-        return ()
-    senses = first_senses(lemma, "a", 1)
+    """The words of the gloss of the word's first sense in ``pos``: *frozen* is "affected by ... long and severe
+    cold", the noun *chill* "coldness due to a cold environment" (round 15: adjectives' glosses alone until then)."""
+    senses = first_senses(lemma, pos, 1)
     return gloss_words(senses[0]) if senses else ()
 
 

@@ -48,12 +48,15 @@ def test_a_word_for_a_time_says_when_not_what(request) -> None:
     assert not remedies(u, "tea")
 
 
-def test_an_adjectives_own_gloss_says_what_it_is_like() -> None:
+def test_a_words_own_gloss_says_what_it_is_like() -> None:
     from htask.agent.remedy import _gloss_words
 
     # frozen.a.01: "turned into ice; affected by freezing or by long and severe cold"
     assert "cold" in _gloss_words("frozen", "a")
-    assert _gloss_words("frozen", "n") == ()  # only adjectives are read by their gloss
+    assert _gloss_words("frozen", "n") == ()  # WordNet has no noun *frozen*
+    # chill.n.01: "coldness due to a cold environment"; only the first sense in the sentence's part of speech
+    assert "cold" in _gloss_words("chill", "n")
+    assert "cold" not in _gloss_words("snack", "n")
 
 
 @pytest.mark.slow
