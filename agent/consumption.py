@@ -45,7 +45,7 @@ from typing import TYPE_CHECKING
 from htask.agent.bodily import bodily_synsets, is_drive, state_synsets
 from htask.agent.contrast import contrast_start
 from htask.agent.denial import NEGATORS, clauses, in_negation_scope
-from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, hypernym_closure, is_kind_of
+from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, hypernym_closure, is_kind_of, usual_senses
 from htask.agent.subject import SPEAKER_SUBJECTS
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -109,7 +109,11 @@ def _gloss_noun_kinds(name: str, depth: int) -> set[str]:
 
 
 def _first_kinds(word: str, pos: str, depth: int) -> set[str]:
-    kinds = (synset_kind(s) for s in first_senses(word, pos, depth))
+    # A noun is read by its usual senses ("hand me that screwdriver" is no cocktail); a verb by its first ones:
+    # a verb's senses are finer and its counts sparser ("devour", tagged once as "destroy completely", eats only
+    # in its untagged third and fourth).
+    senses = usual_senses(word, pos, depth) if pos == "n" else first_senses(word, pos, depth)
+    kinds = (synset_kind(s) for s in senses)
     return {k for k in kinds if k}
 
 

@@ -31,6 +31,21 @@ def first_senses(lemma: str, pos: str, depth: int) -> tuple[str, ...]:
     return tuple(s.name() for s in wordnet().synsets(lemma, pos=pos)[:depth])
 
 
+@lru_cache(maxsize=8192)
+def usual_senses(lemma: str, pos: str, depth: int) -> tuple[str, ...]:
+    """:func:`first_senses`, without the senses WordNet's sense-tagged corpora never used when they used the
+    first: WordNet orders a word's senses by those counts, so an untagged sense after a tagged one is a rare
+    reading ("hand me that screwdriver" is the tool, tagged, not the cocktail).  A word none of whose senses
+    was tagged keeps all ``depth``."""
+    from htask.ontology.lexicon import wordnet
+
+    synsets = wordnet().synsets(lemma, pos=pos)[:depth]
+    counts = [max((l.count() for l in s.lemmas() if l.name().lower() == lemma), default=0) for s in synsets]
+    if not counts or counts[0] == 0:
+        return tuple(s.name() for s in synsets)
+    return tuple(s.name() for s, c in zip(synsets, counts) if c > 0)
+
+
 @lru_cache(maxsize=16384)
 def similar_senses(name: str) -> tuple[str, ...]:
     """The synsets WordNet calls similar to the adjective synset ``name``: a satellite's head, a head's satellites."""

@@ -257,6 +257,11 @@ class Lexicon:
             found.sort(key=lambda s: order.get(self._offset(s.synset), len(order)))
         return tuple(found)
 
+    def tag_count(self, sense: Sense) -> int:
+        """How often the sense was tagged in WordNet's corpora (the store keeps only counts above 0)."""
+        values = self._targets(sense.iri, vocab.P_COUNT)
+        return int(values[0]) if values else 0
+
     def _offset(self, synset: str) -> int:
         values = self._targets(vocab.synset(synset), vocab.P_OFFSET)
         return int(values[0]) if values else -1
@@ -451,6 +456,10 @@ class LemmaView:
 
     def antonyms(self) -> list[LemmaView]:
         return [LemmaView(self._lexicon, s) for s in self._lexicon.antonyms(self._sense)]
+
+    def count(self) -> int:
+        """How often WordNet's sense-tagged corpora use this sense (``cntlist``; 0 when never), as NLTK's."""
+        return self._lexicon.tag_count(self._sense)
 
 
 def _lemma_order(sense: Sense) -> tuple[int, str]:

@@ -59,6 +59,16 @@ def test_a_negated_word_says_nothing_of_what_is_wanted() -> None:
     assert remark_kinds(analyze("He is not peckish at all, just chilled to the bone")) == set()
 
 
+def test_a_sense_the_corpora_never_tagged_is_not_what_a_word_is_about() -> None:
+    from htask.agent.senses import first_senses, usual_senses
+
+    # screwdriver.n.01, the tool, was tagged in WordNet's corpora; n.02, the cocktail, never was
+    assert usual_senses("screwdriver", "n", 2) == first_senses("screwdriver", "n", 1)
+    assert remark_kinds(analyze("Could you hand me that screwdriver?")) == set()
+    # no sense of *nibble* was ever tagged: all are kept, and its third eats
+    assert usual_senses("nibble", "v", 3) == first_senses("nibble", "v", 3)
+
+
 def test_skills_are_drunk_or_eaten_by_their_own_sense() -> None:
     assert (skill_kind("tea"), skill_kind("coffee"), skill_kind("sandwich")) == (DRINK, DRINK, EAT)
     assert skill_kind("zzq_unknown_skill") is None

@@ -50,6 +50,7 @@ def test_senses_derivations_and_hypernyms_equal_the_reader(pair) -> None:  # noq
             assert lexicon.synsets(name, pos) == expected, (name, pos)
             for sense in lexicon.senses(name, pos)[:2]:
                 lemma = next(l for l in wn.synset(sense.synset).lemmas() if l.name() == sense.lemma)
+                assert lexicon.tag_count(sense) == lemma.count(), (sense, lemma)
                 assert sorted((d.synset, d.lemma) for d in lexicon.derived(sense)) == sorted(
                     (o.synset().name(), o.name()) for o in lemma.derivationally_related_forms())
                 synset = wn.synset(sense.synset)
