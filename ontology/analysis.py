@@ -48,7 +48,7 @@ import re
 import unicodedata
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Any, Callable
+from typing import Any, Callable, Sequence
 
 from htask.core.errors import InvalidInput
 
@@ -283,6 +283,8 @@ _STRETCHED = re.compile(r"([A-Za-z])\1{%d,}" % (MIN_ELONGATION - 1))
 S_AS_IS = frozenset({"it", "he", "she", "that", "what", "where", "who", "there", "here", "how", "this", "everything",
                      "nothing", "something", "when", "why"})
 """Words after which a clitic ``'s`` is *is* ("it's", "that's"); after *let* it is *us*; otherwise a possessive."""
+S_AS_HAS = frozenset({"been", "got"})
+"""Participles before which that *'s* is *has*: "he's been grumpy for an hour" (no "is been"), "she's got a cold"."""
 
 AUXILIARY_LEMMAS = frozenset({"be", "have", "do"})
 MODALS = frozenset({"can", "could", "may", "might", "must", "shall", "should", "will", "would", "ought"})
@@ -340,7 +342,7 @@ def expand_contractions(words: list[str], is_participle: Callable[[str], bool] |
             continue
         if lower in ("'s", "’s") and i > 0:
             before = words[i - 1].lower()
-            out.append("us" if before == "let" else "is" if before in S_AS_IS else word)
+            out.append("us" if before == "let" else _s_verb(words, i) if before in S_AS_IS else word)
         elif lower.replace("’", "'") in CONTRACTIONS and (lower not in ("ca", "wo", "sha") or
                                                                 (i + 1 < len(words) and words[i + 1].lower() == "n't")):
             full = CONTRACTIONS[lower.replace("’", "'")]
@@ -354,6 +356,15 @@ def expand_contractions(words: list[str], is_participle: Callable[[str], bool] |
         else:
             out.append(word)
     return out
+
+
+def _s_verb(words: Sequence[str], i: int) -> str:
+    """*is*, or *has* when the participle after the clitic at ``i`` (:data:`D_ADVERBS` between) is one of
+    :data:`S_AS_HAS`."""
+    j = i + 1
+    while j < len(words) and words[j].lower() in D_ADVERBS:
+        j += 1
+    return "has" if j < len(words) and words[j].lower() in S_AS_HAS else "is"
 
 
 def expand_unmarked_contractions(words: list[str]) -> list[str]:
@@ -461,7 +472,8 @@ def resolve_clitic_s(tokens: list[Token], tag: Callable[[list[str]], list[tuple[
     found = [i for i in range(len(tokens)) if as_is(i)]
     if not found:
         return tokens
-    return [Token(t, p) for t, p in tag(["is" if i in found else t.text for i, t in enumerate(tokens)])]
+    words = [t.text for t in tokens]
+    return [Token(t, p) for t, p in tag([_s_verb(words, i) if i in found else t.text for i, t in enumerate(tokens)])]
 
 
 def _skip_modifiers(tokens: list[Token], j: int, step: int) -> int:
