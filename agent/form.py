@@ -14,7 +14,7 @@ thing or a need.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
@@ -499,6 +499,10 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         if imperative in verbs:
             return Form("request", negated, _action(analysis, verbs, imperative)), imperative
         return Form("request", negated, first), imperative
+    later = later_imperative(tokens, verbs)
+    if later is not None:
+        # "I'm hungry. Make me a sandwich." and "It's cold, brew me a cup of tea": the need, then the request.
+        return Form("request", negated, _action(analysis, verbs, later)), later
     inverted = first in INVERTING and not (first in MAIN_DO and imperative in verbs) and not drops_its_subject(analysis)
     if "?" in analysis.text or first in WH_WORDS or inverted:
         # A main-verb *do* first is no inverted auxiliary unless a question mark says so: "Did the whole 10k
@@ -552,6 +556,37 @@ def imperative_opening(tokens: Sequence[Token]) -> int | None:
     while at < len(tokens) - 1 and tokens[at].tag == "RB" and tokens[at].text.lower() not in NEGATORS:
         at += 1
     return at
+
+
+CLAUSE_OPENERS = frozenset({",", ";", ":", ".", "!", "?", "so", "then"})
+"""What may stand right before an imperative that opens a later clause (adverbs between): a clause's or a
+sentence's punctuation, or *so* / *then*.  Not *and* / *or*: "I'd love to sit down and eat" coordinates an
+infinitive."""
+
+
+FORMULA_VERBS = frozenset({"excuse", "pardon", "forgive", "bless"})
+"""Verbs of apology and blessing that, with the formula words, make a clause a formula ("excuse me")."""
+
+
+def later_imperative(tokens: Sequence[Token], verbs: Mapping[int, str]) -> int | None:
+    """The index of the first verb in the base form (``VB``) that opens a clause after the first one
+    (:data:`CLAUSE_OPENERS`, then adverbs that are no negation) and takes something after it: "..., now feed
+    me", "I'm hungry. Make me a sandwich.", "... so make me something to eat".  A formula is no request
+    ("..., thank you", "see you later", "excuse me": a verb of :data:`FORMULAS` or :data:`FORMULA_VERBS`, or
+    one whose object is *you*, for what a person asks of the robot is done to them or to a thing), and
+    neither is a verb alone at its clause's end ("My hands are blue, look.").  None when there is none."""
+    for i, token in enumerate(tokens):
+        if i == 0 or token.tag != "VB" or i not in verbs or verbs[i] in FORMULAS | FORMULA_VERBS:
+            continue
+        after = tokens[i + 1] if i + 1 < len(tokens) else None
+        if after is None or after.text in CLAUSE_PUNCTUATION or after.text.lower() == "you":
+            continue
+        j = i - 1
+        while j > 0 and tokens[j].tag == "RB" and tokens[j].text.lower() not in NEGATORS | CLAUSE_OPENERS:
+            j -= 1
+        if j > 0 and tokens[j].text.lower() in CLAUSE_OPENERS:
+            return i
+    return None
 
 
 def courtesy_tokens(tokens: Sequence[Token]) -> set[int]:

@@ -585,7 +585,7 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
             continue
         sentence_start = j < 0 or out[j].tag in (".", ":") or before == "please"
         nxt = out[i + 1] if i + 1 < len(out) else None
-        if sentence_start and nxt is not None and not token.tag.startswith(("VB", "MD")) and \
+        if (sentence_start or out[j].tag == ",") and nxt is not None and not token.tag.startswith(("VB", "MD")) and \
                 (nxt.tag in ("DT", "PRP", "PRP$") or nxt.text.lower() in ("me", "us", "some", "the", "my", "a")
                  or nxt.tag == "VBG" and not token.tag.startswith("NN")) and morph.has(lower, "v"):
             out[i] = Token(token.text, "VB")

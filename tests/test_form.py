@@ -56,6 +56,28 @@ def test_an_imperative_may_open_after_an_address_or_adverbs(text: str, verb: str
     assert (form.kind, form.verb) == ("request", verb)
 
 
+@pytest.mark.parametrize("text,verb", [
+    ("We are soaked. Close the window.", "close"),  # a second sentence opens with the request
+    ("The garden is dry, water the roses.", "water"),  # a clause after a comma
+    ("The shed is a mess, so tidy it.", "tidy"),  # after *so*
+    ("The bins are full, now empty them.", "empty"),  # an adverb between
+])
+def test_an_imperative_may_open_a_later_clause(text: str, verb: str) -> None:
+    form = remark_form(analyze(text))
+    assert (form.kind, form.verb) == ("request", verb)
+
+
+@pytest.mark.parametrize("text", [
+    "I am going home now, see you tomorrow.",  # formulas are no request
+    "The bus was late, thank you.",
+    "The phone is ringing, excuse me.",
+    "The river has flooded, look.",  # a verb alone at its clause's end
+    "I would love to sit down and read.",  # after *and*: a coordinated infinitive
+])
+def test_a_later_clause_that_is_a_formula_or_a_bare_verb_requests_nothing(text: str) -> None:
+    assert remark_form(analyze(text)).kind != "request"
+
+
 @pytest.mark.parametrize("text,kind", [
     ("Honestly, I walked home.", "narration"),  # after the comma a subject, not a verb
     ("Never touch the stove.", "request"),  # a negative imperative
