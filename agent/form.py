@@ -501,7 +501,7 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         return Form("request", negated, first), imperative
     later = later_imperative(tokens, verbs)
     if later is not None:
-        # "I'm hungry. Make me a sandwich." and "It's cold, brew me a cup of tea": the need, then the request.
+        # "Honey's all jarred, now feed me.", "The meat delivery is late again, ring the butcher.": the request last.
         return Form("request", negated, _action(analysis, verbs, later)), later
     inverted = first in INVERTING and not (first in MAIN_DO and imperative in verbs) and not drops_its_subject(analysis)
     if "?" in analysis.text or first in WH_WORDS or inverted:
@@ -570,8 +570,8 @@ FORMULA_VERBS = frozenset({"excuse", "pardon", "forgive", "bless"})
 
 def later_imperative(tokens: Sequence[Token], verbs: Mapping[int, str]) -> int | None:
     """The index of the first verb in the base form (``VB``) that opens a clause after the first one
-    (:data:`CLAUSE_OPENERS`, then adverbs that are no negation) and takes something after it: "..., now feed
-    me", "I'm hungry. Make me a sandwich.", "... so make me something to eat".  A formula is no request
+    (:data:`CLAUSE_OPENERS`, then adverbs that are no negation) and takes something after it: "Honey's all
+    jarred, now feed me.", "Mum's bringing a cake round later, so save room.".  A formula is no request
     ("..., thank you", "see you later", "excuse me": a verb of :data:`FORMULAS` or :data:`FORMULA_VERBS`, or
     one whose object is *you*, for what a person asks of the robot is done to them or to a thing), and
     neither is a verb alone at its clause's end ("My hands are blue, look.").  None when there is none."""
