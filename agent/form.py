@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING, Any
 from htask.agent.consumption import declines_to_consume
 from htask.agent.contrast import contrast_start
 from htask.agent.denial import CLAUSE_PUNCTUATION, NEGATORS, clauses, denies
-from htask.agent.subject import SPEAKER_SUBJECTS
+from htask.agent.subject import SPEAKER_SUBJECTS, THING, subject_of_verb
 from htask.ontology.analysis import MODALS
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -470,7 +470,6 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         return Form("narration", negated), None
     if all(w in FORMULAS for w in words) or thanks_for(words):
         return Form("greeting", negated), None
-    content_verbs = [w.lemma for w in analysis.words if w.pos == "v"]
     verbs = {i: lemma for i, lemma in _verb_tokens(analysis).items() if i not in courtesy}
     first = words[0]
     polite = any(w in PLEASE for w in words)
@@ -515,8 +514,10 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     if verbless and not any(t.tag.startswith("JJ") for t in tokens) and any(t.tag.startswith("NN") for t in tokens):
         # "Robot, tea." and "One tea, two sugars." name what they ask for and leave out the rest: an elliptical request.
         return Form("request", negated), None
-    if any(is_desire_verb(v) for v in content_verbs) or wants_for(analysis) or any(
+    desiring = [i for i, lemma in _verb_tokens(analysis).items() if is_desire_verb(lemma)] + list(wants_for(analysis))
+    if desiring and not all(subject_of_verb(analysis, i) == THING for i in desiring) or any(
             words[i] in MODALS and words[i + 1] in MODAL_DESIRES for i in range(len(words) - 1)):
+        # A thing needs what it requires, and wants nothing: "The recipe calls for two hundred grams of cheddar".
         return Form("desire", negated), None
     if any(t.tag.startswith("JJ") for t in tokens) and (verbless or any(t.text.lower() in LINKING_FORMS for t in tokens)):
         # "Not hungry, thanks." and "So cold." leave out "I am": an adjective with no verb at all is a feeling too.

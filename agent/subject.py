@@ -60,6 +60,18 @@ def subject_of(analysis: Analysis, since: int = 0) -> str:
     return _kind_of_head(tokens, head, lemma, since)
 
 
+def subject_of_verb(analysis: Analysis, verb: int) -> str:
+    """:func:`subject_of` for the clause of the verb at token ``verb``: the head of the noun phrase before it
+    (:data:`SPEAKER` when there is none)."""
+    tokens = analysis.tokens
+    head = _subject_head(tokens, verb, 0)
+    if head is None:
+        return SPEAKER
+    lemma = next((word.lemma for word, at in zip(analysis.words, analysis.word_positions()) if at == head),
+                 tokens[head].text.lower())
+    return _kind_of_head(tokens, head, lemma, 0)
+
+
 def _is_finite(tokens: Sequence[Token], i: int) -> bool:
     """A finite verb or modal; a base form right after a noun or pronoun is a present tense the lexicon missed
     ("Cold drinks give me toothache"), elsewhere an imperative's or an infinitive's."""

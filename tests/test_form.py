@@ -19,6 +19,9 @@ from htask.ontology.analysis import analyze
     ("Tidy the desk", "request"),
     ("We would love a holiday", "desire"),
     ("She wants a puppy", "desire"),
+    ("The old engine needs oil", "narration"),  # a thing requires, and wants nothing
+    ("The puppy needs a walk", "desire"),  # an animal wants
+    ("My back needs a rest", "desire"),  # the speaker's body is the speaker
     ("My feet are sore", "feeling"),
     ("Very sleepy today", "feeling"),  # no verb: "I am" left out
     ("Oh for a slice of melon", "desire"),  # an interjection and *for* wish
