@@ -144,7 +144,8 @@ def remark_kinds(analysis: Analysis) -> frozenset[str]:
     just chilled to the bone" sets the eating aside, and is not about it as a lack either.  The words no
     negation covers say it ("I'm not thirsty, just really
     hungry"); when all are covered, the covered ones do, for a lack is about
-    what is lacking ("I never got lunch"); what a negated *to* forbids ("I'm not
+    what is lacking ("I never got lunch"), unless a present *do* negates a verb, a habit ("I don't drink");
+    what a negated *to* forbids ("I'm not
     to eat anything") is neither.  A meal after a temporal
     preposition names a time, not a want ("nothing to drink since
     breakfast"); a drive towards a thing that is not eaten or drunk is no
@@ -164,8 +165,22 @@ def remark_kinds(analysis: Analysis) -> frozenset[str]:
                                   or drives_towards_another_thing(analysis, word.pos, index)):
             continue
         negated = index is not None and in_negation_scope(analysis.tokens, index, clause_of)
+        if negated and word.pos == "v" and _refused_by_habit(analysis.tokens, index):
+            continue
         (covered if negated else free).update(word_kinds(word.lemma, word.pos))
     return frozenset((free or covered) - consumed(analysis))
+
+
+PRESENT_DO = frozenset({"do", "does"})
+
+
+def _refused_by_habit(tokens: Sequence[Token], index: int) -> bool:
+    """Whether the verb at ``index`` is negated by a present *do* ("I don't drink", "she doesn't eat meat"): a
+    habit, which lacks nothing, where "I didn't get lunch" and "I haven't eaten" state a lack."""
+    j = index - 1
+    while j > 0 and tokens[j].tag == "RB" and tokens[j].text.lower() not in NEGATORS:
+        j -= 1
+    return j > 0 and tokens[j].text.lower() in NEGATORS and tokens[j - 1].text.lower() in PRESENT_DO
 
 
 FORBIDDING = frozenset({"not", "never"})

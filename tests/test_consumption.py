@@ -55,6 +55,8 @@ def test_a_negated_word_says_nothing_of_what_is_wanted() -> None:
     assert remark_kinds(analyze("I had breakfast early, and I would love a lemonade")) == {DRINK}  # eaten already
     assert remark_kinds(analyze("The nurse told us not to eat before the scan")) == set()  # forbidden, not lacked
     assert remark_kinds(analyze("We have nothing to eat")) == {EAT}  # a lack
+    assert remark_kinds(analyze("My uncle doesn't drink")) == set()  # a habit, no lack
+    assert remark_kinds(analyze("My uncle didn't drink anything")) == {DRINK}  # a lack
     # A contrast's point is what is meant: what comes before it is set aside, not lacked
     assert remark_kinds(analyze("He is not peckish at all, just chilled to the bone")) == set()
 
