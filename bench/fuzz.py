@@ -133,11 +133,21 @@ def _refused(exc: BaseException, path: str | None = None) -> str:
     return "refused"
 
 
-_WORK = Path(tempfile.mkdtemp(prefix="htask-fuzz-"))
+_WORK: tempfile.TemporaryDirectory[str] | None = None
+"""Where the targets write their inputs: made on first use and removed when the process exits (its
+finaliser), so no run - the test suite's workers included - leaves a folder behind."""
+
+
+def work_folder() -> Path:
+    """The process's folder for the targets' inputs (see :data:`_WORK`)."""
+    global _WORK
+    if _WORK is None:
+        _WORK = tempfile.TemporaryDirectory(prefix="htask-fuzz-")
+    return Path(_WORK.name)
 
 
 def _file(data: bytes, name: str) -> Path:
-    path = _WORK / name
+    path = work_folder() / name
     path.write_bytes(data)
     return path
 

@@ -56,3 +56,16 @@ def test_a_broken_target_is_caught():
     target = fuzz.Target("broken", lambda data: fuzz._refused(KeyError("x")), (fuzz.st.binary(max_size=4),))
     with pytest.raises(fuzz.Failure, match="unexpected KeyError"):
         fuzz.property_of(target, 5)()
+
+
+def test_the_targets_inputs_leave_no_folder_behind() -> None:
+    """The folder the targets write their inputs to goes with the process that made it."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = "from bench import fuzz; fuzz._file(b'x', 'input.yaml'); print(fuzz.work_folder())"
+    out = subprocess.run([sys.executable, "-c", code], cwd=Path(__file__).resolve().parents[1],
+                         capture_output=True, text=True, check=True)
+    folder = Path(out.stdout.strip())
+    assert folder.is_absolute() and folder.name.startswith("htask-fuzz-") and not folder.exists()
