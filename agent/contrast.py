@@ -29,7 +29,7 @@ SUBJECT_TAGS = ("PRP", "NN", "EX")
 """Tags of words that can be a clause's subject (a pronoun, a noun, existential *there*)."""
 
 
-@lru_cache(maxsize=64)  # the walk's focus, the tense, the denial and the evidence each ask, once per remark
+@lru_cache(maxsize=64)  # the walk, the tense, the denial, the evidence, the kinds and the lacks ask, once per remark
 def contrast_start(analysis: Analysis) -> int:
     """The token index where the remark's point begins: after its last *but* (or *yet*, or a *just* / *only*
     that follows a negation and a comma: :func:`_contrast_markers`) when the part after it states a state - an

@@ -137,6 +137,7 @@ def feels_a_sensation(analysis: Analysis) -> bool:
 
 
 def _lacks_a_sensation(analysis: Analysis) -> bool:
+    """Whether a negated adjective's opposites (:func:`_lacked`) include a bodily sensation's adjective."""
     from htask.ontology.lexicon import wordnet
 
     clause_of = clauses(analysis.tokens)

@@ -52,24 +52,23 @@ def subject_of(analysis: Analysis, since: int = 0) -> str:
     """:data:`SPEAKER`, :data:`OTHER`, :data:`THING` or :data:`NONE` for the first clause from token ``since``."""
     tokens = analysis.tokens
     verb = next((i for i in range(since, len(tokens)) if _is_finite(tokens, i)), None)
-    head = None if verb is None else _subject_head(tokens, verb, since)
-    if head is None:
-        return SPEAKER
-    lemma = next((word.lemma for word, at in zip(analysis.words, analysis.word_positions()) if at == head),
-                 tokens[head].text.lower())
-    return _kind_of_head(tokens, head, lemma, since)
+    return SPEAKER if verb is None else _subject_before(analysis, verb, since)
 
 
 def subject_of_verb(analysis: Analysis, verb: int) -> str:
     """:func:`subject_of` for the clause of the verb at token ``verb``: the head of the noun phrase before it
     (:data:`SPEAKER` when there is none)."""
+    return _subject_before(analysis, verb, 0)
+
+
+def _subject_before(analysis: Analysis, verb: int, since: int) -> str:
     tokens = analysis.tokens
-    head = _subject_head(tokens, verb, 0)
+    head = _subject_head(tokens, verb, since)
     if head is None:
         return SPEAKER
     lemma = next((word.lemma for word, at in zip(analysis.words, analysis.word_positions()) if at == head),
                  tokens[head].text.lower())
-    return _kind_of_head(tokens, head, lemma, 0)
+    return _kind_of_head(tokens, head, lemma, since)
 
 
 def _is_finite(tokens: Sequence[Token], i: int) -> bool:
