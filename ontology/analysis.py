@@ -513,11 +513,12 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
       subject pronoun, a participle (or an *-ed* form tagged otherwise) is the
       simple past, since no auxiliary came before it ("they used ...", "we
       baked ...");
-    * a sentence-initial word (after *please*) followed by a determiner, a
-      pronoun or - unless tagged as a noun, which a participle may follow as
-      its subject ("stomach growling") - a gerund is an imperative verb when
-      WordNet knows it as one ("Water the plants", "Brew me a cup", "Fancy
-      making me a brew?");
+    * a sentence-initial word (after *please*), or a clause's first after a
+      comma (adverbs between: "Honey's all jarred, now feed me."), followed
+      by a determiner, a pronoun or - unless tagged as a noun, which a
+      participle may follow as its subject ("stomach growling") - a gerund is
+      an imperative verb when WordNet knows it as one ("Water the plants",
+      "Brew me a cup", "Fancy making me a brew?");
     * after an object pronoun and *to*, a word WordNet knows as a verb (or
       after *to*, one it knows only as a verb), followed by a determiner, a
       pronoun or the end of the clause, is an infinitive ("I want you to wash
