@@ -470,7 +470,8 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         return Form("narration", negated), None
     if all(w in FORMULAS for w in words) or thanks_for(words):
         return Form("greeting", negated), None
-    verbs = {i: lemma for i, lemma in _verb_tokens(analysis).items() if i not in courtesy}
+    every_verb = _verb_tokens(analysis)
+    verbs = {i: lemma for i, lemma in every_verb.items() if i not in courtesy}
     first = words[0]
     polite = any(w in PLEASE for w in words)
     asks_you = len(words) > 1 and first in MODALS and words[1] == "you"
@@ -514,7 +515,7 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
     if verbless and not any(t.tag.startswith("JJ") for t in tokens) and any(t.tag.startswith("NN") for t in tokens):
         # "Robot, tea." and "One tea, two sugars." name what they ask for and leave out the rest: an elliptical request.
         return Form("request", negated), None
-    desiring = [i for i, lemma in _verb_tokens(analysis).items() if is_desire_verb(lemma)] + list(wants_for(analysis))
+    desiring = [i for i, lemma in every_verb.items() if is_desire_verb(lemma)] + list(wants_for(analysis))
     if desiring and not all(subject_of_verb(analysis, i) == THING for i in desiring) or any(
             words[i] in MODALS and words[i + 1] in MODAL_DESIRES for i in range(len(words) - 1)):
         # A thing needs what it requires, and wants nothing: "The recipe calls for two hundred grams of cheddar".
@@ -567,6 +568,8 @@ infinitive."""
 
 FORMULA_VERBS = frozenset({"excuse", "pardon", "forgive", "bless"})
 """Verbs of apology and blessing that, with the formula words, make a clause a formula ("excuse me")."""
+_NO_REQUEST_VERBS = FORMULAS | FORMULA_VERBS
+_NOT_SKIPPED = NEGATORS | CLAUSE_OPENERS
 
 
 def later_imperative(tokens: Sequence[Token], verbs: Mapping[int, str]) -> int | None:
@@ -577,13 +580,13 @@ def later_imperative(tokens: Sequence[Token], verbs: Mapping[int, str]) -> int |
     one whose object is *you*, for what a person asks of the robot is done to them or to a thing), and
     neither is a verb alone at its clause's end ("My hands are blue, look.").  None when there is none."""
     for i, token in enumerate(tokens):
-        if i == 0 or token.tag != "VB" or i not in verbs or verbs[i] in FORMULAS | FORMULA_VERBS:
+        if i == 0 or token.tag != "VB" or i not in verbs or verbs[i] in _NO_REQUEST_VERBS:
             continue
         after = tokens[i + 1] if i + 1 < len(tokens) else None
         if after is None or after.text in CLAUSE_PUNCTUATION or after.text.lower() == "you":
             continue
         j = i - 1
-        while j > 0 and tokens[j].tag == "RB" and tokens[j].text.lower() not in NEGATORS | CLAUSE_OPENERS:
+        while j > 0 and tokens[j].tag == "RB" and tokens[j].text.lower() not in _NOT_SKIPPED:
             j -= 1
         if j > 0 and tokens[j].text.lower() in CLAUSE_OPENERS:
             return i
