@@ -58,7 +58,8 @@ from typing import TYPE_CHECKING, Any
 
 from htask.agent.consumption import remark_kinds, serving_skill
 from htask.agent.denial import DENIABLE
-from htask.agent.evidence import FEATURES, Evidence, gather, named_skills, product_skills, refused_skills
+from htask.agent.evidence import (FEATURES, Evidence, gather, named_skills, product_skills, refused_skills,
+                                  vessel_named_skills)
 from htask.agent.model import BOOSTED_TREES, KINDS, LOGISTIC, BoostedTrees, Logistic, crossing
 from htask.agent.lack import filling_skill
 from htask.agent.remedy import remedying_skill
@@ -231,6 +232,9 @@ def prepare(understanding: Understanding, scene: Scene, recipes: Mapping[str, Sk
     named = named_skills(understanding, recipes)
     serve = [s for s in named if s in possible]
     unserved = [s for s in named if s not in possible]
+    if unserved:
+        vessels = vessel_named_skills(understanding, recipes)  # a mug asks for no coffee
+        unserved = [s for s in unserved if s not in vessels]
     evidence = gather(understanding, recipes, thresholds)
     base = lift_policy.decide(understanding, scene, recipes, thresholds)
     products = product_skills(understanding, recipes) if unserved and serve else frozenset()

@@ -70,7 +70,7 @@ from htask.agent.consumption import (SOLID_FOOD, consumed, describes_a_consumabl
 from htask.agent.contrast import contrast_start
 from htask.agent.lack import fills_a_lack
 from htask.agent.remedy import remedies
-from htask.agent.shape import SHAPE_FEATURES, shape_values
+from htask.agent.shape import SHAPE_FEATURES, describes_a_thing, shape_values
 from htask.agent.senses import first_sense_file, first_senses, hypernym_closure, is_kind_of
 from htask.agent.subject import OTHER, SPEAKER_OBJECTS, THING, subject_of
 from htask.agent.form import (AVAILABILITY_WORDS, FORMS, Form, appraises, desired_action, opens_with_a_fragment,
@@ -208,6 +208,23 @@ QUANTITY_ROOTS = ("container.n.01", "containerful.n.01", "measure.n.02", "portio
 """What a noun before *of* must be for the noun after it to be what is meant: a cup, a cupful, a slice."""
 QUANTITY_SENSES = 100
 """Any sense of the noun before *of* may be the quantity: "a spot of tea" uses *spot*'s tenth."""
+
+
+def vessel_named_skills(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> frozenset[str]:
+    """The named skills that only a container or a measure names: a noun whose first sense is a kind of one of
+    :data:`QUANTITY_ROOTS` (a mug, a cup, a plate).
+
+    A vessel holds whatever is poured into it, so naming one says what the drink is served in, not which
+    drink: "Honestly, I just want to wrap my hands round a mug." names coffee's mug at a table with no coffee
+    but a cup, and asks for no coffee.  The decision does not answer "missing" for such a skill.
+    """
+    nouns = {w.text.lower(): w.lemma for w in understanding.analysis.words if w.pos == "n"}
+    by_skill: dict[str, bool] = {}
+    for text, skill in _namings(understanding, recipes):
+        lemma = nouns.get(text, text)
+        vessel = any(is_kind_of(lemma, "n", 1, root) for root in QUANTITY_ROOTS)
+        by_skill[skill] = by_skill.get(skill, True) and vessel
+    return frozenset(skill for skill, only in by_skill.items() if only)
 
 
 def asked_skills(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> tuple[str, ...]:
@@ -401,10 +418,12 @@ def asks_for_another_thing(understanding: Understanding) -> bool:
     container, a measure or a portion in any sense (a cup, a pot, a plate), or a drive or sensation
     ("something for the chills").  A noun WordNet does not know ("Can you make me a sarnie?") may be
     anything, so it is no evidence that the thing is none a skill makes; a name ("Gromit") is no thing.
-    The caller has already found that no noun names a skill or one of its objects.
+    Nor is a request for a thing that no noun names but what describes it (:func:`describes_a_thing`:
+    "Give us something to chew on, I've got a long drive home."): the nouns around it say who and where,
+    not what.  The caller has already found that no noun names a skill or one of its objects.
     """
     words = [w for w in understanding.analysis.words if w.pos == "n"]
-    if not words or remark_kinds(understanding.analysis) or not all(
+    if not words or remark_kinds(understanding.analysis) or describes_a_thing(understanding.analysis) or not all(
             first_senses(w.lemma, "n", 1) or w.tag.startswith("NNP") for w in words):
         return False
     return not any(is_kind_of(w.lemma, "n", QUANTITY_SENSES, root) for w in words for root in QUANTITY_ROOTS) and \

@@ -48,7 +48,10 @@ def test_a_skills_verb_asked_of_a_thing_no_skill_makes_is_declined(cli, request,
 
 @pytest.mark.slow
 @pytest.mark.parametrize("text", ["Could you fix me a plate of something?", "Bring me something for the chills",
-                                  "Could you make me a wibblenut?"])  # a noun WordNet does not know may be food
+                                  "Could you make me a wibblenut?",  # a noun WordNet does not know may be food
+                                  # a thing described by what it is for, not named: the nouns say who or what else
+                                  "Give us something to chew on, I've got a long drive home.",
+                                  "Could I have something to wet my whistle?"])
 def test_a_skills_verb_asked_of_a_container_or_a_need_is_not_declined(cli, request, text: str) -> None:
     doc = say(cli, request, text)
     assert doc["decision"]["kind"] != "decline", doc["decision"]
@@ -81,6 +84,16 @@ def test_naming_a_missing_skill_and_refusing_a_served_one_says_what_is_missing(c
 ])
 def test_a_missing_product_named_beside_a_served_skills_object_says_what_is_missing(cli, request, text: str,
                                                                                    missing: bool) -> None:
+    doc = say(cli, request, text)
+    assert (doc["decision"]["kind"] == "missing_objects") is missing, doc["decision"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("text,missing", [
+    ("Honestly, I just want to wrap my hands round a mug.", False),  # coffee's mug, but a vessel holds any drink
+    ("Could you make me a mug of coffee with cream?", True),  # coffee by its product, in a mug
+])
+def test_a_missing_skill_named_only_by_its_vessel_is_not_missing(cli, request, text: str, missing: bool) -> None:
     doc = say(cli, request, text)
     assert (doc["decision"]["kind"] == "missing_objects") is missing, doc["decision"]
 
