@@ -23,7 +23,7 @@ from htask.agent.consumption import declines_to_consume
 from htask.agent.contrast import contrast_start
 from htask.agent.denial import CLAUSE_PUNCTUATION, NEGATORS, clauses, denies
 from htask.agent.subject import SPEAKER_SUBJECTS, THING, subject_of_verb
-from htask.ontology.analysis import MODALS
+from htask.ontology.analysis import MODALS, SUBJECT_PRONOUNS
 
 if TYPE_CHECKING:  # pragma: no cover
     from htask.ontology.analysis import Analysis, Token
@@ -182,12 +182,25 @@ def grammar_of(analysis: Analysis) -> tuple[bool, bool, bool]:
 
 
 def drops_its_subject(analysis: Analysis) -> bool:
-    """Whether the remark opens with a modal and then a verb, leaving its subject out, and asks nothing: "Could
-    murder a cup of tea.", "Would love a cuppa." state a wish as "I could ..." does; "Could you ...?" and
-    "Could I ...?" keep their subject, and a question mark makes the modal an inverted one."""
+    """Whether the remark opens with a modal and then a verb (adverbs and *not* between), leaving its subject
+    out, and asks nothing: "Could murder a cup of tea.", "Would love a cuppa." and "Wouldn't say no to a
+    coffee." state a wish as "I could ..." does; "Could you ...?" and "Could I ...?" keep their subject, and a
+    question mark makes the modal an inverted one."""
     tokens = [t for t in analysis.tokens if any(c.isalpha() for c in t.text)]
-    return len(tokens) > 1 and tokens[0].text.lower() in MODALS and tokens[1].tag.startswith("VB") \
-        and "?" not in analysis.text
+    if len(tokens) < 2 or tokens[0].text.lower() not in MODALS or "?" in analysis.text:
+        return False
+    at = 1
+    while at < len(tokens) - 1 and tokens[at].tag == "RB":
+        at += 1
+    return tokens[at].tag.startswith("VB")
+
+
+def opens_a_clause_with_a_wh_word(words: Sequence[str]) -> bool:
+    """Whether a wh-word opens the remark with a subject pronoun right after it: "What I need is a proper hot
+    drink.", "What I wouldn't give for a sandwich."  A direct question puts an auxiliary between the two
+    ("What do I need?") or makes the wh-word the subject ("Who wants tea?"), so this is a clause - what is
+    wanted, an exclamation, a time - that a statement goes on from, and asks nothing."""
+    return len(words) > 2 and words[0] in WH_WORDS and words[1] in SUBJECT_PRONOUNS
 
 
 def _elliptical_got(tokens: Sequence[Token], index: int) -> bool:
@@ -504,7 +517,7 @@ def _kind_of(analysis: Analysis) -> tuple[Form, int | None]:
         # "Honey's all jarred, now feed me.", "The meat delivery is late again, ring the butcher.": the request last.
         return Form("request", negated, _action(analysis, verbs, later)), later
     inverted = first in INVERTING and not (first in MAIN_DO and imperative in verbs) and not drops_its_subject(analysis)
-    if "?" in analysis.text or first in WH_WORDS or inverted:
+    if "?" in analysis.text or first in WH_WORDS and not opens_a_clause_with_a_wh_word(words) or inverted:
         # A main-verb *do* first is no inverted auxiliary unless a question mark says so: "Did the whole 10k
         # in the drizzle" narrates ("Did the dog eat?" asks).  A question mark counts in any sentence of the
         # remark: "Any tea going? I'm gasping." asks first and explains after.

@@ -28,6 +28,10 @@ from htask.ontology.analysis import analyze
     ("The bus left at noon", "narration"),
     ("Waiter, two lemonades.", "request"),  # elliptical: nouns alone, no verb, no adjective
     ("juice plz", "request"),  # a written shorthand of please
+    ("Wouldn't say no to a lemonade.", "narration"),  # a modal, *not* and a verb: the subject left out
+    ("What I need is a long holiday", "desire"),  # a wh-word and then a subject: a clause, no question
+    ("What do I need", "question"),  # the auxiliary between them: a question
+    ("Who wants melon", "question"),  # the wh-word is the subject
 ])
 def test_forms(text: str, kind: str) -> None:
     assert remark_form(analyze(text)).kind == kind
@@ -130,6 +134,7 @@ def test_verbs_of_wanting_come_from_wordnet() -> None:
     ("Got soaked on the way in.", True, False, False),  # no question: a statement's subject left out
     ("I got soaked on the way in?", True, True, False),  # *got* after its subject is a past
     ("Could murder a plate of chips.", False, False, True),  # the subject left out: a wish, not a question
+    ("Wouldn't say no to a plate of chips.", False, False, True),  # and so with *not* before the verb
     ("Could you pass the salt", False, False, False),  # the subject kept: an inverted modal
     ("The rent went up again, would you believe", True, False, False),  # inverted after a clause: asks nothing
     ("I thought a pot of coffee would help", True, True, True),  # *would* before its verb: the mood
