@@ -82,10 +82,11 @@ def _alphabetic(tokens: Sequence[Token]) -> list[int]:
     return [i for i, t in enumerate(tokens) if any(c.isalpha() for c in t.text)]
 
 
-def is_refusal(tokens: Sequence[Token]) -> bool:
+def is_refusal(tokens: Sequence[Token], since: int = 0) -> bool:
     """"No, thanks." / "Nope." / "Nothing for me" / "..., so no soup for us today": the remark refuses, whatever
-    else it says (a clause opened by a negative quantifier and "for me/us")."""
-    alphabetic = _alphabetic(tokens)
+    else it says (a clause opened by a negative quantifier and "for me/us") - from its point ``since`` on (the
+    start after a contrast: "No sandwich for me, but I'd take a cuppa." refuses only what it sets aside)."""
+    alphabetic = [i for i in _alphabetic(tokens) if i >= since]
     if not alphabetic:
         return False
     first = alphabetic[0]
@@ -156,7 +157,7 @@ def denies(analysis: Analysis, kind: str, is_linking: Callable[[str], bool],
     nothing about one ("I'm not fussy").
     """
     tokens = analysis.tokens
-    if is_refusal(tokens):
+    if is_refusal(tokens, since):
         return True
     if kind not in DENIABLE:
         return False

@@ -29,6 +29,7 @@ def test_a_negated_head_or_a_refusal_denies(text: str) -> None:
     "I'm not chilly, just famished.",  # the point of the contrast is the hunger, which nothing negates
     "Don't want anything to eat, just something hot to drink.",
     "I don't want anything to eat, but I'm absolutely freezing.",
+    "No soup for me, but I'd take a bowl of porridge.",  # a refusal before the point refuses what it sets aside
 ])
 def test_a_negation_before_the_point_of_a_contrast_denies_nothing(text: str) -> None:
     form = remark_form(analyze(text))
