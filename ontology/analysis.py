@@ -560,7 +560,7 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
       bite"), or as a present verb there with a verb or a preposition after it
       ("the polar bears were starving", "the polar bears on that documentary").
     """
-    out = list(tokens)
+    out = _degree_all(list(tokens), morph)
     for i, token in enumerate(out):
         lower = token.text.lower()
         if lower in DEGREE_WORDS and i + 1 < len(out) and out[i + 1].text.lower() in DEICTIC_ADVERBS:
@@ -638,6 +638,22 @@ def repair_tags(tokens: list[Token], morph: Morphology) -> list[Token]:
     return out
 
 
+def _degree_all(out: list[Token], morph: Morphology) -> list[Token]:
+    """*all* before a word WordNet knows as an adjective, with no noun after that word, is a degree adverb and
+    the word its adjective ("My mouth's gone all dry", "my lips are all cracked"): a tagger reads a determiner,
+    and then the adjective as the noun it would head.  Done before the other repairs, which read the adverb."""
+    for i in range(len(out) - 1):
+        nxt = out[i + 1]
+        if out[i].text.lower() == "all" and out[i].tag == "DT" and nxt.tag in ALL_DEGREE_TAGS and \
+                morph.is_adjective(nxt.text.lower()) and not (i + 2 < len(out) and out[i + 2].tag.startswith("NN")):
+            out[i] = Token(out[i].text, "RB")
+            out[i + 1] = Token(nxt.text, "JJ")
+    return out
+
+
+ALL_DEGREE_TAGS = frozenset({"JJ", "NN", "NNS", "VBD", "VBN", "RB"})
+"""What a tagger may call the adjective after a degree *all* ("all dry", "all cracked", "all tickly"): an
+adjective, a noun, a participle or an adverb - never a preposition ("all over") or a gerund ("all going")."""
 STATE_FOLLOWERS = frozenset({".", ",", ":", "!", "?", "IN", "TO", "RB", "CC"})
 """The tags after a sentence-initial participle that leave it no object: the end of the clause, a preposition,
 *to*, an adverb or a conjunction."""

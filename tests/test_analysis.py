@@ -178,6 +178,13 @@ def test_a_word_known_only_as_an_adjective_is_not_a_noun() -> None:
     assert pos_of("the croissant is fresh")["croissant"] == "n"
 
 
+def test_all_before_an_adjective_is_a_degree_adverb() -> None:
+    assert pos_of("the paint has gone all dry")["dry"] == "a"  # a tagger reads a determiner and a noun head
+    assert pos_of("my hands are all sore")["sore"] == "a"
+    assert pos_of("we walked all day")["day"] == "n"  # a noun: *all* determines it
+    assert pos_of("all dry towels")["towels"] == "n" and "dry" in pos_of("all dry towels")
+
+
 def test_a_sentence_opening_participle_with_no_object_is_a_state() -> None:
     assert pos_of("Soaked to the skin.")["soaked"] == "a"  # "(I am) soaked": the subject and *be* left out
     assert pos_of("Exhausted, as usual.")["exhausted"] == "a"
