@@ -59,7 +59,7 @@ One :class:`Evidence` per understood remark on one table:
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
@@ -196,12 +196,22 @@ def refused_skills(understanding: Understanding, recipes: Mapping[str, SkillTree
 
     tokens = understanding.analysis.tokens
     clause_of = clauses(tokens)
-    negated: dict[str, bool] = {}
-    for text, skill in _namings(understanding, recipes):
+
+    def refused(text: str, _lemma: str) -> bool:
         at = [i for i, t in enumerate(tokens) if t.text.lower() == text]
-        refused = bool(at) and all(in_negation_scope(tokens, i, clause_of) for i in at)
-        negated[skill] = negated.get(skill, True) and refused
-    return frozenset(skill for skill, refused in negated.items() if refused)
+        return bool(at) and all(in_negation_scope(tokens, i, clause_of) for i in at)
+
+    return _named_only_where(understanding, recipes, refused)
+
+
+def _named_only_where(understanding: Understanding, recipes: Mapping[str, SkillTree],
+                      holds: Callable[[str, str], bool]) -> frozenset[str]:
+    """The named skills for every one of whose naming nouns ``holds(text, lemma)`` is true."""
+    nouns = {w.text.lower(): w.lemma for w in understanding.analysis.words if w.pos == "n"}
+    every: dict[str, bool] = {}
+    for text, skill in _namings(understanding, recipes):
+        every[skill] = every.get(skill, True) and holds(text, nouns.get(text, text))
+    return frozenset(skill for skill, held in every.items() if held)
 
 
 QUANTITY_ROOTS = ("container.n.01", "containerful.n.01", "measure.n.02", "portion.n.01")
@@ -218,13 +228,8 @@ def vessel_named_skills(understanding: Understanding, recipes: Mapping[str, Skil
     drink: "Honestly, I just want to wrap my hands round a mug." names coffee's mug at a table with no coffee
     but a cup, and asks for no coffee.  The decision does not answer "missing" for such a skill.
     """
-    nouns = {w.text.lower(): w.lemma for w in understanding.analysis.words if w.pos == "n"}
-    by_skill: dict[str, bool] = {}
-    for text, skill in _namings(understanding, recipes):
-        lemma = nouns.get(text, text)
-        vessel = any(is_kind_of(lemma, "n", 1, root) for root in QUANTITY_ROOTS)
-        by_skill[skill] = by_skill.get(skill, True) and vessel
-    return frozenset(skill for skill, only in by_skill.items() if only)
+    return _named_only_where(understanding, recipes,
+                             lambda _, lemma: any(is_kind_of(lemma, "n", 1, root) for root in QUANTITY_ROOTS))
 
 
 def asked_skills(understanding: Understanding, recipes: Mapping[str, SkillTree]) -> tuple[str, ...]:

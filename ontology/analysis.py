@@ -654,6 +654,7 @@ def _degree_all(out: list[Token], morph: Morphology) -> list[Token]:
 ALL_DEGREE_TAGS = frozenset({"JJ", "NN", "NNS", "VBD", "VBN", "RB"})
 """What a tagger may call the adjective after a degree *all* ("all dry", "all cracked", "all tickly"): an
 adjective, a noun, a participle or an adverb - never a preposition ("all over") or a gerund ("all going")."""
+
 STATE_FOLLOWERS = frozenset({".", ",", ":", "!", "?", "IN", "TO", "RB", "CC"})
 """The tags after a sentence-initial participle that leave it no object: the end of the clause, a preposition,
 *to*, an adverb or a conjunction."""
