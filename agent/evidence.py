@@ -422,14 +422,16 @@ def asks_for_another_thing(understanding: Understanding) -> bool:
     True when it has a noun, every noun is one WordNet knows, and none is about eating or drinking, a
     container, a measure or a portion in any sense (a cup, a pot, a plate), or a drive or sensation
     ("something for the chills").  A noun WordNet does not know ("Can you make me a sarnie?") may be
-    anything, so it is no evidence that the thing is none a skill makes; a name ("Gromit") is no thing.
+    anything, so it is no evidence that the thing is none a skill makes; a name ("Gromit") is no thing, and a
+    remark whose only nouns are names ("Could I have an Americano?") names no thing at all.
     Nor is a request for a thing that no noun names but what describes it (:func:`describes_a_thing`:
     "Give us something to chew on, I've got a long drive home."): the nouns around it say who and where,
     not what.  The caller has already found that no noun names a skill or one of its objects.
     """
-    words = [w for w in understanding.analysis.words if w.pos == "n"]
+    nouns = [w for w in understanding.analysis.words if w.pos == "n"]
+    words = [w for w in nouns if first_senses(w.lemma, "n", 1) or not w.tag.startswith("NNP")]  # names aside
     if not words or remark_kinds(understanding.analysis) or describes_a_thing(understanding.analysis) or not all(
-            first_senses(w.lemma, "n", 1) or w.tag.startswith("NNP") for w in words):
+            first_senses(w.lemma, "n", 1) for w in words):
         return False
     return not any(is_kind_of(w.lemma, "n", QUANTITY_SENSES, root) for w in words for root in QUANTITY_ROOTS) and \
         not any(is_bodily(w.lemma, "n") for w in words)

@@ -49,6 +49,7 @@ def test_a_skills_verb_asked_of_a_thing_no_skill_makes_is_declined(cli, request,
 @pytest.mark.slow
 @pytest.mark.parametrize("text", ["Could you fix me a plate of something?", "Bring me something for the chills",
                                   "Could you make me a wibblenut?",  # a noun WordNet does not know may be food
+                                  "Could I have a Bramblefizz?",  # a name alone names no thing at all
                                   # a thing described by what it is for, not named: the nouns say who or what else
                                   "Give us something to chew on, I've got a long drive home.",
                                   "Could I have something to wet my whistle?"])
