@@ -283,8 +283,9 @@ _STRETCHED = re.compile(r"([A-Za-z])\1{%d,}" % (MIN_ELONGATION - 1))
 S_AS_IS = frozenset({"it", "he", "she", "that", "what", "where", "who", "there", "here", "how", "this", "everything",
                      "nothing", "something", "when", "why"})
 """Words after which a clitic ``'s`` is *is* ("it's", "that's"); after *let* it is *us*; otherwise a possessive."""
-S_AS_HAS = frozenset({"been", "got"})
-"""Participles before which that *'s* is *has*: "he's been grumpy for an hour" (no "is been"), "she's got a cold"."""
+S_AS_HAS = frozenset({"been", "got", "had"})
+"""Participles before which that *'s* is *has*: "he's been grumpy for an hour" (no "is been"), "she's got a cold",
+"He's had nothing all day." (no "is had")."""
 
 AUXILIARY_LEMMAS = frozenset({"be", "have", "do"})
 MODALS = frozenset({"can", "could", "may", "might", "must", "shall", "should", "will", "would", "ought"})

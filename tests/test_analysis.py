@@ -225,9 +225,10 @@ def test_clitic_s_after_a_noun_is_is_when_nothing_possessed_follows() -> None:
     brother = analyze("My brother's car is red.")
     assert [(t.text, t.tag) for t in brother.tokens][2] == ("'s", "POS")
     assert [w.lemma for w in brother.words] == ["brother", "car", "red"]
-    # Before *been* or *got* the clitic is *has*: there is no "is been"
+    # Before *been*, *got* or *had* the clitic is *has*: there is no "is been"
     assert [t.text for t in analyze("He's been grumpy all day.").tokens][:3] == ["He", "has", "been"]
     assert [t.text for t in analyze("My aunt's just got back.").tokens][:3] == ["My", "aunt", "has"]
+    assert [t.text for t in analyze("The cat's had her supper.").tokens][:4] == ["The", "cat", "has", "had"]
     assert [t.text for t in analyze("It's cold.").tokens][:2] == ["It", "is"]
     # A possessed noun phrase has no determiner of its own: before one the clitic is *is*
     assert [t.text for t in analyze("My uncle's a baker.").tokens][:4] == ["My", "uncle", "is", "a"]
