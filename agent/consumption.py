@@ -44,7 +44,7 @@ from typing import TYPE_CHECKING
 
 from htask.agent.bodily import bodily_synsets, is_drive, state_synsets
 from htask.agent.contrast import contrast_start
-from htask.agent.denial import NEGATORS, clauses, in_negation_scope
+from htask.agent.denial import NEGATORS, before_adverbs, clauses, in_negation_scope
 from htask.agent.senses import TIME_ROOTS, first_senses, gloss_words, hypernym_closure, is_kind_of, usual_senses
 from htask.agent.subject import SPEAKER_SUBJECTS
 
@@ -177,9 +177,7 @@ PRESENT_DO = frozenset({"do", "does"})
 def _refused_by_habit(tokens: Sequence[Token], index: int) -> bool:
     """Whether the verb at ``index`` is negated by a present *do* ("I don't drink", "she doesn't eat meat"): a
     habit, which lacks nothing, where "I didn't get lunch" and "I haven't eaten" state a lack."""
-    j = index - 1
-    while j > 0 and tokens[j].tag == "RB" and tokens[j].text.lower() not in NEGATORS:
-        j -= 1
+    j = before_adverbs(tokens, index, NEGATORS)
     return j > 0 and tokens[j].text.lower() in NEGATORS and tokens[j - 1].text.lower() in PRESENT_DO
 
 

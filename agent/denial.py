@@ -78,6 +78,16 @@ def clauses(tokens: Sequence[Token]) -> list[int]:
     return out
 
 
+def before_adverbs(tokens: Sequence[Token], index: int, stops: frozenset[str]) -> int:
+    """The index of the word before ``index``, past the adverbs between that are not in ``stops`` (0 at the
+    remark's start): what a verb follows, whatever adverbs stand between ("I just don't drink", "..., now feed
+    me").  The caller's ``stops`` are the adverbs it reads itself (a negator, a clause opener)."""
+    j = index - 1
+    while j > 0 and tokens[j].tag == "RB" and tokens[j].text.lower() not in stops:
+        j -= 1
+    return j
+
+
 def _alphabetic(tokens: Sequence[Token]) -> list[int]:
     return [i for i, t in enumerate(tokens) if any(c.isalpha() for c in t.text)]
 

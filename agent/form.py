@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, Any
 
 from htask.agent.consumption import declines_to_consume
 from htask.agent.contrast import contrast_start
-from htask.agent.denial import CLAUSE_PUNCTUATION, NEGATORS, clauses, denies
+from htask.agent.denial import CLAUSE_PUNCTUATION, NEGATORS, before_adverbs, clauses, denies
 from htask.agent.subject import SPEAKER_SUBJECTS, THING, subject_of_verb
 from htask.ontology.analysis import MODALS, SUBJECT_PRONOUNS
 
@@ -598,9 +598,7 @@ def later_imperative(tokens: Sequence[Token], verbs: Mapping[int, str]) -> int |
         after = tokens[i + 1] if i + 1 < len(tokens) else None
         if after is None or after.text in CLAUSE_PUNCTUATION or after.text.lower() == "you":
             continue
-        j = i - 1
-        while j > 0 and tokens[j].tag == "RB" and tokens[j].text.lower() not in _NOT_SKIPPED:
-            j -= 1
+        j = before_adverbs(tokens, i, _NOT_SKIPPED)
         if j > 0 and tokens[j].text.lower() in CLAUSE_OPENERS:
             return i
     return None
